@@ -1,0 +1,23 @@
+# Finds every dependency from Debian 12's packages (tools/setup-debian.sh installs them).
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(draco REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+
+if(BRUME_WITH_GL)
+  find_package(OpenGL REQUIRED COMPONENTS EGL)
+  find_package(glfw3 3.3 REQUIRED)
+  find_program(GLAD_EXECUTABLE glad REQUIRED)
+endif()
+
+if(BRUME_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  find_program(GLSLANG_VALIDATOR glslangValidator)
+endif()
+if(BRUME_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

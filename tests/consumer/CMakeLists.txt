@@ -1,0 +1,7 @@
+# An out-of-tree consumer built against the install tree, as an embedding game engine would do.
+add_test(NAME install/consumer
+  COMMAND ${CMAKE_COMMAND} -DBRUME_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(install/consumer PROPERTIES LABELS "null;slow;install")

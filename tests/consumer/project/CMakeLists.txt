@@ -1,0 +1,6 @@
+# A minimal host program that embeds Brume from its install tree.
+cmake_minimum_required(VERSION 3.25)
+project(brume_consumer LANGUAGES C CXX)
+find_package(Brume CONFIG REQUIRED)
+add_executable(brume_consumer main.cpp)
+target_link_libraries(brume_consumer PRIVATE Brume::base)

@@ -1,0 +1,17 @@
+// Loads ../shared/reference/*.json (beside the project root). A missing file FAILS the test, loudly.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace brume::test {
+
+// The project's source root (compiled in), and ../shared/reference beside it.
+std::filesystem::path source_dir();
+std::filesystem::path reference_dir();
+
+// Parses reference_dir()/name; on a missing or malformed file, fails the current test with the path.
+nlohmann::json load_reference(const std::string& name);
+
+}  // namespace brume::test

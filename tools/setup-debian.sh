@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Brume's build, tests and benchmarks need; does nothing when all are present.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkg-config python3-glad glslang-tools
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev
+  catch2 libbenchmark-dev libimgui-dev libfmt-dev
+  libegl-dev libgl1-mesa-dri libegl-mesa0 libgles-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  # dpkg-query's status is the only reliable "is it installed" check (a removed package keeps its record).
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "brume setup: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "brume setup: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
