@@ -9,7 +9,8 @@
 # carries its shaders in its libraries and needs no source tree.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(BRUME_EMBED_SHADERS_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/../tools/embed_shaders.py CACHE INTERNAL "")
-set(BRUME_SHARED_SHADER_DIRS ${CMAKE_CURRENT_LIST_DIR}/../engine/render/shaders CACHE INTERNAL "")
+set(BRUME_SHARED_SHADER_DIRS ${CMAKE_CURRENT_LIST_DIR}/../engine/render/shaders
+  ${CMAKE_CURRENT_LIST_DIR}/../engine/render/include/brume/render CACHE INTERNAL "")
 
 function(brume_add_shaders target)
   cmake_parse_arguments(ARG "" "NAMESPACE;HEADER" "FILES;INCLUDE_DIRS" ${ARGN})

@@ -1,0 +1,52 @@
+// GpuScene: the scene's meshes and materials uploaded once to the device, addressed by mesh index.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "brume/base/error.hpp"
+#include "brume/rhi/device.hpp"
+#include "brume/scene/scene_data.hpp"
+
+namespace brume::render {
+
+// Phong parameters the airlight technique's surface model uses (Hong et al. Eq. 7: kd cos + ks cos^n),
+// derived from glTF metallic-roughness: kd = base (1 - metallic), ks = mix(0.04, base, metallic)
+// scaled by (1 - roughness), n = 2 / roughness^4 - 2 (the Blinn-Phong exponent of GGX's alpha =
+// roughness^2), clamped to [1, 512].
+struct PhongMaterial {
+  glm::vec3 kd{0.8f};
+  glm::vec3 ks{0.0f};
+  float shininess = 1.0f;
+};
+[[nodiscard]] PhongMaterial phong_from_metallic_roughness(const scene::Material& m);
+
+struct GpuPrimitive {
+  rhi::BufferHandle vertices;  // interleaved position (float3) + normal (float3), 24 B per vertex
+  rhi::BufferHandle indices;   // uint32
+  std::uint32_t index_count = 0;
+  PhongMaterial material;
+};
+
+struct GpuMesh {
+  std::vector<GpuPrimitive> primitives;
+};
+
+class GpuScene {
+ public:
+  static constexpr std::uint32_t kVertexStride = 24;
+
+  // Uploads every mesh of `scene`; the device must outlive the GpuScene's release().
+  [[nodiscard]] Status upload(rhi::Device& device, const scene::SceneData& scene);
+  void release(rhi::Device& device);
+
+  [[nodiscard]] const std::vector<GpuMesh>& meshes() const { return meshes_; }
+  [[nodiscard]] std::uint64_t triangle_count() const { return triangles_; }
+
+ private:
+  std::vector<GpuMesh> meshes_;
+  std::uint64_t triangles_ = 0;
+};
+
+}  // namespace brume::render

@@ -1,0 +1,93 @@
+// Renderer: builds, compiles and executes each frame's graph: core passes plus the enabled modules'.
+//
+// Core passes: `scene-gbuffer` (depth, normal, kd, ks/n), then every enabled module's passes,
+// then `scene-lighting` (clear-air lighting, only when no module published SceneColor) and
+// `scene-tonemap` into the renderer's output texture (RGBA8, sRGB-encoded).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "brume/base/error.hpp"
+#include "brume/graph/frame_graph.hpp"
+#include "brume/render/framebuffer_cache.hpp"
+#include "brume/render/frame_view.hpp"
+#include "brume/render/gpu_scene.hpp"
+#include "brume/render/render_module.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+
+namespace brume::render {
+
+struct RendererDesc {
+  std::uint32_t width = 640;
+  std::uint32_t height = 360;
+  float exposure = 1.0f;
+  bool aces = true;                 // filmic curve; false = Reinhard
+  bool parallel_recording = true;   // record independent passes on the job system
+};
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create(rhi::Device& device, jobs::JobSystem& jobs,
+                                                  const GpuScene& scene, const RendererDesc& desc);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Adds and initialises a module (its persistent resources are created now).
+  Status add_module(std::unique_ptr<RenderModule> module);
+  [[nodiscard]] RenderModule* module(std::string_view name) const;
+  void set_module_enabled(std::string_view name, bool enabled);
+  [[nodiscard]] bool module_enabled(std::string_view name) const;
+  [[nodiscard]] std::vector<std::string_view> module_names() const;
+
+  void set_exposure(float exposure) { desc_.exposure = exposure; }
+  [[nodiscard]] float exposure() const { return desc_.exposure; }
+
+  // One frame: modules' extract, graph build, compile, execute. The FrameView's camera size
+  // must equal the renderer's.
+  Status render(const ecs::Registry& registry, const FrameView& view);
+
+  // The last frame's output, top row first, tightly packed RGBA8.
+  [[nodiscard]] Result<std::vector<std::uint8_t>> read_output_rgba8() const;
+  [[nodiscard]] rhi::TextureHandle output() const { return output_; }
+  [[nodiscard]] std::uint32_t width() const { return desc_.width; }
+  [[nodiscard]] std::uint32_t height() const { return desc_.height; }
+
+  [[nodiscard]] const graph::FrameGraph& graph() const { return *graph_; }
+  // Timings of `frame` (CPU per pass at once; GPU a few frames later), nullptr once forgotten.
+  [[nodiscard]] const graph::FrameTimings* timings(std::uint64_t frame) const { return graph_->timings(frame); }
+  [[nodiscard]] std::uint64_t frames_rendered() const { return frames_; }
+
+ private:
+  Renderer(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene, const RendererDesc& desc);
+  Status init_core();
+  void add_gbuffer_pass(const FrameView& view, const CameraBlock& camera);
+  void add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights);
+  void add_tonemap_pass();
+
+  rhi::Device& device_;
+  jobs::JobSystem& jobs_;
+  const GpuScene& scene_;
+  RendererDesc desc_;
+  std::unique_ptr<RhiFrameBackend> backend_;
+  std::unique_ptr<graph::FrameGraph> graph_;
+  std::unique_ptr<FramebufferCache> framebuffers_;
+
+  struct ModuleSlot {
+    std::unique_ptr<RenderModule> module;
+    bool enabled = true;
+  };
+  std::vector<ModuleSlot> modules_;
+
+  rhi::SamplerHandle linear_clamp_, nearest_clamp_;
+  rhi::PipelineHandle gbuffer_pipeline_, lighting_pipeline_, tonemap_pipeline_;
+  rhi::ShaderHandle gbuffer_shader_, lighting_shader_, tonemap_shader_;
+  rhi::TextureHandle output_;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace brume::render

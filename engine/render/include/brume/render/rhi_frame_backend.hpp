@@ -1,0 +1,68 @@
+// RhiFrameBackend: the frame graph's allocator, command sink and GPU timer, implemented over an rhi::Device.
+//
+// Graph resource ids are rhi handle bits (generation << 32 | index); passes turn them back with
+// texture_of()/buffer_of(). Each pass records into its own rhi::CommandList, bracketed by a timer
+// query when the device has them; lists are submitted in pass order on the device's thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "brume/graph/command_sink.hpp"
+#include "brume/graph/gpu_timer.hpp"
+#include "brume/graph/resource_allocator.hpp"
+#include "brume/rhi/device.hpp"
+
+namespace brume::render {
+
+[[nodiscard]] inline std::uint64_t id_of(rhi::TextureHandle h) { return h.bits(); }
+[[nodiscard]] inline std::uint64_t id_of(rhi::BufferHandle h) { return h.bits(); }
+[[nodiscard]] inline rhi::TextureHandle texture_of(std::uint64_t id) {
+  return {static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(id >> 32)};
+}
+[[nodiscard]] inline rhi::BufferHandle buffer_of(std::uint64_t id) {
+  return {static_cast<std::uint32_t>(id), static_cast<std::uint32_t>(id >> 32)};
+}
+
+[[nodiscard]] Result<rhi::Format> to_rhi_format(graph::TextureFormat f);
+
+class RhiFrameBackend final : public graph::ResourceAllocator, public graph::CommandSink, public graph::GpuTimer {
+ public:
+  explicit RhiFrameBackend(rhi::Device& device);
+  ~RhiFrameBackend() override;
+
+  // Before FrameGraph::execute(): makes sure `pass_count` timers exist for `frame`.
+  void begin_frame(std::uint64_t frame, std::uint32_t pass_count);
+  // The first submit error of the frame (validation or driver), or success.
+  [[nodiscard]] Status take_submit_status();
+
+  // ResourceAllocator
+  Result<std::uint64_t> create_texture(const graph::TextureDesc& desc, std::string_view debug_name) override;
+  Result<std::uint64_t> create_buffer(const graph::BufferDesc& desc, std::string_view debug_name) override;
+  void destroy_texture(std::uint64_t id) override;
+  void destroy_buffer(std::uint64_t id) override;
+
+  // CommandSink
+  graph::CommandListRef open(std::uint32_t position, std::string_view pass_name) override;
+  void submit(std::uint32_t position, graph::CommandListRef list) override;
+
+  // GpuTimer
+  void begin_pass(std::uint64_t, std::uint32_t) override {}
+  void end_pass(std::uint64_t, std::uint32_t) override {}
+  bool read_results(std::uint64_t frame, std::span<double> gpu_ms) override;
+
+ private:
+  static constexpr std::uint64_t kTimerFrames = 4;  // frames of queries in flight before reuse
+
+  rhi::Device& device_;
+  std::vector<std::unique_ptr<rhi::CommandList>> lists_;  // by pass position
+  std::mutex lists_mutex_;
+  std::vector<std::vector<rhi::TimerHandle>> timers_;     // [frame % kTimerFrames][position]
+  std::vector<std::uint64_t> timer_frame_;                // which frame each slot holds
+  std::uint64_t frame_ = 0;
+  Status submit_status_;
+};
+
+}  // namespace brume::render

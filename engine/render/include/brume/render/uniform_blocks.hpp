@@ -1,0 +1,40 @@
+// C++ mirrors of the core std140 uniform blocks (render_common.glsl), with their sizes pinned.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "brume/render/shader_bindings.h"
+
+namespace brume::render {
+
+struct CameraBlock {
+  glm::mat4 view_proj;
+  glm::mat4 inv_view_proj;
+  glm::vec4 camera_pos;  // xyz metres, w unused
+  glm::vec4 viewport;    // width, height (pixels), near, far (metres)
+};
+static_assert(sizeof(CameraBlock) == 160, "CameraBlock must match std140 in render_common.glsl");
+
+struct DrawBlock {
+  glm::mat4 model;
+  glm::mat4 normal_matrix;  // inverse transpose of model (upper 3x3 used)
+  glm::vec4 kd;             // rgb
+  glm::vec4 ks_n;           // rgb = ks, a = Phong exponent n
+};
+static_assert(sizeof(DrawBlock) == 160, "DrawBlock must match std140 in gbuffer_common.glsl");
+
+struct PointLightsBlock {
+  glm::vec4 position[BRUME_MAX_POINT_LIGHTS];   // xyz metres
+  glm::vec4 intensity[BRUME_MAX_POINT_LIGHTS];  // rgb W/sr
+  glm::ivec4 count;                             // x = number of lights
+};
+static_assert(sizeof(PointLightsBlock) == 32 * BRUME_MAX_POINT_LIGHTS + 16,
+              "PointLightsBlock must match std140 in render_common.glsl");
+
+struct TonemapBlock {
+  glm::vec4 params;  // x = exposure (multiplier), y = 1 for the ACES curve else Reinhard
+};
+static_assert(sizeof(TonemapBlock) == 16);
+
+}  // namespace brume::render

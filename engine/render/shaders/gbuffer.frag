@@ -1,0 +1,17 @@
+#version 450 core
+// G-buffer fragment stage: world normal (facing the viewer), kd, ks and the Phong exponent.
+#include "gbuffer_common.glsl"
+
+layout(location = 0) in vec3 v_normal;
+layout(location = 0) out vec4 o_normal;
+layout(location = 1) out vec4 o_albedo;
+layout(location = 2) out vec4 o_specular;
+
+void main() {
+  vec3 n = normalize(v_normal);
+  // Thin and open meshes are seen from both sides: shade the side facing the camera.
+  if (!gl_FrontFacing) n = -n;
+  o_normal = vec4(n, 1.0);
+  o_albedo = vec4(u_kd.rgb, 1.0);
+  o_specular = u_ks_n;
+}

@@ -1,0 +1,75 @@
+// Mesh upload: one vertex and one index buffer per primitive (scenes here are small; batching can come later).
+#include "brume/render/gpu_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace brume::render {
+
+PhongMaterial phong_from_metallic_roughness(const scene::Material& m) {
+  PhongMaterial p;
+  const glm::vec3 base(m.base_color_factor);
+  const float metallic = std::clamp(m.metallic_factor, 0.0f, 1.0f);
+  const float rough = std::clamp(m.roughness_factor, 0.02f, 1.0f);
+  p.kd = base * (1.0f - metallic);
+  p.ks = (glm::vec3(0.04f) * (1.0f - metallic) + base * metallic) * (1.0f - rough);
+  p.shininess = std::clamp(2.0f / (rough * rough * rough * rough) - 2.0f, 1.0f, 512.0f);
+  return p;
+}
+
+Status GpuScene::upload(rhi::Device& device, const scene::SceneData& scene) {
+  release(device);
+  meshes_.reserve(scene.meshes.size());
+  for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
+    GpuMesh mesh;
+    const auto& src = scene.meshes[mi];
+    for (std::size_t pi = 0; pi < src.primitives.size(); ++pi) {
+      const scene::Primitive& p = src.primitives[pi];
+      if (p.indices.empty() || p.positions.empty()) continue;
+      std::vector<float> interleaved(p.positions.size() * 6);
+      for (std::size_t v = 0; v < p.positions.size(); ++v) {
+        const glm::vec3 n = v < p.normals.size() ? p.normals[v] : glm::vec3(0, 1, 0);
+        std::memcpy(&interleaved[v * 6], &p.positions[v], 12);
+        std::memcpy(&interleaved[v * 6 + 3], &n, 12);
+      }
+      const std::string name = fmt::format("mesh{}-prim{}", mi, pi);
+      auto vb = device.create_buffer({.name = name + "-vertices",
+                                      .size = interleaved.size() * sizeof(float),
+                                      .usage = rhi::BufferUsage::vertex,
+                                      .initial_data = std::as_bytes(std::span(interleaved))});
+      if (!vb) return vb.error().with_context(fmt::format("meshes[{}].primitives[{}]", mi, pi));
+      auto ib = device.create_buffer({.name = name + "-indices",
+                                      .size = p.indices.size() * sizeof(std::uint32_t),
+                                      .usage = rhi::BufferUsage::index,
+                                      .initial_data = std::as_bytes(std::span(p.indices))});
+      if (!ib) {
+        (void)device.destroy(*vb);
+        return ib.error().with_context(fmt::format("meshes[{}].primitives[{}]", mi, pi));
+      }
+      GpuPrimitive gp;
+      gp.vertices = *vb;
+      gp.indices = *ib;
+      gp.index_count = static_cast<std::uint32_t>(p.indices.size());
+      if (p.material >= 0 && static_cast<std::size_t>(p.material) < scene.materials.size())
+        gp.material = phong_from_metallic_roughness(scene.materials[static_cast<std::size_t>(p.material)]);
+      triangles_ += p.indices.size() / 3;
+      mesh.primitives.push_back(gp);
+    }
+    meshes_.push_back(std::move(mesh));
+  }
+  return {};
+}
+
+void GpuScene::release(rhi::Device& device) {
+  for (auto& m : meshes_) {
+    for (auto& p : m.primitives) {
+      (void)device.destroy(p.vertices);
+      (void)device.destroy(p.indices);
+    }
+  }
+  meshes_.clear();
+  triangles_ = 0;
+}
+
+}  // namespace brume::render

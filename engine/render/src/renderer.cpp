@@ -1,0 +1,337 @@
+// Renderer: per-frame graph construction from the core passes and the enabled modules.
+#include "brume/render/renderer.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "brume/base/log.hpp"
+#include "brume/jobs/job_system.hpp"
+#include "brume/render/blackboard_entries.hpp"
+#include "brume/render/render_shaders.hpp"
+#include "brume/render/uniform_blocks.hpp"
+
+namespace brume::render {
+namespace {
+
+rhi::StageSource stage(std::string_view source, std::span<const std::string_view> files) { return {source, files}; }
+
+graph::TextureDesc target_desc(std::uint32_t w, std::uint32_t h, graph::TextureFormat f) {
+  graph::TextureDesc d;
+  d.width = w;
+  d.height = h;
+  d.format = f;
+  return d;
+}
+
+struct DrawItem {
+  DrawBlock block;
+  rhi::BufferHandle vertices, indices;
+  std::uint32_t index_count = 0;
+};
+
+struct GBufferData {
+  graph::TextureHandle depth, normal, albedo, specular;
+  std::uint32_t framebuffer = 0;
+  std::vector<DrawItem> draws;
+};
+
+struct LightingData {
+  SceneGBuffer gbuffer;
+  graph::TextureHandle color;
+  std::uint32_t framebuffer = 0;
+};
+
+struct TonemapData {
+  graph::TextureHandle color, output;
+  std::uint32_t framebuffer = 0;
+};
+
+}  // namespace
+
+rhi::StageSource fullscreen_vertex_stage() { return stage(shaders::fullscreen_vert, shaders::fullscreen_vert_files); }
+
+Renderer::Renderer(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene, const RendererDesc& desc)
+    : device_(device), jobs_(jobs), scene_(scene), desc_(desc) {}
+
+Renderer::~Renderer() {
+  modules_.clear();
+  graph_.reset();  // returns the pooled transients through the backend first
+  framebuffers_.reset();
+  backend_.reset();
+  for (auto p : {gbuffer_pipeline_, lighting_pipeline_, tonemap_pipeline_}) (void)device_.destroy(p);
+  for (auto s : {gbuffer_shader_, lighting_shader_, tonemap_shader_}) (void)device_.destroy(s);
+  (void)device_.destroy(linear_clamp_);
+  (void)device_.destroy(nearest_clamp_);
+  (void)device_.destroy(output_);
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene,
+                                                   const RendererDesc& desc) {
+  if (desc.width == 0 || desc.height == 0 || desc.width > 16384 || desc.height > 16384)
+    return make_error("RendererDesc: size {}x{} out of range [1, 16384]", desc.width, desc.height);
+  if (!(desc.exposure > 0.0f) || !std::isfinite(desc.exposure))
+    return make_error("RendererDesc.exposure: must be finite and > 0, got {}", desc.exposure);
+  auto r = std::unique_ptr<Renderer>(new Renderer(device, jobs, scene, desc));
+  BRUME_TRY(r->init_core());
+  return r;
+}
+
+Status Renderer::init_core() {
+  backend_ = std::make_unique<RhiFrameBackend>(device_);
+  graph_ = std::make_unique<graph::FrameGraph>(*backend_);
+  framebuffers_ = std::make_unique<FramebufferCache>(device_);
+
+  auto lin = device_.create_sampler({.name = "linear-clamp"});
+  BRUME_TRY(lin);
+  linear_clamp_ = *lin;
+  auto near = device_.create_sampler(
+      {.name = "nearest-clamp", .min_filter = rhi::Filter::nearest, .mag_filter = rhi::Filter::nearest});
+  BRUME_TRY(near);
+  nearest_clamp_ = *near;
+
+  auto gs = device_.create_shader({.name = "scene-gbuffer",
+                                   .vertex = stage(shaders::gbuffer_vert, shaders::gbuffer_vert_files),
+                                   .fragment = stage(shaders::gbuffer_frag, shaders::gbuffer_frag_files)});
+  BRUME_TRY(gs);
+  gbuffer_shader_ = *gs;
+  rhi::GraphicsPipelineDesc gp;
+  gp.name = "scene-gbuffer";
+  gp.shader = gbuffer_shader_;
+  gp.vertex_layout.attributes[0] = {rhi::VertexFormat::float3, 0, 0};
+  gp.vertex_layout.attributes[1] = {rhi::VertexFormat::float3, 0, 12};
+  gp.vertex_layout.buffers[0] = {GpuScene::kVertexStride, false};
+  gp.depth = {.test = true, .write = true, .compare = rhi::CompareOp::less};
+  gp.color_targets = 3;
+  auto gpp = device_.create_graphics_pipeline(gp);
+  BRUME_TRY(gpp);
+  gbuffer_pipeline_ = *gpp;
+
+  auto ls = device_.create_shader({.name = "scene-lighting",
+                                   .vertex = fullscreen_vertex_stage(),
+                                   .fragment = stage(shaders::lighting_frag, shaders::lighting_frag_files)});
+  BRUME_TRY(ls);
+  lighting_shader_ = *ls;
+  auto lp = device_.create_graphics_pipeline({.name = "scene-lighting", .shader = lighting_shader_});
+  BRUME_TRY(lp);
+  lighting_pipeline_ = *lp;
+
+  auto ts = device_.create_shader({.name = "scene-tonemap",
+                                   .vertex = fullscreen_vertex_stage(),
+                                   .fragment = stage(shaders::tonemap_frag, shaders::tonemap_frag_files)});
+  BRUME_TRY(ts);
+  tonemap_shader_ = *ts;
+  auto tp = device_.create_graphics_pipeline({.name = "scene-tonemap", .shader = tonemap_shader_});
+  BRUME_TRY(tp);
+  tonemap_pipeline_ = *tp;
+
+  auto out = device_.create_texture({.name = "render-output",
+                                     .format = rhi::Format::rgba8,
+                                     .width = desc_.width,
+                                     .height = desc_.height,
+                                     .usage = rhi::TextureUsage::sampled | rhi::TextureUsage::render_target});
+  BRUME_TRY(out);
+  output_ = *out;
+  return {};
+}
+
+Status Renderer::add_module(std::unique_ptr<RenderModule> module) {
+  for (const auto& m : modules_)
+    if (m.module->name() == module->name())
+      return make_error("Renderer::add_module: a module named '{}' is already added", module->name());
+  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, {}, {}, linear_clamp_, nearest_clamp_};
+  if (Status s = module->init(ctx); !s) return s.error().with_context(fmt::format("module '{}'", module->name()));
+  modules_.push_back({std::move(module), true});
+  return {};
+}
+
+RenderModule* Renderer::module(std::string_view name) const {
+  for (const auto& m : modules_)
+    if (m.module->name() == name) return m.module.get();
+  return nullptr;
+}
+
+void Renderer::set_module_enabled(std::string_view name, bool enabled) {
+  for (auto& m : modules_)
+    if (m.module->name() == name) m.enabled = enabled;
+}
+
+bool Renderer::module_enabled(std::string_view name) const {
+  for (const auto& m : modules_)
+    if (m.module->name() == name) return m.enabled;
+  return false;
+}
+
+std::vector<std::string_view> Renderer::module_names() const {
+  std::vector<std::string_view> names;
+  for (const auto& m : modules_) names.push_back(m.module->name());
+  return names;
+}
+
+void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera) {
+  const auto pipeline = gbuffer_pipeline_;
+  const FramebufferCache* fbs = framebuffers_.get();
+  auto& data = graph_->add_pass<GBufferData>(
+      "scene-gbuffer",
+      [&](graph::PassBuilder& b, GBufferData& d) {
+        const auto w = desc_.width, h = desc_.height;
+        d.depth = b.write(b.create_texture("scene-depth", target_desc(w, h, graph::TextureFormat::kDepth32F)));
+        d.normal = b.write(b.create_texture("scene-normal", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
+        d.albedo = b.write(b.create_texture("scene-albedo", target_desc(w, h, graph::TextureFormat::kRGBA8)));
+        d.specular = b.write(b.create_texture("scene-specular", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
+        d.framebuffer = framebuffers_->request({d.normal, d.albedo, d.specular}, d.depth);
+        const auto& meshes = scene_.meshes();
+        for (std::size_t i = 0; i < view.draws.size(); ++i) {
+          const std::uint32_t mi = view.draws.mesh[i];
+          if (mi >= meshes.size()) continue;
+          const glm::mat4& world = view.draws.world[i];
+          const glm::mat4 normal = glm::inverseTranspose(world);
+          for (const GpuPrimitive& p : meshes[mi].primitives) {
+            DrawItem item;
+            item.block.model = world;
+            item.block.normal_matrix = normal;
+            item.block.kd = glm::vec4(p.material.kd, 1.0f);
+            item.block.ks_n = glm::vec4(p.material.ks, p.material.shininess);
+            item.vertices = p.vertices;
+            item.indices = p.indices;
+            item.index_count = p.index_count;
+            d.draws.push_back(item);
+          }
+        }
+      },
+      [pipeline, fbs, camera](const GBufferData& d, const graph::PassResources&, graph::ExecuteContext& ctx) {
+        auto& cl = ctx.commands<rhi::CommandList>();
+        rhi::RenderPassDesc rp;
+        rp.framebuffer = fbs->get(d.framebuffer);
+        for (int i = 0; i < 3; ++i) rp.colors[static_cast<std::size_t>(i)].op = rhi::LoadOp::clear;
+        rp.depth_op = rhi::LoadOp::clear;
+        rp.clear_depth = 1.0f;
+        cl.begin_render_pass(rp);
+        cl.bind_pipeline(pipeline);
+        cl.push_uniforms(BRUME_UBO_CAMERA, camera);
+        for (const DrawItem& item : d.draws) {
+          cl.push_uniforms(BRUME_UBO_DRAW, item.block);
+          cl.bind_vertex_buffer(0, item.vertices);
+          cl.bind_index_buffer(item.indices, rhi::IndexType::uint32);
+          cl.draw_indexed(item.index_count);
+        }
+        cl.end_render_pass();
+      });
+  (void)graph_->blackboard().add(SceneGBuffer{data.depth, data.normal, data.albedo, data.specular});
+}
+
+void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights) {
+  const auto pipeline = lighting_pipeline_;
+  const auto sampler = nearest_clamp_;
+  const FramebufferCache* fbs = framebuffers_.get();
+  const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
+  auto& data = graph_->add_pass<LightingData>(
+      "scene-lighting",
+      [&](graph::PassBuilder& b, LightingData& d) {
+        d.gbuffer = {b.read(gb.depth), b.read(gb.normal), b.read(gb.albedo), b.read(gb.specular)};
+        d.color = b.write(b.create_texture(
+            "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)));
+        d.framebuffer = framebuffers_->request({d.color});
+      },
+      [pipeline, sampler, fbs, camera, lights](const LightingData& d, const graph::PassResources& res,
+                                                graph::ExecuteContext& ctx) {
+        auto& cl = ctx.commands<rhi::CommandList>();
+        rhi::RenderPassDesc rp;
+        rp.framebuffer = fbs->get(d.framebuffer);
+        rp.colors[0].op = rhi::LoadOp::dont_care;
+        cl.begin_render_pass(rp);
+        cl.bind_pipeline(pipeline);
+        cl.push_uniforms(BRUME_UBO_CAMERA, camera);
+        cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
+        cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(d.gbuffer.depth)), sampler);
+        cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, texture_of(res.texture(d.gbuffer.normal)), sampler);
+        cl.bind_texture(BRUME_TEX_GBUFFER_ALBEDO, texture_of(res.texture(d.gbuffer.albedo)), sampler);
+        cl.bind_texture(BRUME_TEX_GBUFFER_SPECULAR, texture_of(res.texture(d.gbuffer.specular)), sampler);
+        cl.draw(3);
+        cl.end_render_pass();
+      });
+  (void)graph_->blackboard().add(SceneColor{data.color});
+}
+
+void Renderer::add_tonemap_pass() {
+  const auto pipeline = tonemap_pipeline_;
+  const auto sampler = nearest_clamp_;
+  const FramebufferCache* fbs = framebuffers_.get();
+  const SceneColor color = *graph_->blackboard().find<SceneColor>();
+  const TonemapBlock block{glm::vec4(desc_.exposure, desc_.aces ? 1.0f : 0.0f, 0.0f, 0.0f)};
+  const std::uint64_t output_id = id_of(output_);
+  graph_->add_pass<TonemapData>(
+      "scene-tonemap",
+      [&](graph::PassBuilder& b, TonemapData& d) {
+        d.color = b.read(color.color);
+        d.output = b.write(b.import_texture(
+            "render-output", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA8), output_id));
+        d.framebuffer = framebuffers_->request({d.output});
+      },
+      [pipeline, sampler, fbs, block](const TonemapData& d, const graph::PassResources& res,
+                                      graph::ExecuteContext& ctx) {
+        auto& cl = ctx.commands<rhi::CommandList>();
+        rhi::RenderPassDesc rp;
+        rp.framebuffer = fbs->get(d.framebuffer);
+        rp.colors[0].op = rhi::LoadOp::dont_care;
+        cl.begin_render_pass(rp);
+        cl.bind_pipeline(pipeline);
+        cl.push_uniforms(BRUME_UBO_PASS, block);
+        cl.bind_texture(BRUME_TEX_SCENE_COLOR, texture_of(res.texture(d.color)), sampler);
+        cl.draw(3);
+        cl.end_render_pass();
+      });
+}
+
+Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
+  if (view.camera.width != desc_.width || view.camera.height != desc_.height)
+    return make_error("Renderer::render: FrameView is {}x{} but the renderer is {}x{}", view.camera.width,
+                      view.camera.height, desc_.width, desc_.height);
+  graph_->reset();
+  framebuffers_->new_frame();
+
+  CameraBlock camera{view.camera.view_proj, view.camera.inv_view_proj, glm::vec4(view.camera.position_m, 1.0f),
+                     glm::vec4(static_cast<float>(desc_.width), static_cast<float>(desc_.height), view.camera.near_m,
+                               view.camera.far_m)};
+  PointLightsBlock lights{};
+  const std::size_t n = std::min<std::size_t>(view.point_lights.size(), BRUME_MAX_POINT_LIGHTS);
+  if (view.point_lights.size() > n && frames_ == 0)
+    BRUME_LOG_WARN("{} point lights in view; the core lighting pass uses the first {}", view.point_lights.size(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    lights.position[i] = glm::vec4(view.point_lights.position_m[i], 1.0f);
+    lights.intensity[i] = glm::vec4(view.point_lights.intensity_w_per_sr[i], 0.0f);
+  }
+  lights.count = glm::ivec4(static_cast<int>(n), 0, 0, 0);
+
+  add_gbuffer_pass(view, camera);
+  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, camera, lights, linear_clamp_, nearest_clamp_};
+  for (auto& m : modules_) {
+    if (!m.enabled) continue;
+    if (Status s = m.module->extract(registry, view); !s)
+      return s.error().with_context(fmt::format("module '{}' extract", m.module->name()));
+    if (Status s = m.module->add_passes(*graph_, view, ctx); !s)
+      return s.error().with_context(fmt::format("module '{}' add_passes", m.module->name()));
+  }
+  if (!graph_->blackboard().contains<SceneColor>()) add_lighting_pass(camera, lights);
+  add_tonemap_pass();
+
+  BRUME_TRY(graph_->compile());
+  BRUME_TRY(framebuffers_->realize(*graph_, graph_->frame()));
+  backend_->begin_frame(graph_->frame(), static_cast<std::uint32_t>(graph_->execution_order().size()));
+  graph_->execute({.jobs = desc_.parallel_recording ? &jobs_ : nullptr, .sink = backend_.get(), .gpu_timer = backend_.get()});
+  ++frames_;
+  return backend_->take_submit_status();
+}
+
+Result<std::vector<std::uint8_t>> Renderer::read_output_rgba8() const {
+  auto bytes = device_.read_texture(output_);
+  BRUME_TRY(bytes);
+  // Texture rows start at the bottom (GL's convention, which the null device shares); images start at the top.
+  const std::size_t row = std::size_t{desc_.width} * 4;
+  std::vector<std::uint8_t> out(row * desc_.height);
+  for (std::uint32_t y = 0; y < desc_.height; ++y)
+    std::memcpy(&out[y * row], reinterpret_cast<const std::uint8_t*>(bytes->data()) + (desc_.height - 1 - y) * row, row);
+  return out;
+}
+
+}  // namespace brume::render

@@ -1,0 +1,34 @@
+// The sandbox's command line: what to render, how, and where the capture goes.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "brume/base/error.hpp"
+
+namespace brume::sandbox {
+
+enum class BackendKind { gl, null };
+
+struct CliOptions {
+  std::string scene = "pavilion";      // a procedural scene's name, or a .gltf/.glb path
+  BackendKind backend = BackendKind::gl;
+  bool headless = false;               // forced; also chosen when there is no display
+  bool info = false;                   // print the scene summary as JSON and exit
+  std::optional<std::uint32_t> frames; // stop after N frames (capture mode when --out is set)
+  std::string out_dir;                 // capture directory (frames, report.json, frame_times.png)
+  std::uint32_t width = 640;
+  std::uint32_t height = 360;
+  double dt = 1.0 / 30.0;              // fixed time step along the camera path, seconds
+  std::string camera_path;             // JSON file; empty = the scene's default path
+  std::uint32_t threads = 2;           // worker threads of the job system
+  bool help = false;
+};
+
+// Parses argv; an unknown flag or a bad value gives an Error naming it.
+Result<CliOptions> parse_cli(const std::vector<std::string>& args);
+std::string cli_usage();
+
+}  // namespace brume::sandbox

@@ -1,0 +1,67 @@
+// Scene lookup for the sandbox: procedural builders by name; files through engine/assets.
+#include "scene_catalog.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "brume/scene/pavilion.hpp"
+
+namespace brume::sandbox {
+
+std::vector<std::string_view> procedural_scene_names() { return {"pavilion"}; }
+
+bool is_procedural_scene(std::string_view name) {
+  const auto names = procedural_scene_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+Result<scene::SceneData> load_scene(const std::string& name_or_file, std::uint64_t seed) {
+  if (name_or_file == "pavilion") return scene::build_pavilion(seed);
+  const std::filesystem::path p(name_or_file);
+  if (p.extension() == ".gltf" || p.extension() == ".glb")
+    return make_error("{}: loading glTF files in the sandbox is not available in this build", name_or_file);
+  std::string known;
+  for (auto n : procedural_scene_names()) known += (known.empty() ? "" : ", ") + std::string(n);
+  return make_error("unknown scene '{}' (procedural scenes: {}; or give a .gltf/.glb file)", name_or_file, known);
+}
+
+Result<scene::CameraPath> default_camera_path(const std::string& name_or_file, const scene::SceneData& s) {
+  if (name_or_file == "pavilion") return scene::pavilion_camera_path();
+  // An orbit at twice the scene's radius, 12 s per turn, looking at its centre.
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  const auto world = scene::world_matrices(s);
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+    if (s.nodes[i].mesh < 0) continue;
+    for (const auto& prim : s.meshes[static_cast<std::size_t>(s.nodes[i].mesh)].primitives)
+      for (const auto& v : prim.positions) {
+        const glm::dvec3 w(world[i] * glm::vec4(v, 1.0f));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+      }
+  }
+  if (lo.x > hi.x) lo = hi = glm::dvec3(0.0);
+  const glm::dvec3 c = 0.5 * (lo + hi);
+  const double r = std::max(1.0, glm::length(hi - lo));
+  scene::CameraPath path;
+  for (int k = 0; k < 2; ++k) {
+    scene::CameraKeyframe kf;
+    kf.time_s = 12.0 * k;
+    kf.position_m = c + glm::dvec3(r, 0.4 * r, 0.0);
+    kf.has_look_at = true;
+    kf.look_at_m = c;
+    kf.orientation = scene::look_at_rotation(kf.position_m, c);
+    path.keyframes.push_back(kf);
+  }
+  scene::CameraSegment seg;
+  seg.type = scene::SegmentType::orbit;
+  seg.center_m = c;
+  seg.turns = 1;
+  path.segments.push_back(seg);
+  BRUME_TRY(scene::validate(path));
+  return path;
+}
+
+}  // namespace brume::sandbox
