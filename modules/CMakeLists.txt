@@ -4,3 +4,15 @@ foreach(m airlight light_volumes sslpv clouds translucent_brdf)
     add_subdirectory(${m})
   endif()
 endforeach()
+
+# The airlight module's frame-graph side (AirlightModule, airlight-resolve). Kept as its own library
+# while the CPU reference target is being finished; it will fold into brume_airlight.
+if(TARGET brume_airlight AND TARGET brume_render)
+  brume_add_library(brume_airlight_passes
+    SOURCES airlight/src/airlight_module.cpp
+    DEPS brume_airlight brume_render)
+  brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
+    HEADER brume/airlight/airlight_passes_shaders.hpp
+    FILES airlight/shaders/airlight_resolve.frag
+    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
+endif()

@@ -29,6 +29,7 @@ std::string cli_usage() {
   --dt SECONDS         fixed time step along the camera path               [0.0333]
   --camera-path FILE   camera path JSON (default: the scene's own path)
   --threads N          job-system worker threads                           [2]
+  --exposure X         multiplier of scene radiance before tone mapping    [8]
   --info               print the scene summary as JSON and exit
   --help               this text
 )";
@@ -86,6 +87,14 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
       if (end != v->c_str() + v->size() || !(d > 0.0 && d <= 10.0))
         return make_error("--dt: expected seconds in (0, 10], got '{}'", *v);
       o.dt = d;
+    } else if (a == "--exposure") {
+      auto v = value();
+      BRUME_TRY(v);
+      char* end = nullptr;
+      const double x = std::strtod(v->c_str(), &end);
+      if (end != v->c_str() + v->size() || !(x > 0.0 && x <= 1e6))
+        return make_error("--exposure: expected a number in (0, 1e6], got '{}'", *v);
+      o.exposure = static_cast<float>(x);
     } else if (a == "--size") {
       auto v = value();
       BRUME_TRY(v);

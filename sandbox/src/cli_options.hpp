@@ -24,6 +24,7 @@ struct CliOptions {
   double dt = 1.0 / 30.0;              // fixed time step along the camera path, seconds
   std::string camera_path;             // JSON file; empty = the scene's default path
   std::uint32_t threads = 2;           // worker threads of the job system
+  float exposure = 8.0f;               // display multiplier of scene radiance (W/(sr m^2))
   bool help = false;
 };
 

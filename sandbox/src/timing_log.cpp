@@ -107,12 +107,16 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
   const auto names = pass_names(frames_);
   const int pw = kW - kLeft - kRight, ph = kH - kTop - kBottom;
 
-  double max_total = 0.0;
+  // The first frames pay for shader compiles and table uploads; scaling the axis to them would
+  // flatten the rest, so the axis covers the steady frames and taller bars are clipped and marked.
+  std::vector<double> totals;
   for (const auto& f : frames_) {
     double t = 0.0;
     for (const auto& p : f.passes) t += plotted_ms(p);
-    max_total = std::max(max_total, t);
+    totals.push_back(t);
   }
+  double max_total = 0.0;
+  for (std::size_t i = totals.size() > 4 ? 2 : 0; i < totals.size(); ++i) max_total = std::max(max_total, totals[i]);
   // Round the axis up to 1, 2 or 5 × 10^k so the tick labels are readable.
   double top = 1e-3;
   while (top < max_total) {
@@ -145,8 +149,9 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
         const int y0 = kTop + ph - static_cast<int>(acc / top * ph);
         acc += v;
         const int y1 = kTop + ph - static_cast<int>(acc / top * ph);
-        c.fill_rect(kLeft + x, y1, kLeft + x + 1, y0, kPalette[k % std::size(kPalette)]);
+        c.fill_rect(kLeft + x, std::max(y1, kTop), kLeft + x + 1, std::max(y0, kTop), kPalette[k % std::size(kPalette)]);
       }
+      if (totals[fi] > top) c.fill_rect(kLeft + x, kTop - 4, kLeft + x + 1, kTop, Rgba8{255, 60, 60, 255});
     }
   }
   c.vline(kLeft, kTop, kTop + ph + 1, axis);
@@ -155,6 +160,13 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
   const std::string last = fmt::format("frame {}", n ? n - 1 : 0);
   c.draw_text(kLeft + pw - Canvas::text_width(last), kTop + ph + 10, last, axis);
   c.draw_text(kLeft + pw / 2 - 60, kTop + ph + 28, "along the camera path", axis);
+  for (std::size_t i = 0; i < totals.size(); ++i) {
+    if (totals[i] > top) {
+      c.draw_text(kLeft + 8, kTop + 6, fmt::format("red marks: clipped (frame {} took {:.0f} ms)", i, totals[i]),
+                  Rgba8{255, 90, 90, 255});
+      break;
+    }
+  }
   const auto means = mean_per_pass(2);
   for (std::size_t k = 0; k < names.size(); ++k) {
     const int y = kTop + static_cast<int>(k) * 18;

@@ -6,6 +6,7 @@ layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
 layout(binding = BRUME_TEX_GBUFFER_NORMAL) uniform sampler2D t_normal;
 layout(binding = BRUME_TEX_GBUFFER_ALBEDO) uniform sampler2D t_albedo;
 layout(binding = BRUME_TEX_GBUFFER_SPECULAR) uniform sampler2D t_specular;
+layout(binding = BRUME_TEX_GBUFFER_EMISSION) uniform sampler2D t_emission;
 
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
@@ -22,7 +23,7 @@ void main() {
   vec4 ks_n = texture(t_specular, v_uv);
   vec3 to_eye = normalize(u_camera_pos.xyz - p);
   vec3 r = reflect(-to_eye, n);
-  vec3 color = vec3(0.0);
+  vec3 color = texture(t_emission, v_uv).rgb;
   for (int i = 0; i < u_light_count.x; ++i) {
     vec3 to_light = u_light_position[i].xyz - p;
     float d2 = max(dot(to_light, to_light), 1e-8);

@@ -15,6 +15,7 @@ PhongMaterial phong_from_metallic_roughness(const scene::Material& m) {
   p.kd = base * (1.0f - metallic);
   p.ks = (glm::vec3(0.04f) * (1.0f - metallic) + base * metallic) * (1.0f - rough);
   p.shininess = std::clamp(2.0f / (rough * rough * rough * rough) - 2.0f, 1.0f, 512.0f);
+  p.emission = m.emissive_factor;
   return p;
 }
 

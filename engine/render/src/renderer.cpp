@@ -31,7 +31,7 @@ struct DrawItem {
 };
 
 struct GBufferData {
-  graph::TextureHandle depth, normal, albedo, specular;
+  graph::TextureHandle depth, normal, albedo, specular, emission;
   std::uint32_t framebuffer = 0;
   std::vector<DrawItem> draws;
 };
@@ -102,7 +102,7 @@ Status Renderer::init_core() {
   gp.vertex_layout.attributes[1] = {rhi::VertexFormat::float3, 0, 12};
   gp.vertex_layout.buffers[0] = {GpuScene::kVertexStride, false};
   gp.depth = {.test = true, .write = true, .compare = rhi::CompareOp::less};
-  gp.color_targets = 3;
+  gp.color_targets = 4;
   auto gpp = device_.create_graphics_pipeline(gp);
   BRUME_TRY(gpp);
   gbuffer_pipeline_ = *gpp;
@@ -179,7 +179,8 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
         d.normal = b.write(b.create_texture("scene-normal", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
         d.albedo = b.write(b.create_texture("scene-albedo", target_desc(w, h, graph::TextureFormat::kRGBA8)));
         d.specular = b.write(b.create_texture("scene-specular", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
-        d.framebuffer = framebuffers_->request({d.normal, d.albedo, d.specular}, d.depth);
+        d.emission = b.write(b.create_texture("scene-emission", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
+        d.framebuffer = framebuffers_->request({d.normal, d.albedo, d.specular, d.emission}, d.depth);
         const auto& meshes = scene_.meshes();
         for (std::size_t i = 0; i < view.draws.size(); ++i) {
           const std::uint32_t mi = view.draws.mesh[i];
@@ -192,6 +193,7 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
             item.block.normal_matrix = normal;
             item.block.kd = glm::vec4(p.material.kd, 1.0f);
             item.block.ks_n = glm::vec4(p.material.ks, p.material.shininess);
+            item.block.emission = glm::vec4(p.material.emission, 0.0f);
             item.vertices = p.vertices;
             item.indices = p.indices;
             item.index_count = p.index_count;
@@ -203,7 +205,7 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
         auto& cl = ctx.commands<rhi::CommandList>();
         rhi::RenderPassDesc rp;
         rp.framebuffer = fbs->get(d.framebuffer);
-        for (int i = 0; i < 3; ++i) rp.colors[static_cast<std::size_t>(i)].op = rhi::LoadOp::clear;
+        for (int i = 0; i < 4; ++i) rp.colors[static_cast<std::size_t>(i)].op = rhi::LoadOp::clear;
         rp.depth_op = rhi::LoadOp::clear;
         rp.clear_depth = 1.0f;
         cl.begin_render_pass(rp);
@@ -217,7 +219,7 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
         }
         cl.end_render_pass();
       });
-  (void)graph_->blackboard().add(SceneGBuffer{data.depth, data.normal, data.albedo, data.specular});
+  (void)graph_->blackboard().add(SceneGBuffer{data.depth, data.normal, data.albedo, data.specular, data.emission});
 }
 
 void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights) {
@@ -228,7 +230,7 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
   auto& data = graph_->add_pass<LightingData>(
       "scene-lighting",
       [&](graph::PassBuilder& b, LightingData& d) {
-        d.gbuffer = {b.read(gb.depth), b.read(gb.normal), b.read(gb.albedo), b.read(gb.specular)};
+        d.gbuffer = {b.read(gb.depth), b.read(gb.normal), b.read(gb.albedo), b.read(gb.specular), b.read(gb.emission)};
         d.color = b.write(b.create_texture(
             "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)));
         d.framebuffer = framebuffers_->request({d.color});
@@ -247,6 +249,7 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
         cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, texture_of(res.texture(d.gbuffer.normal)), sampler);
         cl.bind_texture(BRUME_TEX_GBUFFER_ALBEDO, texture_of(res.texture(d.gbuffer.albedo)), sampler);
         cl.bind_texture(BRUME_TEX_GBUFFER_SPECULAR, texture_of(res.texture(d.gbuffer.specular)), sampler);
+        cl.bind_texture(BRUME_TEX_GBUFFER_EMISSION, texture_of(res.texture(d.gbuffer.emission)), sampler);
         cl.draw(3);
         cl.end_render_pass();
       });

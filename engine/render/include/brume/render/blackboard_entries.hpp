@@ -9,13 +9,14 @@ namespace brume::render {
 
 // Written by `scene-gbuffer`. depth: depth32f (window depth in [0,1]); normal: rgba16f (world
 // normal xyz, w = 1 where geometry was drawn, 0 for sky); albedo: rgba8 (kd rgb); specular:
-// rgba16f (ks rgb, Phong exponent n in a).
+// rgba16f (ks rgb, Phong exponent n in a); emission: rgba16f (emitted radiance rgb).
 struct SceneGBuffer {
   static constexpr std::string_view kBlackboardName = "scene-gbuffer";
   graph::TextureHandle depth;
   graph::TextureHandle normal;
   graph::TextureHandle albedo;
   graph::TextureHandle specular;
+  graph::TextureHandle emission;
 };
 
 // Linear HDR radiance of the frame (rgba16f, W/(sr m^2) in the scene's units). A module that

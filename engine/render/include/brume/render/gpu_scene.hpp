@@ -19,6 +19,7 @@ struct PhongMaterial {
   glm::vec3 kd{0.8f};
   glm::vec3 ks{0.0f};
   float shininess = 1.0f;
+  glm::vec3 emission{0.0f};  // W/(sr m^2): glTF's emissive factor read as radiance
 };
 [[nodiscard]] PhongMaterial phong_from_metallic_roughness(const scene::Material& m);
 

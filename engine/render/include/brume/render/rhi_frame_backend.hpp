@@ -54,7 +54,8 @@ class RhiFrameBackend final : public graph::ResourceAllocator, public graph::Com
   bool read_results(std::uint64_t frame, std::span<double> gpu_ms) override;
 
  private:
-  static constexpr std::uint64_t kTimerFrames = 4;  // frames of queries in flight before reuse
+  // Frames of queries in flight before a slot is reused: as many as the graph keeps timings for.
+  static constexpr std::uint64_t kTimerFrames = 8;
 
   rhi::Device& device_;
   std::vector<std::unique_ptr<rhi::CommandList>> lists_;  // by pass position

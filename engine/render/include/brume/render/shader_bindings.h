@@ -12,8 +12,9 @@
 #define BRUME_TEX_GBUFFER_ALBEDO 2
 #define BRUME_TEX_GBUFFER_SPECULAR 3
 #define BRUME_TEX_SCENE_COLOR 4
+#define BRUME_TEX_GBUFFER_EMISSION 5
 // Modules bind their own textures from this slot on.
-#define BRUME_TEX_MODULE_FIRST 5
+#define BRUME_TEX_MODULE_FIRST 6
 
 #define BRUME_MAX_POINT_LIGHTS 16
 

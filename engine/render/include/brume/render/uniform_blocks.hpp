@@ -21,8 +21,9 @@ struct DrawBlock {
   glm::mat4 normal_matrix;  // inverse transpose of model (upper 3x3 used)
   glm::vec4 kd;             // rgb
   glm::vec4 ks_n;           // rgb = ks, a = Phong exponent n
+  glm::vec4 emission;       // rgb = emitted radiance, W/(sr m^2)
 };
-static_assert(sizeof(DrawBlock) == 160, "DrawBlock must match std140 in gbuffer_common.glsl");
+static_assert(sizeof(DrawBlock) == 176, "DrawBlock must match std140 in gbuffer_common.glsl");
 
 struct PointLightsBlock {
   glm::vec4 position[BRUME_MAX_POINT_LIGHTS];   // xyz metres

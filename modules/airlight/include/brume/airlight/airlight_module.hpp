@@ -1,0 +1,61 @@
+// AirlightModule: technique 1 in the frame: tables at init, one deferred `airlight-resolve` pass per frame.
+//
+// The pass reads the core G-buffer and the H_k / J_k tables, evaluates for every pixel and every
+// point light L = e^{−κt d_vp} (Lp,d + Lp,a) + La (Hong et al. Eq. 2), and publishes the result as
+// SceneColor (so the core clear-air lighting is skipped) and the tables as AirlightLuts (for the
+// light-volume technique, which needs the same antiderivative per light). κt and g change between
+// frames at no cost in `legendre` mode; `exact` mode rebuilds its tables when g changes.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "airlight_constants.h"
+#include "brume/airlight/airlight_params.hpp"
+#include "brume/graph/resource_handle.hpp"
+#include "brume/render/render_module.hpp"
+
+namespace brume::airlight {
+
+// Blackboard entry: the tables as graph textures (imported, read-only).
+struct AirlightLuts {
+  static constexpr std::string_view kBlackboardName = "airlight-luts";
+  graph::TextureHandle h_lo, h_hi;  // 2-D RGBA32F: G_0..3, G_4..7 (exact mode: h_lo = HG(g), isotropic)
+  graph::TextureHandle j_lo, j_hi;  // 3-D RGBA32F
+  bool exact = false;
+};
+
+struct AirlightModuleDesc {
+  int h_size_a = BRUME_AIRLIGHT_H_SIZE_A;
+  int h_size_b = BRUME_AIRLIGHT_H_SIZE_B;
+  int j_size_a = BRUME_AIRLIGHT_J_SIZE_A;
+  int j_size_b = BRUME_AIRLIGHT_J_SIZE_B;
+  int j_layers = BRUME_AIRLIGHT_J_LAYERS;
+};
+
+// The weights (2k+1) g^k for k = 0..7, zero above `order` (the CPU side of the paper's Sec. 3.4).
+[[nodiscard]] std::array<float, 8> legendre_weights(double g, int order);
+
+class AirlightModule final : public render::RenderModule {
+ public:
+  explicit AirlightModule(const AirlightModuleDesc& desc = {});
+  ~AirlightModule() override;
+
+  [[nodiscard]] std::string_view name() const override { return "airlight"; }
+  Status init(render::ModuleContext& ctx) override;
+  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx) override;
+
+  // Seconds the last table build took (Legendre at init; exact when g changed).
+  [[nodiscard]] double last_table_build_s() const { return last_build_s_; }
+
+ private:
+  struct Gpu;
+  Status ensure_exact_tables(render::ModuleContext& ctx, double g);
+
+  AirlightModuleDesc desc_;
+  std::unique_ptr<Gpu> gpu_;
+  double last_build_s_ = 0.0;
+};
+
+}  // namespace brume::airlight

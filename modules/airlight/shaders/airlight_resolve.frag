@@ -1,0 +1,85 @@
+#version 450 core
+// airlight-resolve: every pixel, every point light: e^{-kt d_vp} (Lp,d + Lp,a) + La (Hong et al. Eq. 2).
+#include "render_common.glsl"
+#include "airlight_math.glsl"
+
+layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
+layout(binding = BRUME_TEX_GBUFFER_NORMAL) uniform sampler2D t_normal;
+layout(binding = BRUME_TEX_GBUFFER_ALBEDO) uniform sampler2D t_albedo;
+layout(binding = BRUME_TEX_GBUFFER_SPECULAR) uniform sampler2D t_specular;
+layout(binding = BRUME_TEX_GBUFFER_EMISSION) uniform sampler2D t_emission;
+layout(binding = BRUME_TEX_MODULE_FIRST + 0) uniform sampler2D t_h_lo;
+layout(binding = BRUME_TEX_MODULE_FIRST + 1) uniform sampler2D t_h_hi;
+layout(binding = BRUME_TEX_MODULE_FIRST + 2) uniform sampler3D t_j_lo;
+layout(binding = BRUME_TEX_MODULE_FIRST + 3) uniform sampler3D t_j_hi;
+
+layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
+  vec4 u_kt;      // rgb: extinction per channel (1/m); w: 1 when all three are equal
+  vec4 u_w_lo;    // (2k+1) g^k, k = 0..3
+  vec4 u_w_hi;    // k = 4..7
+  vec4 u_params;  // x: g, y: 1 in exact mode
+};
+
+layout(location = 0) in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+
+void main() {
+  vec4 n4 = texture(t_normal, v_uv);
+  bool hit = n4.w > 0.5;
+  vec3 eye = u_camera_pos.xyz;
+  vec3 dir = brume_view_dir(v_uv);
+  vec3 p = eye;
+  float d_vp = -1.0;  // the ray runs to infinity
+  if (hit) {
+    p = brume_world_from_depth(v_uv, texture(t_depth, v_uv).r);
+    d_vp = length(p - eye);
+  }
+  vec3 n = normalize(n4.xyz);
+  vec3 kd = texture(t_albedo, v_uv).rgb;
+  vec4 ks_n = texture(t_specular, v_uv);
+  vec3 r = reflect(dir, n);
+  AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
+  // One channel's evaluation serves all three when kt is grey (the common case): 1/3 of the lookups.
+  int channels = u_kt.w > 0.5 ? 1 : 3;
+  vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
+
+  // Emitters (lantern globes) are seen through the fog like any surface.
+  vec3 color = hit ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
+  for (int i = 0; i < u_light_count.x; ++i) {
+    vec3 s = u_light_position[i].xyz - eye;
+    float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
+    float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
+    vec3 I = u_light_intensity[i].rgb;
+    vec3 la, lp;
+    float cos_s = 0.0, cos_r = 0.0, d_sp = 0.0;
+    if (hit) {
+      vec3 to_light = u_light_position[i].xyz - p;
+      d_sp = length(to_light);
+      vec3 l = to_light / max(d_sp, 1e-6);
+      cos_s = dot(n, l);
+      cos_r = dot(r, l);
+    }
+    for (int c = 0; c < channels; ++c) {
+      float kt = u_kt[c];
+      float ic = channels == 1 ? 1.0 : I[c];
+      float a = airlight_la(t_h_lo, t_h_hi, ph, dsv, gamma, kt, d_vp, ic);
+      float sd = 0.0, ss = 0.0;
+      if (hit) {
+        // kd and ks enter linearly: evaluate with unit coefficients, weight per channel below.
+        sd = airlight_surface_direct(d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic) +
+             airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic);
+        ss = airlight_surface_direct(d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic) +
+             airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic);
+      }
+      if (channels == 1) {
+        la = a * I;
+        lp = (sd * kd + ss * ks_n.rgb) * I;
+      } else {
+        la[c] = a;
+        lp[c] = sd * kd[c] + ss * ks_n[c];
+      }
+    }
+    color += transmittance * lp + la;
+  }
+  o_color = vec4(color, 1.0);
+}

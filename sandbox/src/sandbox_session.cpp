@@ -1,0 +1,62 @@
+// SandboxSession: scene set-up and the per-frame simulate -> transforms -> extract -> render sequence.
+#include "sandbox_session.hpp"
+
+#include "brume/render/extract.hpp"
+#include "brume/scene/camera_path_json.hpp"
+#include "module_setup.hpp"
+#include "scene_catalog.hpp"
+
+namespace brume::sandbox {
+
+Result<std::unique_ptr<SandboxSession>> SandboxSession::create(const CliOptions& o, rhi::Device& device,
+                                                              jobs::JobSystem& jobs) {
+  auto s = std::unique_ptr<SandboxSession>(new SandboxSession());
+  s->options_ = o;
+  s->device_ = &device;
+  auto scene_data = load_scene(o.scene, 1);
+  BRUME_TRY(scene_data);
+  s->scene_ = std::move(scene_data).value();
+  Result<scene::CameraPath> path =
+      o.camera_path.empty() ? default_camera_path(o.scene, s->scene_) : scene::load_camera_path(o.camera_path);
+  BRUME_TRY(path);
+  s->sampler_ = std::make_unique<scene::CameraPathSampler>(*path);
+  BRUME_TRY(s->gpu_.upload(device, s->scene_));
+  auto inst = render::spawn_scene(s->scene_, s->registry_);
+  BRUME_TRY(inst);
+  s->instance_ = std::move(inst).value();
+  auto renderer = render::Renderer::create(device, jobs, s->gpu_,
+                                           {.width = o.width, .height = o.height, .exposure = o.exposure});
+  BRUME_TRY(renderer);
+  s->renderer_ = std::move(renderer).value();
+  BRUME_TRY(add_sandbox_modules(*s->renderer_));
+  return s;
+}
+
+SandboxSession::~SandboxSession() {
+  renderer_.reset();
+  if (device_ != nullptr) gpu_.release(*device_);
+}
+
+double SandboxSession::path_duration_s() const {
+  return sampler_->path().end_time_s() - sampler_->path().start_time_s();
+}
+
+CameraPose SandboxSession::path_pose(double time_s) const {
+  const scene::CameraSample s = sampler_->sample(time_s);
+  return {s.position_m, s.orientation, s.vertical_fov_rad};
+}
+
+Status SandboxSession::render_frame(std::uint64_t index, double time_s, const std::optional<CameraPose>& pose) {
+  // Simulate: the camera path (or the free-fly controller) writes the camera's components.
+  const CameraPose p = pose ? *pose : path_pose(time_s);
+  const ecs::Entity camera = instance_.camera;
+  auto& tr = registry_.get<scene::Transform>(camera);
+  tr.translation_m = glm::vec3(p.position_m);
+  tr.rotation = glm::quat(p.orientation);
+  registry_.get<scene::Camera>(camera).vertical_fov_rad = static_cast<float>(p.vertical_fov_rad);
+  BRUME_TRY(render::update_world_transforms(registry_));
+  BRUME_TRY(render::extract_frame(registry_, {camera, renderer_->width(), renderer_->height(), index, time_s}, view_));
+  return renderer_->render(registry_, view_);
+}
+
+}  // namespace brume::sandbox
