@@ -9,3 +9,8 @@ brume_add_executable(brume-sandbox
 brume_add_shaders(brume-sandbox NAMESPACE brume::sandbox::shaders HEADER brume/sandbox/sandbox_shaders.hpp
   FILES shaders/present.frag)
 install(TARGETS brume-sandbox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Renders the airlight paper's figures 8, 9, 11, 12 (docs/airlight/), through the same renderer.
+brume_add_executable(brume-airlight-figures
+  SOURCES src/figures_main.cpp src/canvas.cpp
+  DEPS brume_airlight_passes brume_render brume_rhi_gl brume_scene brume_jobs PkgConfig::STB)
