@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "canvas.hpp"
 #include "progress_bar.hpp"
@@ -69,7 +70,13 @@ Status run_capture(const CliOptions& o, SandboxSession& session, rhi::NullDevice
   const CaptureInfo info{o.scene, null_device ? "null" : "gl", renderer_name, o.width, o.height, o.dt};
   BRUME_TRY(log.write_report(o.out_dir + "/report.json", info));
   BRUME_TRY(log.write_plot(o.out_dir + "/frame_times.png", info));
-  std::printf("brume-sandbox: %u frames of '%s' on %s at %ux%u -> %s/ (%sreport.json, frame_times.png)\n", frames,
+  {
+    // The last frame's compiled graph, for `dot -Tpng frame_graph.dot` (culled passes dashed).
+    std::ofstream dot(o.out_dir + "/frame_graph.dot");
+    dot << renderer.graph().to_dot();
+    if (!dot) return make_error("{}/frame_graph.dot: write failed", o.out_dir);
+  }
+  std::printf("brume-sandbox: %u frames of '%s' on %s at %ux%u -> %s/ (%sreport.json, frame_times.png, frame_graph.dot)\n", frames,
               o.scene.c_str(), renderer_name.c_str(), o.width, o.height, o.out_dir.c_str(),
               null_device ? "" : "frame_NNNN.png, ");
   for (const auto& m : log.mean_per_pass(2))
