@@ -13,6 +13,6 @@ if(TARGET brume_airlight AND TARGET brume_render)
     DEPS brume_airlight brume_render)
   brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
     HEADER brume/airlight/airlight_passes_shaders.hpp
-    FILES airlight/shaders/airlight_resolve.frag
+    FILES airlight/shaders/airlight_resolve.frag airlight/shaders/airlight_raymarch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
 endif()

@@ -18,6 +18,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
   vec4 u_w_lo;    // (2k+1) g^k, k = 0..3
   vec4 u_w_hi;    // k = 4..7
   vec4 u_params;  // x: g, y: 1 in exact mode
+  vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not)
 };
 
 layout(location = 0) in vec2 v_uv;
@@ -39,7 +40,7 @@ void main() {
   vec4 ks_n = texture(t_specular, v_uv);
   vec3 r = reflect(dir, n);
   AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
-  // One channel's evaluation serves all three when kt is grey (the common case): 1/3 of the lookups.
+  // One channel serves all three when kt and albedo are grey (the common case): 1/3 of the lookups.
   int channels = u_kt.w > 0.5 ? 1 : 3;
   vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
 
@@ -66,10 +67,11 @@ void main() {
       float sd = 0.0, ss = 0.0;
       if (hit) {
         // kd and ks enter linearly: evaluate with unit coefficients, weight per channel below.
+        float alb = channels == 1 ? u_albedo.r : u_albedo[c];
         sd = airlight_surface_direct(d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic) +
-             airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic);
+             alb * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic);
         ss = airlight_surface_direct(d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic) +
-             airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic);
+             alb * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic);
       }
       if (channels == 1) {
         la = a * I;
@@ -79,7 +81,7 @@ void main() {
         lp[c] = sd * kd[c] + ss * ks_n[c];
       }
     }
-    color += transmittance * lp + la;
+    color += transmittance * lp + la * u_albedo.rgb;
   }
   o_color = vec4(color, 1.0);
 }

@@ -2,6 +2,7 @@
 #include "brume/airlight/airlight_module.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "brume/airlight/airlight_passes_shaders.hpp"
@@ -20,9 +21,10 @@ struct AirlightBlock {
   glm::vec4 kt;
   glm::vec4 w_lo;
   glm::vec4 w_hi;
-  glm::vec4 params;
+  glm::vec4 params;  // g, exact, raymarch samples, 0
+  glm::vec4 albedo;  // sigma_s / kappa_t per channel
 };
-static_assert(sizeof(AirlightBlock) == 64, "AirlightBlock must match std140 in airlight_resolve.frag");
+static_assert(sizeof(AirlightBlock) == 80, "AirlightBlock must match std140 in airlight_resolve.frag");
 
 struct ResolveData {
   render::SceneGBuffer gbuffer;
@@ -70,6 +72,7 @@ struct AirlightModule::Gpu {
   std::optional<double> exact_g;
   rhi::ShaderHandle shader;
   rhi::PipelineHandle pipeline;
+  AirlightMethod pipeline_method = AirlightMethod::analytic;
 
   ~Gpu() {
     if (device == nullptr) return;
@@ -142,15 +145,31 @@ Status AirlightModule::init(render::ModuleContext& ctx) {
     BRUME_TRY(t);
     (half == 0 ? gpu_->j_lo : gpu_->j_hi) = *t;
   }
-  auto shader = ctx.device.create_shader(
-      {.name = "airlight-resolve",
-       .vertex = render::fullscreen_vertex_stage(),
-       .fragment = {shaders::airlight_resolve_frag, shaders::airlight_resolve_frag_files}});
+  BRUME_TRY(create_pipeline(ctx));
+  return {};
+}
+
+void AirlightModule::set_method(AirlightMethod method, int raymarch_samples) {
+  desc_.method = method;
+  desc_.raymarch_samples = std::clamp(raymarch_samples, 1, 4096);
+}
+
+Status AirlightModule::create_pipeline(render::ModuleContext& ctx) {
+  (void)ctx.device.destroy(gpu_->pipeline);
+  (void)ctx.device.destroy(gpu_->shader);
+  const bool march = desc_.method == AirlightMethod::raymarch;
+  const rhi::StageSource frag = march ? rhi::StageSource{shaders::airlight_raymarch_frag, shaders::airlight_raymarch_frag_files}
+                                      : rhi::StageSource{shaders::airlight_resolve_frag, shaders::airlight_resolve_frag_files};
+  auto shader = ctx.device.create_shader({.name = march ? "airlight-raymarch" : "airlight-resolve",
+                                          .vertex = render::fullscreen_vertex_stage(),
+                                          .fragment = frag});
   BRUME_TRY(shader);
   gpu_->shader = *shader;
-  auto pipe = ctx.device.create_graphics_pipeline({.name = "airlight-resolve", .shader = gpu_->shader});
+  auto pipe = ctx.device.create_graphics_pipeline({.name = march ? "airlight-raymarch" : "airlight-resolve",
+                                                   .shader = gpu_->shader});
   BRUME_TRY(pipe);
   gpu_->pipeline = *pipe;
+  gpu_->pipeline_method = desc_.method;
   return {};
 }
 
@@ -193,9 +212,13 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
     return make_error("ParticipatingMedium.legendre_order: {} is outside 0..{} (the airlight tables' order)",
                       m.legendre_order, BRUME_AIRLIGHT_MAX_ORDER);
   if (exact) BRUME_TRY(ensure_exact_tables(ctx, m.g));
+  if (gpu_->pipeline_method != desc_.method) BRUME_TRY(create_pipeline(ctx));
 
   AirlightBlock block;
-  block.kt = glm::vec4(kt, kt.x == kt.y && kt.y == kt.z ? 1.0f : 0.0f);
+  // Grey medium (equal kt and albedo in all channels): the shader evaluates one channel for all three.
+  const glm::vec3 alb = m.albedo;
+  const bool grey = kt.x == kt.y && kt.y == kt.z && alb.x == alb.y && alb.y == alb.z;
+  block.kt = glm::vec4(kt, grey ? 1.0f : 0.0f);
   if (exact) {
     block.w_lo = glm::vec4(1, 0, 0, 0);
     block.w_hi = glm::vec4(0);
@@ -204,7 +227,9 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
     block.w_lo = glm::vec4(w[0], w[1], w[2], w[3]);
     block.w_hi = glm::vec4(w[4], w[5], w[6], w[7]);
   }
-  block.params = glm::vec4(m.g, exact ? 1.0f : 0.0f, 0.0f, 0.0f);
+  block.params = glm::vec4(m.g, exact ? 1.0f : 0.0f, static_cast<float>(desc_.raymarch_samples), 0.0f);
+  // In-scattering is proportional to sigma_s = albedo kappa_t, attenuation to kappa_t (the paper: albedo 1).
+  block.albedo = glm::vec4(m.albedo, 1.0f);
 
   const render::SceneGBuffer* gb = graph.blackboard().find<render::SceneGBuffer>();
   if (gb == nullptr) return make_error("airlight-resolve needs the core G-buffer (scene-gbuffer) on the blackboard");
@@ -220,7 +245,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
   const render::PointLightsBlock lights = ctx.lights;
   const std::uint32_t w = view.camera.width, h = view.camera.height;
   auto& data = graph.add_pass<ResolveData>(
-      "airlight-resolve",
+      desc_.method == AirlightMethod::raymarch ? "airlight-raymarch" : "airlight-resolve",
       [&](graph::PassBuilder& b, ResolveData& d) {
         d.gbuffer = {b.read(gb->depth), b.read(gb->normal), b.read(gb->albedo), b.read(gb->specular), b.read(gb->emission)};
         d.luts = {import(b, "airlight-h-lo", th_lo), import(b, "airlight-h-hi", th_hi),

@@ -26,7 +26,13 @@ struct AirlightLuts {
   bool exact = false;
 };
 
+// analytic: Hong et al.'s tables (the technique). raymarch: the midpoint rule along each ray with
+// `raymarch_samples` samples and the exact HG phase, the reference it is measured against.
+enum class AirlightMethod { analytic, raymarch };
+
 struct AirlightModuleDesc {
+  AirlightMethod method = AirlightMethod::analytic;
+  int raymarch_samples = 64;
   int h_size_a = BRUME_AIRLIGHT_H_SIZE_A;
   int h_size_b = BRUME_AIRLIGHT_H_SIZE_B;
   int j_size_a = BRUME_AIRLIGHT_J_SIZE_A;
@@ -49,9 +55,14 @@ class AirlightModule final : public render::RenderModule {
   // Seconds the last table build took (Legendre at init; exact when g changed).
   [[nodiscard]] double last_table_build_s() const { return last_build_s_; }
 
+  // Switches between the analytic pass and the ray-marching reference (takes effect next frame).
+  void set_method(AirlightMethod method, int raymarch_samples);
+  [[nodiscard]] const AirlightModuleDesc& desc() const { return desc_; }
+
  private:
   struct Gpu;
   Status ensure_exact_tables(render::ModuleContext& ctx, double g);
+  Status create_pipeline(render::ModuleContext& ctx);
 
   AirlightModuleDesc desc_;
   std::unique_ptr<Gpu> gpu_;

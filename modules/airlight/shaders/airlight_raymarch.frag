@@ -1,0 +1,84 @@
+#version 450 core
+// airlight-raymarch: the reference the analytic pass is measured against. La by the midpoint rule
+// along each view ray with N samples (exact HG phase), the surface term as in airlight-resolve.
+#include "render_common.glsl"
+#include "airlight_math.glsl"
+
+layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
+layout(binding = BRUME_TEX_GBUFFER_NORMAL) uniform sampler2D t_normal;
+layout(binding = BRUME_TEX_GBUFFER_ALBEDO) uniform sampler2D t_albedo;
+layout(binding = BRUME_TEX_GBUFFER_SPECULAR) uniform sampler2D t_specular;
+layout(binding = BRUME_TEX_GBUFFER_EMISSION) uniform sampler2D t_emission;
+layout(binding = BRUME_TEX_MODULE_FIRST + 0) uniform sampler2D t_h_lo;
+layout(binding = BRUME_TEX_MODULE_FIRST + 1) uniform sampler2D t_h_hi;
+layout(binding = BRUME_TEX_MODULE_FIRST + 2) uniform sampler3D t_j_lo;
+layout(binding = BRUME_TEX_MODULE_FIRST + 3) uniform sampler3D t_j_hi;
+
+layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
+  vec4 u_kt;      // rgb: extinction per channel (1/m)
+  vec4 u_w_lo;
+  vec4 u_w_hi;
+  vec4 u_params;  // x: g, y: 1 in exact mode, z: samples per ray
+  vec4 u_albedo;  // rgb: sigma_s / kappa_t
+};
+
+layout(location = 0) in vec2 v_uv;
+layout(location = 0) out vec4 o_color;
+
+float hg(float g, float mu) {
+  float d = 1.0 + g * g - 2.0 * g * mu;
+  return (1.0 - g * g) * kAlInv4Pi / (d * sqrt(d));
+}
+
+void main() {
+  vec4 n4 = texture(t_normal, v_uv);
+  bool hit = n4.w > 0.5;
+  vec3 eye = u_camera_pos.xyz;
+  vec3 dir = brume_view_dir(v_uv);
+  vec3 p = eye;
+  float kt_min = max(min(u_kt.r, min(u_kt.g, u_kt.b)), 1e-6);
+  // To infinity: march until e^{-kt t} < 1e-4 (beyond, the integrand is below the analytic error).
+  float d_vp = min(9.21 / kt_min, 1000.0);
+  if (hit) {
+    p = brume_world_from_depth(v_uv, texture(t_depth, v_uv).r);
+    d_vp = length(p - eye);
+  }
+  int n_samples = int(u_params.z);
+  float dt = d_vp / float(n_samples);
+  vec3 n = normalize(n4.xyz);
+  vec3 kd = texture(t_albedo, v_uv).rgb;
+  vec4 ks_n = texture(t_specular, v_uv);
+  vec3 r = reflect(dir, n);
+  AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
+  vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
+  vec3 color = hit ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
+  for (int i = 0; i < u_light_count.x; ++i) {
+    vec3 lpos = u_light_position[i].xyz;
+    vec3 I = u_light_intensity[i].rgb;
+    vec3 la = vec3(0.0);
+    for (int k = 0; k < n_samples; ++k) {
+      float t = (float(k) + 0.5) * dt;
+      vec3 x = eye + t * dir;
+      vec3 to_x = x - lpos;
+      float d2 = max(dot(to_x, to_x), BRUME_AIRLIGHT_MIN_DISTANCE * BRUME_AIRLIGHT_MIN_DISTANCE);
+      float d = sqrt(d2);
+      // Scattering angle: light travels lpos -> x, then x -> eye (= -dir).
+      float mu = dot(to_x / d, -dir);
+      la += exp(-u_kt.rgb * (d + t)) / d2 * hg(u_params.x, mu);
+    }
+    la *= u_albedo.rgb * u_kt.rgb * I * dt;
+    vec3 lp = vec3(0.0);
+    if (hit) {
+      vec3 to_light = lpos - p;
+      float d_sp = length(to_light);
+      vec3 l = to_light / max(d_sp, 1e-6);
+      float cos_s = dot(n, l), cos_r = dot(r, l);
+      for (int c = 0; c < 3; ++c) {
+        lp[c] = airlight_surface_direct(d_sp, cos_s, cos_r, kd[c], ks_n[c], ks_n.a, u_kt[c], I[c]) +
+                u_albedo[c] * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, kd[c], ks_n[c], ks_n.a, u_kt[c], I[c]);
+      }
+    }
+    color += transmittance * lp + la;
+  }
+  o_color = vec4(color, 1.0);
+}
