@@ -1,10 +1,6 @@
 # RHI: the device interface (brume_rhi), the null backend (brume_rhi_null) and the GL 4.5 backend (brume_rhi_gl).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  add_subdirectory(api)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/null/CMakeLists.txt)
-  add_subdirectory(null)
-endif()
+add_subdirectory(api)
+add_subdirectory(null)
 if(BRUME_WITH_GL)
   add_subdirectory(gl)
 endif()

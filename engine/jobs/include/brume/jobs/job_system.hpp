@@ -11,12 +11,31 @@
 //  * submit_pinned(fn) runs fn on the pinned thread (the one that owns the GL context).
 //  * JobSystemDesc{.worker_threads = 0} is serial mode: everything runs on the calling thread in
 //    submission order (deterministic, for tests and debugging).
+//
+// Additions (beyond the contract above):
+//  * Thread count: thread_count() = worker_threads + 1, the caller of wait()/parallel_for()
+//    helping. The pinned thread is not counted: it runs only pinned jobs.
+//  * pinned_thread = false: pinned jobs run on the thread that constructed the JobSystem (the
+//    "owner", e.g. a test's main thread holding the GL context) whenever it waits or helps.
+//    Waiting for a pinned job from another thread then needs the owner to be waiting too.
+//  * Errors: a job that throws is kept with its exception until someone waits on it; its
+//    dependents do not run and carry the same exception, so waiting on the last job of a
+//    graph re-throws the first failure. A job that finished without error is recycled at
+//    once: waiting on its (now stale) handle returns immediately. Only the first waiter of a
+//    failed job receives the exception. Uncollected exceptions are logged by the destructor.
+//  * Serial mode runs a job inside submit() (its dependencies, submitted earlier, have run).
+//  * JobSystem(HostScheduler&) runs every ready job through a host engine's scheduler.
+//  * The destructor runs every job still outstanding before it returns.
+//  * submit/submit_pinned/wait/parallel_for may be called from any thread, jobs included
+//    (nested parallel_for is fine: the waiting job's thread helps).
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
+
+#include "brume/jobs/host_scheduler.hpp"
 
 namespace brume::jobs {
 
@@ -34,6 +53,8 @@ struct JobHandle {
 class JobSystem {
  public:
   explicit JobSystem(const JobSystemDesc& desc = {});
+  // Runs jobs on a host engine's scheduler; `host` must outlive the JobSystem.
+  explicit JobSystem(HostScheduler& host);
   ~JobSystem();
   JobSystem(const JobSystem&) = delete;
   JobSystem& operator=(const JobSystem&) = delete;
@@ -47,6 +68,9 @@ class JobSystem {
   JobHandle submit(std::function<void()> fn, std::span<const JobHandle> deps = {});
   JobHandle submit_pinned(std::function<void()> fn, std::span<const JobHandle> deps = {});
   void wait(JobHandle handle);
+
+  // True when constructed with worker_threads = 0 (and no host scheduler).
+  [[nodiscard]] bool serial() const;
 
  private:
   struct Impl;

@@ -1,0 +1,27 @@
+// The `cloudscape` procedural scene: a 100 x 80 x 60 droplet-density grid of cumulus from seeded
+// fBm noise over a ground plane, lit by a sun and a sky (the cloud paper's grid resolution).
+#pragma once
+
+#include <cstdint>
+
+#include "brume/scene/camera_path.hpp"
+#include "brume/scene/density_grid.hpp"
+#include "brume/scene/scene_data.hpp"
+
+namespace brume::scene {
+
+// Grid axes: x (100 cells, 40 m), y up (80 cells, 20 m, from 1000 m to 2600 m), z (60 cells, 40 m).
+inline constexpr std::uint32_t kCloudGridSize[3] = {100, 80, 60};
+inline constexpr float kCloudCellM[3] = {40.0f, 20.0f, 40.0f};
+inline constexpr float kCloudBaseM = 1000.0f;
+
+// Densities in [0, 1]: fBm value noise (5 octaves) above a coverage threshold, shaped by a
+// cumulus height profile (flat base, rounded tops, zero at the grid's top and bottom layers).
+[[nodiscard]] DensityGrid cloud_density_grid(std::uint64_t seed);
+
+[[nodiscard]] SceneData build_cloudscape(std::uint64_t seed = 1);
+
+// A slow flight under the cloud base, then a climb towards it.
+[[nodiscard]] CameraPath cloudscape_camera_path();
+
+}  // namespace brume::scene

@@ -1,0 +1,58 @@
+// The H tables of Hong et al. (Eq. 4 / 15) in float, their parameterisation, build and GPU-equivalent lookup.
+//
+// Stored function (channel c): G_c(a, b) = (1 + u) · H_c(u, ξ), with
+//   H_c(u, ξ) = ∫_0^ξ 2 e^{−u tan ξ'} p_c(cos 2ξ') dξ'   (= Hong's H(u, v), v = 2ξ − π/2)
+//   p_c = P_c / 4π for the Legendre table (channels 0..7); the exact table has p = HG(g) in channel 0
+//   and p = 1/4π in channel 1 (the cancellation test needs the isotropic G in both modes),
+//   a = u / (1 + u)                (all of u ∈ [0, ∞); row a = 1 is the closed-form limit)
+//   b = (2/π) atan((1 + u) tan ξ)  (resolves ξ ~ 1/u, where H changes, at every u).
+// The factor (1 + u) keeps G of order 1/2π everywhere (H ~ 1/(2π u) for large u). Texel (i, j)
+// holds a = i/(A−1), b = j/(B−1): node-centred, so a lookup at texcoord (a(A−1)+½)/A is exact on nodes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "airlight_constants.h"
+
+namespace brume::jobs {
+class JobSystem;
+}
+
+namespace brume::airlight {
+
+// parallel_for(count, grain, fn(begin, end)) — JobSystem::parallel_for's contract; serial when empty.
+using ParallelFor =
+    std::function<void(std::uint32_t, std::uint32_t, const std::function<void(std::uint32_t, std::uint32_t)>&)>;
+
+inline constexpr int kLegendreChannels = BRUME_AIRLIGHT_MAX_ORDER + 1;
+
+struct HTable {
+  int size_a = 0;
+  int size_b = 0;
+  int channels = 0;          // 8 (Legendre H_0..H_7) or 2 (exact HG, isotropic)
+  double exact_g = 0.0;      // the g an exact table was built for
+  std::vector<float> texels;  // ((j * size_a) + i) * channels + c
+
+  [[nodiscard]] float at(int i, int j, int c) const {
+    return texels[(static_cast<std::size_t>(j) * static_cast<std::size_t>(size_a) + static_cast<std::size_t>(i)) *
+                      static_cast<std::size_t>(channels) +
+                  static_cast<std::size_t>(c)];
+  }
+};
+
+// G_c at one (u, tan ξ) in double by adaptive quadrature (what a texel holds; also the tables' test oracle).
+// legendre: channels 0..7; exact: HG(g) into out[0], isotropic into out[1]. tan_xi may be +inf (ξ = π/2).
+void h_function_exact(double u, double tan_xi, bool legendre, double g, std::span<double> out);
+
+// Builds the Legendre table (8 channels) or, with exact = true, the HG(g) table. Rows in parallel.
+[[nodiscard]] HTable build_h_table(int size_a, int size_b, bool exact, double g, const ParallelFor& pf = {});
+
+// Bilinear lookup in float exactly as GL_LINEAR + CLAMP_TO_EDGE does it on a node-centred table
+// (the shader reproduces this), out[c] = G_c. a, b in [0, 1].
+void sample_h_table(const HTable& t, float a, float b, std::span<float> out);
+
+}  // namespace brume::airlight

@@ -1,0 +1,33 @@
+// Constants shared by the airlight C++ code and its GLSL (valid in both: #define only, no types, no suffixes).
+#ifndef BRUME_AIRLIGHT_CONSTANTS_H
+#define BRUME_AIRLIGHT_CONSTANTS_H
+
+// Highest Legendre order the tables hold; H_0..H_7 fill two RGBA32F textures.
+#define BRUME_AIRLIGHT_MAX_ORDER 7
+// Lights evaluated in one deferred pass (uniform array size).
+#define BRUME_AIRLIGHT_MAX_LIGHTS 16
+// H table: axis a = u/(1+u) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
+#define BRUME_AIRLIGHT_H_SIZE_A 512
+#define BRUME_AIRLIGHT_H_SIZE_B 512
+// J tables: axis a = sqrt(T / T_max) (T = κt·d_sp), axis b = θ/(π/2), layer l ↔ Phong exponent
+// n = 2^(l / LAYERS_PER_OCTAVE), so 17 layers at 2 per octave cover n = 1..256.
+#define BRUME_AIRLIGHT_J_SIZE_A 64
+#define BRUME_AIRLIGHT_J_SIZE_B 64
+#define BRUME_AIRLIGHT_J_LAYERS 17
+// Half-octave layers: measured worst Phong error at arbitrary n 3.0% with 1 per octave, see README.
+#define BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE 2
+// Largest tabulated optical thickness T = κt d_sp (axis a = sqrt(T / T_max)).
+#define BRUME_AIRLIGHT_J_MAX_T 32.0
+// Closest approach to a point light (metres): regularises 1/h where a ray passes through a light.
+#define BRUME_AIRLIGHT_MIN_DISTANCE 0.001
+// Gauss–Legendre nodes of the well-conditioned fallback (light behind the viewer in dense fog).
+#define BRUME_AIRLIGHT_FALLBACK_NODES 16
+// Below this ratio (G_iso(b_d) − G_iso(b_0)) / G_iso(b_d) the table difference is too cancelled: use the
+// fallback. Measured worst error over 3000 random rays at 512²: 0.05 → 0.86%, 0.10 → 0.66%, 0.25 → 0.14%.
+#define BRUME_AIRLIGHT_CANCEL_RATIO 0.25
+// Fallback rule: exponential map in tan ξ when the ray's decay κt h Δtan ξ exceeds this, else uniform in ξ.
+#define BRUME_AIRLIGHT_FALLBACK_EXPMAP 4.0
+// ... and when the decay length is shorter than the phase term's scale: κt h (1 + tan ξ0) above this.
+#define BRUME_AIRLIGHT_FALLBACK_EXPSCALE 0.5
+
+#endif

@@ -1,0 +1,156 @@
+// Tabulated airlight in float (the shader's arithmetic), with the well-conditioned fallback.
+#include "brume/airlight/airlight_tabulated.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "brume/base/assert.hpp"
+
+namespace brume::airlight {
+
+namespace {
+constexpr float kPiF = 3.14159265358979f;
+// e^{x} overflows float near x = 88; past 80 the fallback (which never exponentiates upward) runs.
+constexpr float kMaxExponent = 80.0f;
+// 16-point Gauss–Legendre, positive half (the rule is symmetric); the same literals as airlight_math.glsl.
+constexpr std::array<float, 8> kGlNode = {0.0950125098f, 0.281603551f, 0.458016778f, 0.617876244f,
+                                          0.755404408f,  0.865631202f, 0.944575023f, 0.989400935f};
+constexpr std::array<float, 8> kGlWeight = {0.18945061f,  0.182603415f, 0.169156519f, 0.149595989f,
+                                            0.124628971f, 0.0951585117f, 0.0622535239f, 0.0271524594f};
+
+static_assert(kGlNode.size() * 2 == BRUME_AIRLIGHT_FALLBACK_NODES, "fallback rule size differs from the constant");
+
+float phase_float(const AirlightPhase& ph, const PhaseWeights& pw, float mu) {
+  if (pw.exact) {
+    const float g = static_cast<float>(ph.g);
+    const float d = 1.0f + g * g - 2.0f * g * mu;
+    return (1.0f - g * g) * 0.0795774715f / (d * std::sqrt(d));
+  }
+  float p_prev = 1.0f, p = mu;
+  float sum = pw.w[0] + pw.w[1] * mu;
+  for (int k = 1; k < kLegendreChannels - 1; ++k) {
+    const float next = ((2.0f * static_cast<float>(k) + 1.0f) * mu * p - static_cast<float>(k) * p_prev) /
+                       static_cast<float>(k + 1);
+    p_prev = p;
+    p = next;
+    sum += pw.w[static_cast<std::size_t>(k + 1)] * p;
+  }
+  return 0.0795774715f * sum;
+}
+
+// airlight_fallback() in float, operation for operation as airlight_math.glsl's airlight_fallback.
+float fallback_float(const AirlightPhase& ph, const PhaseWeights& pw, float h, float t, float kt, double length,
+                     float intensity) {
+  const float r = std::sqrt(h * h + t * t);
+  const float c1 = kt * h;
+  const float w0 = t > 0.0f ? h / (r + t) : (r - t) / h;
+  const bool inf_ray = std::isinf(length);
+  const float ray_len = static_cast<float>(length);
+  float c1_dw = 1e30f;
+  float dtheta = std::atan2(h, -t);
+  if (!inf_ray) {
+    const float dt = ray_len - t;
+    const float d_end = std::sqrt(h * h + dt * dt);
+    c1_dw = kt * (d_end + ray_len - r);
+    dtheta = std::atan2(h * ray_len, h * h - t * dt);
+  }
+  const float pre = 2.0f * intensity * kt * std::exp(-kt * r) / h;
+  float sum = 0.0f;
+  if (c1_dw < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPMAP) ||
+      c1 * (1.0f + w0) < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPSCALE)) {
+    const float xi0 = std::atan(w0);
+    const float dxi = 0.5f * dtheta;
+    for (int i = 0; i < 16; ++i) {
+      const float x = i < 8 ? -kGlNode[static_cast<std::size_t>(7 - i)] : kGlNode[static_cast<std::size_t>(i - 8)];
+      const float wgt = i < 8 ? kGlWeight[static_cast<std::size_t>(7 - i)] : kGlWeight[static_cast<std::size_t>(i - 8)];
+      const float off = 0.5f * dxi * (x + 1.0f);
+      const float xi = xi0 + off;
+      const float dtan = std::sin(off) / std::max(std::cos(xi) * std::cos(xi0), 1e-30f);
+      sum += 0.5f * wgt * std::exp(-c1 * dtan) * phase_float(ph, pw, std::cos(2.0f * xi));
+    }
+    return std::max(0.0f, pre * dxi * sum);
+  }
+  const float mass = c1_dw > 80.0f ? 1.0f : 1.0f - std::exp(-c1_dw);
+  for (int i = 0; i < 16; ++i) {
+    const float x = i < 8 ? -kGlNode[static_cast<std::size_t>(7 - i)] : kGlNode[static_cast<std::size_t>(i - 8)];
+    const float wgt = i < 8 ? kGlWeight[static_cast<std::size_t>(7 - i)] : kGlWeight[static_cast<std::size_t>(i - 8)];
+    const float s = 0.5f * (x + 1.0f);
+    const float w = w0 - std::log(1.0f - s * mass) / c1;
+    const float mu = (1.0f - w * w) / (1.0f + w * w);
+    sum += 0.5f * wgt * phase_float(ph, pw, mu) / (1.0f + w * w);
+  }
+  return std::max(0.0f, pre * (mass / c1) * sum);
+}
+
+}  // namespace
+
+PhaseWeights phase_weights(const AirlightPhase& phase) {
+  PhaseWeights pw;
+  if (phase.mode == PhaseMode::kExact) {
+    pw.exact = true;
+    pw.w[0] = 1.0f;
+    return pw;
+  }
+  double gk = 1.0;
+  for (int k = 0; k <= phase.order && k < kLegendreChannels; ++k) {
+    pw.w[static_cast<std::size_t>(k)] = static_cast<float>((2.0 * k + 1.0) * gk);
+    gk *= phase.g;
+  }
+  return pw;
+}
+
+HLookup h_lookup(const AirlightRay& ray) {
+  HLookup l;
+  const float gamma = std::clamp(static_cast<float>(ray.gamma), 0.0f, kPiF);
+  const float dsv = static_cast<float>(ray.dsv);
+  const float kt = static_cast<float>(ray.kt);
+  l.h = std::max(dsv * std::sin(gamma), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
+  l.t = dsv * std::cos(gamma);
+  const float r = std::sqrt(l.h * l.h + l.t * l.t);
+  l.u = kt * l.h;
+  l.a = l.u / (1.0f + l.u);
+  // tan ξ0 = tan(γ/2) = (r − t)/h, written without cancellation on either side of γ = π/2.
+  const float num0 = l.t > 0.0f ? l.h * l.h : r - l.t;
+  const float den0 = l.t > 0.0f ? l.h * (r + l.t) : l.h;
+  l.b0 = std::atan2((1.0f + l.u) * num0, den0) * (2.0f / kPiF);
+  if (std::isinf(ray.length)) {
+    l.bd = 1.0f;
+  } else {
+    // tan ξd = (d_end + (D − t))/h, d_end = distance from the ray's end to the light.
+    const float dt = static_cast<float>(ray.length) - l.t;
+    const float d_end = std::sqrt(l.h * l.h + dt * dt);
+    const float numd = dt > 0.0f ? d_end + dt : l.h * l.h;
+    const float dend = dt > 0.0f ? l.h : l.h * (d_end - dt);
+    l.bd = std::atan2((1.0f + l.u) * numd, dend) * (2.0f / kPiF);
+  }
+  return l;
+}
+
+float airlight_tabulated(const AirlightRay& ray, const AirlightPhase& phase, const HTable& table,
+                         bool* used_fallback) {
+  if (used_fallback) *used_fallback = false;
+  if (!(ray.kt > 0.0) || !(ray.length > 0.0) || !(ray.intensity > 0.0)) return 0.0f;
+  BRUME_ASSERT((phase.mode == PhaseMode::kExact) == (table.channels == 2), "table does not match the phase mode");
+  const PhaseWeights pw = phase_weights(phase);
+  const HLookup l = h_lookup(ray);
+  std::array<float, kLegendreChannels> g0{}, gd{};
+  sample_h_table(table, l.a, l.b0, g0);
+  sample_h_table(table, l.a, l.bd, gd);
+  const float kt = static_cast<float>(ray.kt);
+  const float exponent = -kt * l.t;
+  const std::size_t iso = pw.exact ? 1 : 0;
+  const float ratio = (gd[iso] - g0[iso]) / std::max(gd[iso], 1e-30f);
+  if (ratio < static_cast<float>(BRUME_AIRLIGHT_CANCEL_RATIO) || exponent > kMaxExponent) {
+    if (used_fallback) *used_fallback = true;
+    return fallback_float(phase, pw, l.h, l.t, kt, ray.length, static_cast<float>(ray.intensity));
+  }
+  float sum = 0.0f;
+  for (int c = 0; c < (pw.exact ? 1 : table.channels); ++c) {
+    const auto uc = static_cast<std::size_t>(c);
+    sum += pw.w[uc] * (gd[uc] - g0[uc]);
+  }
+  const float c0 = kt * static_cast<float>(ray.intensity) * std::exp(exponent) / l.h;
+  return std::max(0.0f, c0 / (1.0f + l.u) * sum);
+}
+
+}  // namespace brume::airlight

@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""Runs brume-reference on a reference file and checks every La against the file's own La (ctest driver).
+
+Bound: |La - ref| <= max(rel * ref, 1e-9). Exits 1 naming each failing case, 2 if the tool failed.
+"""
+import argparse
+import json
+import subprocess
+import sys
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--tool", required=True)
+ap.add_argument("--ref", required=True)
+ap.add_argument("--rel", type=float, required=True)
+ap.add_argument("args", nargs="*")
+a = ap.parse_args()
+run = subprocess.run([a.tool, "airlight", a.ref] + a.args, capture_output=True, text=True)
+if run.returncode != 0:
+    print(f"brume-reference failed ({run.returncode}): {run.stderr}")
+    sys.exit(2)
+got = json.loads(run.stdout)["cases"]
+ref = json.load(open(a.ref))["cases"]
+if len(got) != len(ref):
+    print(f"{len(got)} results for {len(ref)} cases")
+    sys.exit(1)
+bad = 0
+worst = 0.0
+for i, (g, r) in enumerate(zip(got, ref)):
+    err = abs(g["La"] - r["La"])
+    worst = max(worst, err / r["La"])
+    if err > max(a.rel * r["La"], 1e-9):
+        bad += 1
+        print(f"case {i} {r}: got {g['La']}")
+print(f"{len(ref)} cases, {bad} outside rel {a.rel}, worst relative {worst:.3g}")
+sys.exit(1 if bad else 0)

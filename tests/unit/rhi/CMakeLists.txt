@@ -1,0 +1,4 @@
+# Context-free RHI tests: the validation catalogue, trace determinism, round trips and CPU kernels on the null device.
+brume_add_test_suite(brume_rhi_null_tests
+  SOURCES validation_test.cpp trace_test.cpp roundtrip_test.cpp kernel_test.cpp format_test.cpp
+  DEPS brume_rhi_null brume_jobs)
