@@ -156,6 +156,7 @@ Status run_window(const CliOptions& o, jobs::JobSystem& jobs) {
     draw_panels(session, ui, fps);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    dev.invalidate_state_cache();  // ImGui's backend changed GL state behind the device's cache
     if (o.frames && i + 1 == *o.frames && !o.out_dir.empty()) status = save_window_png(o.out_dir + "/window.png", fw, fh);
     if (!status) break;
     (*window)->swap_buffers();

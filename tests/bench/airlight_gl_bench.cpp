@@ -1,5 +1,7 @@
 // airlight/gl/...: the analytic airlight pass against the ray-marching reference on GL (llvmpipe
 // here), 320x180, the pavilion's 4 lanterns, same process and same view, so the ratio is fair.
+// 1024 samples is the count whose error matches the analytic path's (airlight/cpu/raymarch: mean
+// 5.4e-6 against the analytic 1.3e-5; modules/airlight/README.md); 64 is shown for scale.
 //
 // Each iteration renders one frame and waits for the GPU (finish); the reported counter
 // `airlight_gpu_ms` is the pass's own timer-query time, averaged over the iterations.
@@ -119,4 +121,4 @@ void raymarch(benchmark::State& s) { run(s, airlight::AirlightMethod::raymarch);
 }  // namespace
 
 BENCHMARK(analytic)->Name("airlight/gl/analytic/320x180/4lights")->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
-BENCHMARK(raymarch)->Name("airlight/gl/raymarch/320x180/4lights")->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->Iterations(4)->UseRealTime();
+BENCHMARK(raymarch)->Name("airlight/gl/raymarch/320x180/4lights")->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->Iterations(4)->UseRealTime();

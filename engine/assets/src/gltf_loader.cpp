@@ -132,7 +132,9 @@ Status defer_draco(json& root) {
   json* meshes = root.contains("meshes") ? &root["meshes"] : nullptr;
   if (meshes == nullptr || !meshes->is_array()) return {};
   for (std::size_t m = 0; m < meshes->size(); ++m) {
-    json& prims = (*meshes)[m]["primitives"];
+    json& mesh = (*meshes)[m];
+    if (!mesh.is_object() || !mesh.contains("primitives")) continue;  // reported when meshes load
+    json& prims = mesh["primitives"];
     if (!prims.is_array()) continue;
     for (std::size_t p = 0; p < prims.size(); ++p) {
       json& prim = prims[p];
@@ -860,6 +862,8 @@ Result<SceneData> load_impl(std::span<const std::uint8_t> bytes, const std::file
     root = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     return make_error(code(AssetErrc::json), "JSON: {} (byte {})", e.what(), e.byte);
+  } catch (const json::exception& e) {  // e.g. out_of_range: a number literal beyond a double (found by fuzzing)
+    return make_error(code(AssetErrc::json), "JSON: {}", e.what());
   }
   if (!root.is_object()) return make_error(code(AssetErrc::json), "JSON: the root is not an object");
   BRUME_TRY(check_extensions(root));
@@ -893,7 +897,14 @@ Result<SceneData> load_impl(std::span<const std::uint8_t> bytes, const std::file
 
 Result<SceneData> load_gltf_from_memory(std::span<const std::uint8_t> bytes, std::string_view name,
                                         const std::filesystem::path& base_dir) {
-  auto scene = load_impl(bytes, base_dir);
+  Result<SceneData> scene = make_error(code(AssetErrc::json), "not loaded");
+  try {
+    scene = load_impl(bytes, base_dir);
+  } catch (const nlohmann::json::exception& e) {
+    // Every field is type-checked before use; this is the net under a missed check, so a
+    // malformed file still gives an Error rather than terminating the program.
+    return make_error(code(AssetErrc::invalid_value), "{}: unexpected JSON structure: {}", name, e.what());
+  }
   if (!scene) return scene.error().with_context(name);
   const Status v = validate(*scene);
   if (!v) return make_error(code(AssetErrc::invalid_value), "{}: {}", name, v.error().message);

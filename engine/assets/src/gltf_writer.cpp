@@ -237,7 +237,9 @@ void png_to_vector(void* context, void* data, int size) {
 }  // namespace
 
 Result<std::vector<std::uint8_t>> write_glb(const SceneData& s, const GlbWriteOptions& opt) {
-  BRUME_ASSERT(validate(s).ok(), "write_glb needs a valid scene");
+  if (const Status v = validate(s); !v) {
+    return make_error(code(AssetErrc::invalid_value), "scene '{}' is not valid, not written: {}", s.name, v.error().message);
+  }
   GlbBuilder b;
   json& r = b.root;
   r["asset"] = {{"version", "2.0"}, {"generator", "Brume engine/assets"}};

@@ -153,7 +153,8 @@ Result<CameraPath> parse_camera_path(std::string_view json_text, std::string_vie
   auto parse = [&]() -> Result<CameraPath> {
     if (!root.is_object()) return make_error(kInvalid, "root: expected an object");
     BRUME_TRY(check_keys(root, "root", {"format", "version", "keyframes", "segments"}));
-    if (root.value("format", std::string()) != kFormatName) {
+    const auto format = root.find("format");
+    if (format == root.end() || !format->is_string() || format->get<std::string>() != kFormatName) {
       return make_error(kInvalid, "format: expected \"{}\"", kFormatName);
     }
     const auto version = root.find("version");
@@ -182,7 +183,13 @@ Result<CameraPath> parse_camera_path(std::string_view json_text, std::string_vie
     BRUME_TRY(validate(p));
     return p;
   };
-  auto result = parse();
+  Result<CameraPath> result = make_error(kInvalid, "not parsed");
+  try {
+    result = parse();
+  } catch (const json::exception& e) {
+    // Fields are type-checked before use; this only catches a missed check.
+    result = make_error(kInvalid, "unexpected JSON structure: {}", e.what());
+  }
   if (!result) return result.error().with_context(source);
   return result;
 }

@@ -31,7 +31,9 @@ std::string scene_summary_json(const SceneData& s) {
 
   nlohmann::ordered_json j;
   j["name"] = s.name;
-  j["entities"] = s.nodes.size();
+  // What instantiate() creates: one entity per node and one per scene-level volume.
+  j["entities"] = s.nodes.size() + s.media.size() + s.lpv_volumes.size() + s.cloud_volumes.size();
+  j["nodes"] = s.nodes.size();
   j["meshes"] = s.meshes.size();
   j["primitives"] = primitives;
   j["vertices"] = vertices;

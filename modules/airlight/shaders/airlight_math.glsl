@@ -38,7 +38,12 @@ float airlight_phase(AirlightPhaseGpu ph, float mu) {
 // Bilinear filtering done here with texelFetch, in the arithmetic of sample_h_table(): hardware
 // GL_LINEAR quantises the weights (8 bits on llvmpipe and most GPUs), which measured 3e-4 relative
 // on g = 0.9 Legendre sums; four fetches buy agreement with the CPU path to float rounding.
+// A shader may define BRUME_AIRLIGHT_HARDWARE_FILTER before including this file to use one
+// GL_LINEAR fetch instead (the deferred pass does: 4x fewer fetches for that 3e-4).
 vec4 airlight_bilerp(sampler2D tex, vec2 ab, ivec2 size) {
+#ifdef BRUME_AIRLIGHT_HARDWARE_FILTER
+  return texture(tex, (clamp(ab, 0.0, 1.0) * vec2(size - 1) + 0.5) / vec2(size));
+#endif
   vec2 p = clamp(ab, 0.0, 1.0) * vec2(size - 1);
   ivec2 i0 = min(ivec2(p), size - 2);
   vec2 f = p - vec2(i0);
@@ -127,9 +132,13 @@ float airlight_la(sampler2D h_lo, sampler2D h_hi, AirlightPhaseGpu ph, float dsv
   if (ph.exact) {
     sum = gd_lo.x - g0_lo.x;
   } else {
-    vec4 g0_hi = airlight_bilerp(h_hi, vec2(a, b0), size);
-    vec4 gd_hi = airlight_bilerp(h_hi, vec2(a, bd), size);
-    sum = dot(ph.w_lo, gd_lo - g0_lo) + dot(ph.w_hi, gd_hi - g0_hi);
+    sum = dot(ph.w_lo, gd_lo - g0_lo);
+    // Orders <= 3 have w_hi = 0 (a uniform branch): skip the second texture's fetches.
+    if (ph.w_hi != vec4(0.0)) {
+      vec4 g0_hi = airlight_bilerp(h_hi, vec2(a, b0), size);
+      vec4 gd_hi = airlight_bilerp(h_hi, vec2(a, bd), size);
+      sum += dot(ph.w_hi, gd_hi - g0_hi);
+    }
   }
   float c0 = kt * intensity * exp(exponent) / h;
   return max(0.0, c0 / (1.0 + u) * sum);
@@ -137,6 +146,10 @@ float airlight_la(sampler2D h_lo, sampler2D h_hi, AirlightPhaseGpu ph, float dsv
 
 // Trilinear in the arithmetic of sample_j_table(): (a, b) bilinear per layer, then along the layer.
 vec4 airlight_trilerp(sampler3D tex, vec2 ab, float layer, ivec3 size) {
+#ifdef BRUME_AIRLIGHT_HARDWARE_FILTER
+  vec3 q = vec3(clamp(ab, 0.0, 1.0) * vec2(size.xy - 1), clamp(layer, 0.0, float(size.z - 1)));
+  return texture(tex, (q + 0.5) / vec3(size));
+#endif
   vec2 p = clamp(ab, 0.0, 1.0) * vec2(size.xy - 1);
   ivec2 i0 = min(ivec2(p), size.xy - 2);
   vec2 f = p - vec2(i0);
@@ -156,10 +169,11 @@ vec4 airlight_trilerp(sampler3D tex, vec2 ab, float layer, ivec3 size) {
   return r[0] + (r[1] - r[0]) * fl;
 }
 
-// Lp,a for one light (Eq. 16): kd J(T, θs, 1) + ks J(T, θs', n), J = stored e^{−T} / ((1 + T)(n + 1)).
-float airlight_surface_la(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu ph, float dsp, float cos_s, float cos_r,
-                          float kd, float ks, float n, float kt, float intensity) {
-  if (!(kt > 0.0) || !(intensity > 0.0)) return 0.0;
+// Lp,a per unit kd (x) and per unit ks (y), before the clamp: the J lookups are shared by every
+// channel of a grey medium, whose kd and ks still differ per channel.
+vec2 airlight_surface_la_terms(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu ph, float dsp, float cos_s,
+                               float cos_r, float n, float kt, float intensity) {
+  if (!(kt > 0.0) || !(intensity > 0.0)) return vec2(0.0);
   float d = max(dsp, BRUME_AIRLIGHT_MIN_DISTANCE);
   float T = kt * d;
   ivec3 size = textureSize(j_lo, 0);
@@ -168,16 +182,24 @@ float airlight_surface_la(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu ph, f
   vec2 cs = vec2(a, acos(clamp(cos_r, -1.0, 1.0)) * (2.0 / kAlPi));
   float ls = float(BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE) * log2(max(n, 1.0));
   // Layers hold (n + 1) J̃ (layer 0: n = 1, factor 2).
-  kd *= 0.5;
-  ks /= max(n, 1.0) + 1.0;
-  float sum;
+  float wd = 0.5;
+  float ws = 1.0 / (max(n, 1.0) + 1.0);
+  vec2 j;
   if (ph.exact) {
-    sum = kd * airlight_trilerp(j_lo, cd, 0.0, size).x + ks * airlight_trilerp(j_lo, cs, ls, size).x;
+    j = vec2(airlight_trilerp(j_lo, cd, 0.0, size).x, airlight_trilerp(j_lo, cs, ls, size).x);
   } else {
-    sum = dot(ph.w_lo, kd * airlight_trilerp(j_lo, cd, 0.0, size) + ks * airlight_trilerp(j_lo, cs, ls, size)) +
-          dot(ph.w_hi, kd * airlight_trilerp(j_hi, cd, 0.0, size) + ks * airlight_trilerp(j_hi, cs, ls, size));
+    j = vec2(dot(ph.w_lo, airlight_trilerp(j_lo, cd, 0.0, size)), dot(ph.w_lo, airlight_trilerp(j_lo, cs, ls, size)));
+    if (ph.w_hi != vec4(0.0))
+      j += vec2(dot(ph.w_hi, airlight_trilerp(j_hi, cd, 0.0, size)), dot(ph.w_hi, airlight_trilerp(j_hi, cs, ls, size)));
   }
-  return max(0.0, intensity * kt / d * sum * exp(-T) / (1.0 + T));
+  return intensity * kt / d * exp(-T) / (1.0 + T) * vec2(wd, ws) * j;
+}
+
+// Lp,a for one light (Eq. 16): kd J(T, θs, 1) + ks J(T, θs', n), J = J̃ e^{−T} / (1 + T).
+float airlight_surface_la(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu ph, float dsp, float cos_s, float cos_r,
+                          float kd, float ks, float n, float kt, float intensity) {
+  vec2 t = airlight_surface_la_terms(j_lo, j_hi, ph, dsp, cos_s, cos_r, n, kt, intensity);
+  return max(0.0, kd * t.x + ks * t.y);
 }
 
 // Lp,d (Eq. 10).

@@ -2,6 +2,8 @@
 // airlight-raymarch: the reference the analytic pass is measured against. La by the midpoint rule
 // along each view ray with N samples (exact HG phase), the surface term as in airlight-resolve.
 #include "render_common.glsl"
+// Hardware bilinear/trilinear table filtering: 3e-4 relative (measured; modules/airlight/README.md).
+#define BRUME_AIRLIGHT_HARDWARE_FILTER 1
 #include "airlight_math.glsl"
 
 layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;

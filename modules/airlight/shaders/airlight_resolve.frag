@@ -1,6 +1,8 @@
 #version 450 core
 // airlight-resolve: every pixel, every point light: e^{-kt d_vp} (Lp,d + Lp,a) + La (Hong et al. Eq. 2).
 #include "render_common.glsl"
+// Hardware bilinear/trilinear table filtering: 3e-4 relative (measured; modules/airlight/README.md).
+#define BRUME_AIRLIGHT_HARDWARE_FILTER 1
 #include "airlight_math.glsl"
 
 layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
@@ -51,7 +53,7 @@ void main() {
     float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
     float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
     vec3 I = u_light_intensity[i].rgb;
-    vec3 la, lp;
+    vec3 la = vec3(0.0), lp = vec3(0.0);
     float cos_s = 0.0, cos_r = 0.0, d_sp = 0.0;
     if (hit) {
       vec3 to_light = u_light_position[i].xyz - p;
@@ -64,21 +66,22 @@ void main() {
       float kt = u_kt[c];
       float ic = channels == 1 ? 1.0 : I[c];
       float a = airlight_la(t_h_lo, t_h_hi, ph, dsv, gamma, kt, d_vp, ic);
-      float sd = 0.0, ss = 0.0;
-      if (hit) {
-        // kd and ks enter linearly: evaluate with unit coefficients, weight per channel below.
-        float alb = channels == 1 ? u_albedo.r : u_albedo[c];
-        sd = airlight_surface_direct(d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic) +
-             alb * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic);
-        ss = airlight_surface_direct(d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic) +
-             alb * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic);
-      }
       if (channels == 1) {
         la = a * I;
-        lp = (sd * kd + ss * ks_n.rgb) * I;
       } else {
         la[c] = a;
-        lp[c] = sd * kd[c] + ss * ks_n[c];
+      }
+      if (!hit) continue;
+      // Lp = Lp,d + albedo Lp,a; kd and ks enter linearly, so one set of J lookups serves every
+      // channel of a grey medium (the clamp of a negative Legendre sum is applied per channel).
+      vec2 j = airlight_surface_la_terms(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, ks_n.a, kt, ic);
+      float dd = airlight_surface_direct(d_sp, cos_s, cos_r, 1.0, 0.0, ks_n.a, kt, ic);
+      float ds = airlight_surface_direct(d_sp, cos_s, cos_r, 0.0, 1.0, ks_n.a, kt, ic);
+      if (channels == 1) {
+        vec3 pa = max(vec3(0.0), kd * j.x + ks_n.rgb * j.y);
+        lp = (kd * dd + ks_n.rgb * ds + u_albedo.rgb * pa) * I;
+      } else {
+        lp[c] = kd[c] * dd + ks_n[c] * ds + u_albedo[c] * max(0.0, kd[c] * j.x + ks_n[c] * j.y);
       }
     }
     color += transmittance * lp + la * u_albedo.rgb;

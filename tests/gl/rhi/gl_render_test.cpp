@@ -2,6 +2,8 @@
 #include <array>
 #include <cmath>
 
+#include <glad/gl.h>
+
 #include "brume/rhi/test/rhi_test_shaders.hpp"
 #include "gl_rhi_test_util.hpp"
 
@@ -291,4 +293,39 @@ TEST_CASE("MRT: one draw writes a different constant into each of 8 colour targe
     CHECK(got[2] == -float(i));
     CHECK(got[3] == 1.0f);
   }
+}
+
+TEST_CASE("After foreign GL calls, invalidate_state_cache() makes the device re-apply its state", "[gl][rhi]") {
+  // Foreign code binds another program and enables blending behind the cache's back; after
+  // invalidation the next pass must still write exactly the constant (replace, not blend).
+  auto dev = make_gl_device();
+  const TextureHandle tex = must(dev->create_texture(
+      {.name = "t", .format = Format::rgba32f, .width = 4, .height = 4, .usage = TextureUsage::render_target}));
+  const FramebufferHandle fb = single_target(*dev, tex);
+  const ShaderHandle sh = fullscreen_shader(*dev, "const", kConstFrag);
+  const PipelineHandle p = must(dev->create_graphics_pipeline({.name = "replace", .shader = sh}));
+  const auto draw = [&](float v) {
+    CommandList cl("draw");
+    RenderPassDesc pass{.framebuffer = fb};
+    pass.colors[0] = {LoadOp::clear, {1.0f, 1.0f, 1.0f, 1.0f}};
+    cl.begin_render_pass(pass);
+    cl.bind_pipeline(p);
+    cl.push_uniforms(0, Vec4{v, v, v, v});
+    cl.push_uniforms(1, Vec4{0.0f, 0.0f, 0.0f, 0.0f});
+    cl.draw(3);
+    cl.end_render_pass();
+    must_submit(*dev, cl);
+  };
+  draw(0.5f);
+  glEnablei(GL_BLEND, 0);  // what an overlay library might leave behind
+  glBlendFunci(0, GL_ONE, GL_ONE);
+  glUseProgram(0);
+  glBindVertexArray(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  dev->invalidate_state_cache();
+  draw(0.25f);
+  const auto px = as_vector<float>(dev->read_texture(tex, {.width = 1, .height = 1}));
+  CHECK(px[0] == 0.25f);  // with blending still on it would be 1 + 0.25
+  glDisablei(GL_BLEND, 0);
+  dev->invalidate_state_cache();
 }

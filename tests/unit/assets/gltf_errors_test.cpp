@@ -57,6 +57,18 @@ TEST_CASE("truncated and corrupt files", "[null][assets]") {
                                               "broken.gltf", {}),
                 AssetErrc::json, "broken.gltf: JSON:");
   require_error(assets::load_gltf("/nonexistent/scene.glb"), AssetErrc::io, "/nonexistent/scene.glb: cannot open");
+  // Found by fuzzing: a number literal beyond a double makes nlohmann throw out_of_range, not a
+  // parse error; it must still come back as an Error.
+  const std::string huge = R"({"asset": {"version": "2.0"}, "scene": 7e853981852531433})";
+  require_error(assets::load_gltf_from_memory({reinterpret_cast<const std::uint8_t*>(huge.data()), huge.size()},
+                                              "huge.gltf", {}),
+                AssetErrc::json, "huge.gltf: JSON:");
+  // Meshes that are not objects (found by fuzzing too).
+  json doc = test::triangle_doc();
+  doc["meshes"] = json::array({7});
+  const auto r = load_doc(doc, test::triangle_bin(), "mesh7.glb");
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.error().message, Contains("mesh7.glb: "));
 }
 
 TEST_CASE("missing buffers name the buffer", "[null][assets]") {
@@ -166,4 +178,16 @@ TEST_CASE("invalid Brume extension values are rejected at load", "[null][assets]
   doc = test::triangle_doc();
   doc["nodes"][0]["mesh"] = 3;
   require_error(load_doc(doc, test::triangle_bin(), "mesh.glb"), AssetErrc::accessor_out_of_range, "nodes[0].mesh = 3");
+}
+
+TEST_CASE("an invalid scene is not exported", "[null][assets]") {
+  scene::SceneData s = scene::build_pavilion(1);
+  s.media[0].g = -1.0f;
+  const auto file = std::filesystem::temp_directory_path() / "brume_invalid_export.glb";
+  std::filesystem::remove(file);
+  const Status st = assets::save_glb(s, file);
+  REQUIRE_FALSE(st.ok());
+  CHECK(st.error().code == assets::code(AssetErrc::invalid_value));
+  CHECK_THAT(st.error().message, Contains("media[0]: ParticipatingMedium.g = -1"));
+  CHECK_FALSE(std::filesystem::exists(file));  // nothing half-written
 }

@@ -5,5 +5,5 @@ brume_add_test_suite(brume_scene_tests
 if(TARGET brume_scene_ecs)
   brume_add_test_suite(brume_scene_ecs_tests
     SOURCES instantiate_test.cpp
-    DEPS brume_scene_ecs)
+    DEPS brume_scene_ecs nlohmann_json::nlohmann_json)
 endif()

@@ -68,6 +68,7 @@ TEST_CASE("malformed camera paths name the key and index", "[null][scene]") {
       {"{not json", "not valid JSON"},
       {R"({"format": "brume_camera_path", "version": 2, "keyframes": [], "segments": []})", "version = 2"},
       {R"({"format": "other", "version": 1})", "format: expected"},
+      {R"({"format": 5, "version": 1})", "format: expected"},
       {head + two_keys + R"("segments": [{"type": "spiral"}]})", "segments[0].type: unknown segment type 'spiral'"},
       {head + two_keys + R"("segments": [{"type": "spline", "ease": "bounce"}]})", "segments[0].ease: unknown ease"},
       {head + two_keys + R"("segments": [{"type": "spline", "speed": 3}]})", "segments[0].speed: unknown key"},

@@ -6,6 +6,9 @@
 #include "brume/scene/instantiate.hpp"
 #include "brume/scene/mesh_renderer.hpp"
 #include "brume/scene/pavilion.hpp"
+#include "brume/scene/scene_summary.hpp"
+
+#include <nlohmann/json.hpp>
 
 using namespace brume;
 using namespace brume::scene;
@@ -17,6 +20,8 @@ TEST_CASE("instantiate creates the pavilion's entities and components", "[null][
   REQUIRE(r.ok());
   REQUIRE(r->nodes.size() == s.nodes.size());
   CHECK(r->media.size() == s.media.size());
+  // The summary's entity count is what instantiate() made.
+  CHECK(nlohmann::json::parse(scene_summary_json(s))["entities"] == r->nodes.size() + r->media.size());
   int meshes = 0, points = 0, cameras = 0;
   for (std::size_t i = 0; i < s.nodes.size(); ++i) {
     const ecs::Entity e = r->nodes[i];

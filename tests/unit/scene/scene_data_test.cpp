@@ -107,7 +107,8 @@ TEST_CASE("world matrices compose parent transforms", "[null][scene]") {
 TEST_CASE("scene summary counts what the scene holds", "[null][scene]") {
   const auto j = nlohmann::json::parse(scene_summary_json(small_scene()));
   CHECK(j["name"] == "small");
-  CHECK(j["entities"] == 3);
+  CHECK(j["entities"] == 4);  // 3 nodes + 1 medium, as instantiate() would create
+  CHECK(j["nodes"] == 3);
   CHECK(j["meshes"] == 2);
   CHECK(j["triangles"] == 3);             // 1 + 2
   CHECK(j["instanced_triangles"] == 5);   // the triangle once, the quad twice

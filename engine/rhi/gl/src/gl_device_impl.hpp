@@ -42,6 +42,7 @@ class GlDevice final : public Device {
   ~GlDevice() override;
   std::string_view backend_name() const override { return "gl"; }
   void finish() override { glFinish(); }
+  void invalidate_state_cache() override { state_ = StateCache{}; }
 
  protected:
   Status backend_create(BufferHandle h, const BufferDesc& d) override;

@@ -18,7 +18,7 @@ struct GlbWriteOptions {
   int draco_attribute_bits = 0;
 };
 
-// The scene must pass scene::validate (asserted: a procedural or loaded scene always does).
+// A scene failing scene::validate is an Error (invalid_value), nothing written.
 [[nodiscard]] Result<std::vector<std::uint8_t>> write_glb(const scene::SceneData& s, const GlbWriteOptions& opt = {});
 [[nodiscard]] Status save_glb(const scene::SceneData& s, const std::filesystem::path& file,
                               const GlbWriteOptions& opt = {});

@@ -7,7 +7,7 @@
 
 namespace brume::scene {
 
-// {"name", "entities" (nodes), "meshes", "primitives", "vertices", "triangles",
+// {"name", "entities" (what instantiate() creates: nodes + media + LPV + cloud volumes), "nodes", "meshes", "primitives", "vertices", "triangles",
 //  "instanced_triangles" (summed over the nodes drawing each mesh),
 //  "lights": {"point", "spot", "directional"}, "materials", "translucent_materials",
 //  "textures", "images", "cameras", "media": {"participating", "lpv", "cloud"}, "grids", "sky"};

@@ -105,6 +105,9 @@ class Device {
 
   // Waits until the GPU finished everything submitted.
   virtual void finish() {}
+  // Forget cached API state (GL: bound program, VAO, framebuffer, blend/depth/raster state) after
+  // code outside the RHI (e.g. an ImGui backend) issued its own GL calls on the context.
+  virtual void invalidate_state_cache() {}
 
   // nullptr for a stale handle.
   [[nodiscard]] const BufferInfo* buffer_info(BufferHandle h) const { return buffers_.get(h); }

@@ -226,7 +226,8 @@ struct ColorLoad {
   LoadOp op = LoadOp::load;
   std::array<float, 4> clear{0.0f, 0.0f, 0.0f, 0.0f};  // r32ui targets clear to the values cast to uint
 };
-// width/height of 0 = the framebuffer's size.
+// width/height of 0 = the framebuffer's size (default framebuffer: the GL viewport currently set,
+// so passes on the window should give the window's size explicitly).
 struct Viewport {
   std::int32_t x = 0, y = 0;
   std::uint32_t width = 0, height = 0;
