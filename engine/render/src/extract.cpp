@@ -8,6 +8,7 @@
 
 #include "brume/render/world_transform.hpp"
 #include "brume/scene/camera.hpp"
+#include "brume/scene/instantiate.hpp"
 #include "brume/scene/mesh_renderer.hpp"
 #include "brume/scene/participating_medium.hpp"
 #include "brume/scene/point_light.hpp"
@@ -16,12 +17,21 @@
 namespace brume::render {
 
 Status update_world_transforms(ecs::Registry& registry) {
-  // Entities without a parent first, then resolve chains by memoised depth-first walks; a chain
-  // longer than the number of entities is a cycle.
+  // Roots first; then children ordered by depth so every parent's matrix is final before its
+  // children read it. A chain longer than the number of entities is a cycle.
+  const auto parent_of = [&](ecs::Entity e) -> ecs::Entity {
+    const scene::SceneNode* n = registry.try_get<scene::SceneNode>(e);
+    return n != nullptr ? n->parent : ecs::Entity{};
+  };
   std::vector<ecs::Entity> pending;
+  std::vector<ecs::Entity> missing;
+  registry.view<const scene::Transform>().each([&](ecs::Entity e, const scene::Transform&) {
+    if (!registry.has<WorldTransform>(e)) missing.push_back(e);
+  });
+  // Emplacing during the view's walk is not allowed (engine/ecs/README.md): add them after it.
+  for (ecs::Entity e : missing) registry.emplace<WorldTransform>(e);
   registry.view<const scene::Transform>().each([&](ecs::Entity e, const scene::Transform& t) {
-    if (!registry.has<WorldTransform>(e)) registry.emplace<WorldTransform>(e);
-    if (!registry.has<Parent>(e)) {
+    if (!parent_of(e).valid()) {
       registry.get<WorldTransform>(e).matrix = scene::to_matrix(t);
     } else {
       pending.push_back(e);
@@ -35,12 +45,11 @@ Status update_world_transforms(ecs::Registry& registry) {
   for (ecs::Entity e : pending) {
     std::uint32_t depth = 0;
     ecs::Entity cur = e;
-    while (const Parent* p = registry.try_get<Parent>(cur)) {
-      if (!registry.valid(p->entity))
-        return make_error("entity {}: Parent.entity names a destroyed entity", e.index);
-      if (!registry.has<scene::Transform>(p->entity))
-        return make_error("entity {}: Parent.entity {} has no Transform", e.index, p->entity.index);
-      cur = p->entity;
+    for (ecs::Entity p = parent_of(cur); p.valid(); p = parent_of(cur)) {
+      if (!registry.valid(p)) return make_error("entity {}: SceneNode.parent names a destroyed entity", e.index);
+      if (!registry.has<scene::Transform>(p))
+        return make_error("entity {}: SceneNode.parent {} has no Transform", e.index, p.index);
+      cur = p;
       if (++depth > limit) return make_error("entity {}: Parent chain forms a cycle", e.index);
     }
     by_depth.emplace_back(depth, e);
@@ -48,7 +57,7 @@ Status update_world_transforms(ecs::Registry& registry) {
   std::stable_sort(by_depth.begin(), by_depth.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [depth, e] : by_depth) {
-    const glm::mat4 parent = registry.get<WorldTransform>(registry.get<Parent>(e).entity).matrix;
+    const glm::mat4 parent = registry.get<WorldTransform>(parent_of(e)).matrix;
     registry.get<WorldTransform>(e).matrix = parent * scene::to_matrix(registry.get<scene::Transform>(e));
   }
   return {};

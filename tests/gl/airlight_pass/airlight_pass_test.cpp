@@ -1,12 +1,15 @@
-// airlight-resolve through the whole frame (scene -> registry -> extract -> graph -> GL) against
-// pixel_radiance_exact, the double-precision CPU reference, for every pixel of a small frame:
-// a floor under two lights in fog, sky above the horizon (rays to infinity).
+// airlight-resolve through the whole frame (scene -> registry -> extract -> graph -> GL) against the
+// CPU: every pixel against pixel_radiance_tabulated (the tables in float: the arithmetic the shader
+// is meant to do), and a grid of pixels against pixel_radiance_exact (double-precision physics; its
+// surface term is a hemisphere quadrature, too slow for every pixel). The frame: a floor under two
+// lights in fog, sky above the horizon (rays to infinity).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 
 #include "brume/airlight/airlight_module.hpp"
 #include "brume/airlight/airlight_pixel.hpp"
+#include "brume/airlight/airlight_tables.hpp"
 #include "brume/ecs/registry.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/blackboard_entries.hpp"
@@ -90,6 +93,11 @@ TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[g
   tr.translation_m = glm::vec3(eye);
   tr.rotation = glm::quat(scene::look_at_rotation(eye, {0.0, 0.5, -10.0}));
 
+  // The CPU side's own tables, built as the module builds them (same sizes, same code).
+  airlight::AirlightTablesDesc tdesc;
+  tdesc.legendre = true;
+  const airlight::AirlightTables legendre_tables = airlight::build_airlight_tables(tdesc, airlight::job_parallel_for(jobs));
+
   const Case cases[] = {
       {"grey, Legendre N=7, g=0.5", glm::vec3(0.08f), glm::vec3(1.0f), 0.5f, scene::PhaseMode::legendre, 7},
       {"coloured kt and albedo, Legendre N=7, g=0.3", {0.05f, 0.08f, 0.12f}, {1.0f, 0.9f, 0.8f}, 0.3f,
@@ -131,47 +139,79 @@ TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[g
       const double ks = rhi::half_to_float(rhi::float_to_half(0.02f));
       const glm::dmat4 inv(view.camera.inv_view_proj);
 
-      std::vector<std::array<double, 3>> ref(std::size_t{kW} * kH);
+      airlight::AirlightTables exact_tables;
+      if (c.mode == scene::PhaseMode::exact) {
+        airlight::AirlightTablesDesc d;
+        d.legendre = false;
+        d.exact = true;
+        d.exact_g = c.g;
+        exact_tables = airlight::build_airlight_tables(d, airlight::job_parallel_for(jobs));
+      }
+      const airlight::AirlightTables& tables = c.mode == scene::PhaseMode::exact ? exact_tables : legendre_tables;
+
+      const auto pixel = [&](std::uint32_t x, std::uint32_t y) {
+        // The same ray as the shader: through the pixel centre, from the camera position.
+        const glm::dvec2 ndc((x + 0.5) / kW * 2.0 - 1.0, (y + 0.5) / kH * 2.0 - 1.0);
+        const glm::dvec4 far = inv * glm::dvec4(ndc, 1.0, 1.0);
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(far) / far.w - eye);
+        airlight::PixelInput px;
+        px.eye = eye;
+        px.view_dir = dir;
+        px.hit = dir.y < 0.0 && -eye.y / dir.y < 300.0;
+        if (px.hit) {
+          px.depth = -eye.y / dir.y;
+          px.normal = {0.0, 1.0, 0.0};
+          px.kd = {0.8, 0.8, 0.8};
+          px.ks = {ks, ks, ks};
+          px.phong_n = 30.0;
+        }
+        return px;
+      };
+      const auto gl_at = [&](std::uint32_t x, std::uint32_t y, int ch) {
+        return static_cast<double>(rhi::half_to_float(half[(std::size_t{y} * kW + x) * 4 + static_cast<std::size_t>(ch)]));
+      };
+
       double peak = 0.0;
+      std::vector<std::array<float, 3>> tab(std::size_t{kW} * kH);
       for (std::uint32_t y = 0; y < kH; ++y)
         for (std::uint32_t x = 0; x < kW; ++x) {
-          // The same ray as the shader: through the pixel centre, from the camera position.
-          const glm::dvec2 ndc((x + 0.5) / kW * 2.0 - 1.0, (y + 0.5) / kH * 2.0 - 1.0);
-          const glm::dvec4 far = inv * glm::dvec4(ndc, 1.0, 1.0);
-          const glm::dvec3 dir = glm::normalize(glm::dvec3(far) / far.w - eye);
-          airlight::PixelInput px;
-          px.eye = eye;
-          px.view_dir = dir;
-          px.hit = dir.y < 0.0 && -eye.y / dir.y < 300.0;
-          if (px.hit) {
-            px.depth = -eye.y / dir.y;
-            px.normal = {0.0, 1.0, 0.0};
-            px.kd = {0.8, 0.8, 0.8};
-            px.ks = {ks, ks, ks};
-            px.phong_n = 30.0;
-          }
-          ref[y * kW + x] = airlight::pixel_radiance_exact(px, medium, lights);
-          for (double v : ref[y * kW + x]) peak = std::max(peak, v);
+          tab[y * kW + x] = airlight::pixel_radiance_tabulated(pixel(x, y), medium, lights, tables);
+          for (float v : tab[y * kW + x]) peak = std::max(peak, static_cast<double>(v));
         }
       REQUIRE(peak > 0.0);
 
-      // Error budget, relative: the tables (<= 0.23% H and J, 0.73% J between Phong layers, the
-      // module's README), hardware filtering (3e-4), half-float storage of the result (4.9e-4).
-      // Pixels darker than 1% of the frame's peak are held to 1% of the peak in absolute terms,
-      // so the horizon's tiny values do not dominate.
+      // Against the float CPU path, every pixel. Budget: hardware filtering of the tables (3e-4
+      // relative, measured; modules/airlight/README.md) plus half-float storage of the result
+      // (4.9e-4); pixels under 1% of the frame's peak are held to 1% of the peak in absolute terms.
+      double worst_tab = 0.0;
+      for (std::uint32_t y = 0; y < kH; ++y)
+        for (std::uint32_t x = 0; x < kW; ++x)
+          for (int ch = 0; ch < 3; ++ch) {
+            const double gl = gl_at(x, y, ch);
+            REQUIRE(std::isfinite(gl));
+            const double r = tab[y * kW + x][static_cast<std::size_t>(ch)];
+            worst_tab = std::max(worst_tab, std::abs(gl - r) / std::max(r, 0.01 * peak));
+          }
+      INFO("worst relative error against the tabulated CPU path " << worst_tab);
+      CHECK(worst_tab < 2e-3);
+
+      // Against the double-precision reference on an 8x6 grid of pixels (both sides of the horizon).
+      // Budget: the tables themselves (<= 0.23% H and J, 0.73% J between Phong layers) plus the above.
       double worst = 0.0, sum = 0.0;
       std::size_t n = 0, worst_at = 0;
-      for (std::size_t i = 0; i < ref.size(); ++i)
-        for (int ch = 0; ch < 3; ++ch) {
-          const double gl = rhi::half_to_float(half[i * 4 + static_cast<std::size_t>(ch)]);
-          const double r = ref[i][static_cast<std::size_t>(ch)];
-          REQUIRE(std::isfinite(gl));
-          const double e = std::abs(gl - r) / std::max(r, 0.01 * peak);
-          sum += e;
-          ++n;
-          if (e > worst) {
-            worst = e;
-            worst_at = i;
+      for (std::uint32_t gy = 0; gy < 6; ++gy)
+        for (std::uint32_t gx = 0; gx < 8; ++gx) {
+          const std::uint32_t x = gx * kW / 8 + 3, y = gy * kH / 6 + 2;
+          const auto ref = airlight::pixel_radiance_exact(pixel(x, y), medium, lights);
+          for (int ch = 0; ch < 3; ++ch) {
+            const double r = ref[static_cast<std::size_t>(ch)];
+            const double e = std::abs(gl_at(x, y, ch) - r) / std::max(r, 0.01 * peak);
+            sum += e;
+            ++n;
+            if (e > worst) {
+              worst = e;
+              worst_at = y * kW + x;
+            }
           }
         }
       INFO("worst relative error " << worst << " at pixel (" << worst_at % kW << ", " << worst_at / kW

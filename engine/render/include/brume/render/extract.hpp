@@ -9,8 +9,8 @@
 
 namespace brume::render {
 
-// Local -> world for every entity with a scene::Transform: parents (render::Parent) first,
-// cycles and stale parents reported as errors. Writes WorldTransform components.
+// Local -> world for every entity with a scene::Transform: parents (scene::SceneNode::parent)
+// first, cycles and stale parents reported as errors. Writes (and adds) WorldTransform components.
 Status update_world_transforms(ecs::Registry& registry);
 
 struct ExtractDesc {

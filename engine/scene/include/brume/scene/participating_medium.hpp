@@ -16,7 +16,10 @@ struct ParticipatingMedium {
   glm::vec3 albedo{1.0f};            // sigma_s / kappa_t per channel, in [0, 1]
   float g = 0.0f;                    // Henyey-Greenstein asymmetry, in (-1, 1)
   PhaseMode phase_mode = PhaseMode::legendre;
-  int legendre_order = 3;            // highest Legendre term kept, 0..kMaxLegendreOrder
+  // Highest Legendre term kept. 7, not the paper's 3: against exact HG the rms airlight error at
+  // g = 0.5 is 5.7% for N = 3 and 0.27% for N = 7, and N = 3 goes negative for g > 0.46
+  // (docs/airlight/legendre_error.md). The airlight tables hold orders up to 7.
+  int legendre_order = 7;
   bool bounded = false;              // false: fills all space (bounds ignored)
   glm::vec3 bounds_min_m{0.0f};
   glm::vec3 bounds_max_m{0.0f};
