@@ -15,8 +15,10 @@ endfunction()
 
 function(brume_apply_sanitizers target)
   if(BRUME_SANITIZE)
+    # GCC 12 reports false -Wmaybe-uninitialized in libstdc++ (std::regex, std::function) once the
+    # sanitizers' instrumentation changes inlining; the release build keeps the warning.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-      -fno-sanitize-recover=undefined)
+      -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

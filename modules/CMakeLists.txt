@@ -16,3 +16,8 @@ if(TARGET brume_airlight AND TARGET brume_render)
     FILES airlight/shaders/airlight_resolve.frag airlight/shaders/airlight_raymarch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
 endif()
+# Public airlight headers include the constants shared with GLSL: install them beside the headers.
+if(TARGET brume_airlight)
+  install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders/airlight_constants.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()

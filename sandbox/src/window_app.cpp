@@ -14,6 +14,7 @@
 #include <vector>
 #include <cstdio>
 
+#include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/rhi/gl/gl_device.hpp"
@@ -29,13 +30,11 @@ namespace {
 
 struct Presenter {
   rhi::Device& device;
-  rhi::ShaderHandle shader;
-  rhi::PipelineHandle pipeline;
+  render::FullscreenPipeline pass;
   rhi::SamplerHandle sampler;
 
   ~Presenter() {
-    (void)device.destroy(pipeline);
-    (void)device.destroy(shader);
+    render::destroy_fullscreen_pipeline(device, pass);
     (void)device.destroy(sampler);
   }
   Status present(rhi::TextureHandle texture, std::uint32_t width, std::uint32_t height) {
@@ -44,7 +43,7 @@ struct Presenter {
     rp.colors[0].op = rhi::LoadOp::clear;
     rp.viewport = {0, 0, width, height};
     cl.begin_render_pass(rp);
-    cl.bind_pipeline(pipeline);
+    cl.bind_pipeline(pass.pipeline);
     cl.bind_texture(0, texture, sampler);
     cl.draw(3);
     cl.end_render_pass();
@@ -84,15 +83,12 @@ Status run_window(const CliOptions& o, jobs::JobSystem& jobs) {
   BRUME_TRY(session_r);
   SandboxSession& session = **session_r;
 
-  auto shader = dev.create_shader({.name = "sandbox-present",
-                                   .vertex = render::fullscreen_vertex_stage(),
-                                   .fragment = {shaders::present_frag, shaders::present_frag_files}});
-  BRUME_TRY(shader);
-  auto pipeline = dev.create_graphics_pipeline({.name = "sandbox-present", .shader = *shader});
-  BRUME_TRY(pipeline);
+  auto pass = render::create_fullscreen_pipeline(dev, "sandbox-present",
+                                                 {shaders::present_frag, shaders::present_frag_files});
+  BRUME_TRY(pass);
   auto sampler = dev.create_sampler({.name = "sandbox-present"});
   BRUME_TRY(sampler);
-  Presenter presenter{dev, *shader, *pipeline, *sampler};
+  Presenter presenter{dev, *pass, *sampler};
 
   FreeFlyCamera fly;
   fly.set_pose(session.path_pose(session.path().path().start_time_s()));

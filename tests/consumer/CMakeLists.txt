@@ -4,4 +4,4 @@ add_test(NAME install/consumer
           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-set_tests_properties(install/consumer PROPERTIES LABELS "null;slow;install")
+set_tests_properties(install/consumer PROPERTIES LABELS "null;slow;install" TIMEOUT 300)

@@ -8,6 +8,7 @@
 #include "brume/base/log.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/blackboard_entries.hpp"
+#include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/render_shaders.hpp"
 #include "brume/render/uniform_blocks.hpp"
 
@@ -59,8 +60,10 @@ Renderer::~Renderer() {
   graph_.reset();  // returns the pooled transients through the backend first
   framebuffers_.reset();
   backend_.reset();
-  for (auto p : {gbuffer_pipeline_, lighting_pipeline_, tonemap_pipeline_}) (void)device_.destroy(p);
-  for (auto s : {gbuffer_shader_, lighting_shader_, tonemap_shader_}) (void)device_.destroy(s);
+  (void)device_.destroy(gbuffer_pipeline_);
+  (void)device_.destroy(gbuffer_shader_);
+  destroy_fullscreen_pipeline(device_, lighting_);
+  destroy_fullscreen_pipeline(device_, tonemap_);
   (void)device_.destroy(linear_clamp_);
   (void)device_.destroy(nearest_clamp_);
   (void)device_.destroy(output_);
@@ -107,23 +110,14 @@ Status Renderer::init_core() {
   BRUME_TRY(gpp);
   gbuffer_pipeline_ = *gpp;
 
-  auto ls = device_.create_shader({.name = "scene-lighting",
-                                   .vertex = fullscreen_vertex_stage(),
-                                   .fragment = stage(shaders::lighting_frag, shaders::lighting_frag_files)});
-  BRUME_TRY(ls);
-  lighting_shader_ = *ls;
-  auto lp = device_.create_graphics_pipeline({.name = "scene-lighting", .shader = lighting_shader_});
-  BRUME_TRY(lp);
-  lighting_pipeline_ = *lp;
-
-  auto ts = device_.create_shader({.name = "scene-tonemap",
-                                   .vertex = fullscreen_vertex_stage(),
-                                   .fragment = stage(shaders::tonemap_frag, shaders::tonemap_frag_files)});
-  BRUME_TRY(ts);
-  tonemap_shader_ = *ts;
-  auto tp = device_.create_graphics_pipeline({.name = "scene-tonemap", .shader = tonemap_shader_});
-  BRUME_TRY(tp);
-  tonemap_pipeline_ = *tp;
+  auto lighting = create_fullscreen_pipeline(device_, "scene-lighting",
+                                             stage(shaders::lighting_frag, shaders::lighting_frag_files));
+  BRUME_TRY(lighting);
+  lighting_ = *lighting;
+  auto tonemap = create_fullscreen_pipeline(device_, "scene-tonemap",
+                                            stage(shaders::tonemap_frag, shaders::tonemap_frag_files));
+  BRUME_TRY(tonemap);
+  tonemap_ = *tonemap;
 
   auto out = device_.create_texture({.name = "render-output",
                                      .format = rhi::Format::rgba8,
@@ -223,14 +217,14 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
 }
 
 void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights) {
-  const auto pipeline = lighting_pipeline_;
+  const auto pipeline = lighting_.pipeline;
   const auto sampler = nearest_clamp_;
   const FramebufferCache* fbs = framebuffers_.get();
   const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
   auto& data = graph_->add_pass<LightingData>(
       "scene-lighting",
       [&](graph::PassBuilder& b, LightingData& d) {
-        d.gbuffer = {b.read(gb.depth), b.read(gb.normal), b.read(gb.albedo), b.read(gb.specular), b.read(gb.emission)};
+        d.gbuffer = read_gbuffer(b, gb);
         d.color = b.write(b.create_texture(
             "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)));
         d.framebuffer = framebuffers_->request({d.color});
@@ -245,11 +239,7 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
         cl.bind_pipeline(pipeline);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
-        cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(d.gbuffer.depth)), sampler);
-        cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, texture_of(res.texture(d.gbuffer.normal)), sampler);
-        cl.bind_texture(BRUME_TEX_GBUFFER_ALBEDO, texture_of(res.texture(d.gbuffer.albedo)), sampler);
-        cl.bind_texture(BRUME_TEX_GBUFFER_SPECULAR, texture_of(res.texture(d.gbuffer.specular)), sampler);
-        cl.bind_texture(BRUME_TEX_GBUFFER_EMISSION, texture_of(res.texture(d.gbuffer.emission)), sampler);
+        bind_gbuffer(cl, res, d.gbuffer, sampler);
         cl.draw(3);
         cl.end_render_pass();
       });
@@ -257,7 +247,7 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
 }
 
 void Renderer::add_tonemap_pass() {
-  const auto pipeline = tonemap_pipeline_;
+  const auto pipeline = tonemap_.pipeline;
   const auto sampler = nearest_clamp_;
   const FramebufferCache* fbs = framebuffers_.get();
   const SceneColor color = *graph_->blackboard().find<SceneColor>();

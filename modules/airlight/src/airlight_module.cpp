@@ -11,6 +11,7 @@
 #include "brume/base/log.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/blackboard_entries.hpp"
+#include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/render/shader_bindings.h"
 
@@ -70,15 +71,13 @@ struct AirlightModule::Gpu {
   rhi::TextureHandle h_lo, h_hi, j_lo, j_hi;        // Legendre tables
   rhi::TextureHandle hx, jx;                        // exact-mode tables (for exact_g)
   std::optional<double> exact_g;
-  rhi::ShaderHandle shader;
-  rhi::PipelineHandle pipeline;
+  render::FullscreenPipeline pass;
   AirlightMethod pipeline_method = AirlightMethod::analytic;
 
   ~Gpu() {
     if (device == nullptr) return;
     for (auto t : {h_lo, h_hi, j_lo, j_hi, hx, jx}) (void)device->destroy(t);
-    (void)device->destroy(pipeline);
-    (void)device->destroy(shader);
+    render::destroy_fullscreen_pipeline(*device, pass);
   }
 };
 
@@ -155,20 +154,14 @@ void AirlightModule::set_method(AirlightMethod method, int raymarch_samples) {
 }
 
 Status AirlightModule::create_pipeline(render::ModuleContext& ctx) {
-  (void)ctx.device.destroy(gpu_->pipeline);
-  (void)ctx.device.destroy(gpu_->shader);
+  render::destroy_fullscreen_pipeline(ctx.device, gpu_->pass);
   const bool march = desc_.method == AirlightMethod::raymarch;
-  const rhi::StageSource frag = march ? rhi::StageSource{shaders::airlight_raymarch_frag, shaders::airlight_raymarch_frag_files}
-                                      : rhi::StageSource{shaders::airlight_resolve_frag, shaders::airlight_resolve_frag_files};
-  auto shader = ctx.device.create_shader({.name = march ? "airlight-raymarch" : "airlight-resolve",
-                                          .vertex = render::fullscreen_vertex_stage(),
-                                          .fragment = frag});
-  BRUME_TRY(shader);
-  gpu_->shader = *shader;
-  auto pipe = ctx.device.create_graphics_pipeline({.name = march ? "airlight-raymarch" : "airlight-resolve",
-                                                   .shader = gpu_->shader});
-  BRUME_TRY(pipe);
-  gpu_->pipeline = *pipe;
+  auto p = render::create_fullscreen_pipeline(
+      ctx.device, march ? "airlight-raymarch" : "airlight-resolve",
+      march ? rhi::StageSource{shaders::airlight_raymarch_frag, shaders::airlight_raymarch_frag_files}
+            : rhi::StageSource{shaders::airlight_resolve_frag, shaders::airlight_resolve_frag_files});
+  BRUME_TRY(p);
+  gpu_->pass = *p;
   gpu_->pipeline_method = desc_.method;
   return {};
 }
@@ -238,7 +231,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
   const auto import = [&](graph::PassBuilder& b, std::string_view name, rhi::TextureHandle t) {
     return b.read(b.import_texture(name, graph_desc_of(*ctx.device.texture_info(t)), render::id_of(t)));
   };
-  const auto pipeline = gpu_->pipeline;
+  const auto pipeline = gpu_->pass.pipeline;
   const auto nearest = ctx.nearest_clamp, linear = ctx.linear_clamp;
   const render::FramebufferCache* fbs = &ctx.framebuffers;
   const render::CameraBlock camera = ctx.camera;
@@ -247,7 +240,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
   auto& data = graph.add_pass<ResolveData>(
       desc_.method == AirlightMethod::raymarch ? "airlight-raymarch" : "airlight-resolve",
       [&](graph::PassBuilder& b, ResolveData& d) {
-        d.gbuffer = {b.read(gb->depth), b.read(gb->normal), b.read(gb->albedo), b.read(gb->specular), b.read(gb->emission)};
+        d.gbuffer = render::read_gbuffer(b, *gb);
         d.luts = {import(b, "airlight-h-lo", th_lo), import(b, "airlight-h-hi", th_hi),
                   import(b, "airlight-j-lo", tj_lo), import(b, "airlight-j-hi", tj_hi), exact};
         graph::TextureDesc cd;
@@ -268,11 +261,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         cl.push_uniforms(BRUME_UBO_PASS, block);
-        cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, render::texture_of(res.texture(d.gbuffer.depth)), nearest);
-        cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, render::texture_of(res.texture(d.gbuffer.normal)), nearest);
-        cl.bind_texture(BRUME_TEX_GBUFFER_ALBEDO, render::texture_of(res.texture(d.gbuffer.albedo)), nearest);
-        cl.bind_texture(BRUME_TEX_GBUFFER_SPECULAR, render::texture_of(res.texture(d.gbuffer.specular)), nearest);
-        cl.bind_texture(BRUME_TEX_GBUFFER_EMISSION, render::texture_of(res.texture(d.gbuffer.emission)), nearest);
+        render::bind_gbuffer(cl, res, d.gbuffer, nearest);
         // The tables are sampled bilinearly, as the CPU float path (sample_h_table) models it.
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.luts.h_lo)), linear);
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.luts.h_hi)), linear);

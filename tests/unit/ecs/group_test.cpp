@@ -6,7 +6,7 @@
 #include <set>
 #include <vector>
 
-#include "abort_check.hpp"
+#include "brume/test/abort_check.hpp"
 #include "brume/ecs/registry.hpp"
 
 using brume::ecs::Entity;

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <vector>
 
-#include "abort_check.hpp"
+#include "brume/test/abort_check.hpp"
 #include "brume/ecs/registry.hpp"
 
 using brume::ecs::Entity;

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "abort_check.hpp"
+#include "brume/test/abort_check.hpp"
 #include "brume/base/log.hpp"
 #include "brume/jobs/job_system.hpp"
 

@@ -14,6 +14,7 @@
 #include "brume/base/error.hpp"
 #include "brume/graph/frame_graph.hpp"
 #include "brume/render/framebuffer_cache.hpp"
+#include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/frame_view.hpp"
 #include "brume/render/gpu_scene.hpp"
 #include "brume/render/render_module.hpp"
@@ -84,8 +85,9 @@ class Renderer {
   std::vector<ModuleSlot> modules_;
 
   rhi::SamplerHandle linear_clamp_, nearest_clamp_;
-  rhi::PipelineHandle gbuffer_pipeline_, lighting_pipeline_, tonemap_pipeline_;
-  rhi::ShaderHandle gbuffer_shader_, lighting_shader_, tonemap_shader_;
+  rhi::PipelineHandle gbuffer_pipeline_;
+  rhi::ShaderHandle gbuffer_shader_;
+  FullscreenPipeline lighting_, tonemap_;
   rhi::TextureHandle output_;
   std::uint64_t frames_ = 0;
 };

@@ -1,0 +1,30 @@
+// Helpers every deferred (full-screen) pass needs: its shader and pipeline, and the G-buffer bindings.
+#pragma once
+
+#include <string_view>
+
+#include "brume/base/error.hpp"
+#include "brume/graph/pass_builder.hpp"
+#include "brume/graph/pass_resources.hpp"
+#include "brume/render/blackboard_entries.hpp"
+#include "brume/rhi/device.hpp"
+
+namespace brume::render {
+
+// A full-screen triangle (fullscreen_vertex_stage()) with `fragment`; no depth, one target, replace.
+struct FullscreenPipeline {
+  rhi::ShaderHandle shader;
+  rhi::PipelineHandle pipeline;
+};
+[[nodiscard]] Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
+                                                                   rhi::StageSource fragment);
+void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p);
+
+// Binds depth, normal, albedo, specular and emission at their BRUME_TEX_GBUFFER_* slots.
+void bind_gbuffer(rhi::CommandList& cl, const graph::PassResources& res, const SceneGBuffer& gbuffer,
+                  rhi::SamplerHandle sampler);
+
+// Declares reads of every G-buffer texture; returns the entry with the handles as read.
+[[nodiscard]] SceneGBuffer read_gbuffer(graph::PassBuilder& b, const SceneGBuffer& gbuffer);
+
+}  // namespace brume::render

@@ -1,0 +1,41 @@
+// Full-screen pass helpers shared by the core passes and the modules' deferred passes.
+#include "brume/render/fullscreen_pass.hpp"
+
+#include "brume/graph/pass_builder.hpp"
+#include "brume/render/render_module.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/shader_bindings.h"
+
+namespace brume::render {
+
+Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
+                                                      rhi::StageSource fragment) {
+  auto shader = device.create_shader({.name = name, .vertex = fullscreen_vertex_stage(), .fragment = fragment});
+  BRUME_TRY(shader);
+  auto pipeline = device.create_graphics_pipeline({.name = name, .shader = *shader});
+  if (!pipeline) {
+    (void)device.destroy(*shader);
+    return pipeline.error();
+  }
+  return FullscreenPipeline{*shader, *pipeline};
+}
+
+void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p) {
+  (void)device.destroy(p.pipeline);
+  (void)device.destroy(p.shader);
+  p = {};
+}
+
+void bind_gbuffer(rhi::CommandList& cl, const graph::PassResources& res, const SceneGBuffer& g, rhi::SamplerHandle s) {
+  cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(g.depth)), s);
+  cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, texture_of(res.texture(g.normal)), s);
+  cl.bind_texture(BRUME_TEX_GBUFFER_ALBEDO, texture_of(res.texture(g.albedo)), s);
+  cl.bind_texture(BRUME_TEX_GBUFFER_SPECULAR, texture_of(res.texture(g.specular)), s);
+  cl.bind_texture(BRUME_TEX_GBUFFER_EMISSION, texture_of(res.texture(g.emission)), s);
+}
+
+SceneGBuffer read_gbuffer(graph::PassBuilder& b, const SceneGBuffer& g) {
+  return {b.read(g.depth), b.read(g.normal), b.read(g.albedo), b.read(g.specular), b.read(g.emission)};
+}
+
+}  // namespace brume::render
