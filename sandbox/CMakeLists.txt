@@ -4,7 +4,7 @@ brume_add_executable(brume-sandbox
   SOURCES src/main.cpp src/cli_options.cpp src/sandbox_app.cpp src/sandbox_session.cpp src/headless_capture.cpp
           src/window_app.cpp src/ui_panels.cpp src/free_fly_camera.cpp src/scene_catalog.cpp src/module_setup.cpp
           src/canvas.cpp src/timing_log.cpp src/progress_bar.cpp
-  DEPS brume_airlight_passes brume_render brume_rhi_null brume_rhi_gl brume_scene brume_jobs brume_glad glfw
+  DEPS brume_airlight_passes brume_render brume_rhi_null brume_rhi_gl brume_scene brume_assets brume_jobs brume_glad glfw
        PkgConfig::IMGUI PkgConfig::STB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 brume_add_shaders(brume-sandbox NAMESPACE brume::sandbox::shaders HEADER brume/sandbox/sandbox_shaders.hpp
   FILES shaders/present.frag)

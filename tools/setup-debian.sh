@@ -10,6 +10,11 @@ packages=(
   xvfb xauth
 )
 
+# --fuzzer: also what the libFuzzer target needs (CI runs it; users do not have to).
+if [ "${1:-}" = "--fuzzer" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   # dpkg-query's status is the only reliable "is it installed" check (a removed package keeps its record).

@@ -1,6 +1,7 @@
 // SandboxSession: scene set-up and the per-frame simulate -> transforms -> extract -> render sequence.
 #include "sandbox_session.hpp"
 
+#include "brume/base/log.hpp"
 #include "brume/render/extract.hpp"
 #include "brume/scene/camera_path_json.hpp"
 #include "module_setup.hpp"
@@ -29,6 +30,11 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(const CliOptions&
   BRUME_TRY(renderer);
   s->renderer_ = std::move(renderer).value();
   BRUME_TRY(add_sandbox_modules(*s->renderer_));
+  std::size_t point = 0, other = 0;
+  for (const auto& l : s->scene_.lights) (std::holds_alternative<scene::PointLight>(l.value) ? point : other) += 1;
+  if (other > 0)
+    BRUME_LOG_WARN("scene '{}': {} spot/directional light(s) are not lit yet (only point lights are); {} point light(s)",
+                   o.scene, other, point);
   return s;
 }
 

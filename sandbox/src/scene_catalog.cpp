@@ -7,11 +7,47 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "brume/assets/gltf_loader.hpp"
+#include "brume/scene/atrium.hpp"
+#include "brume/scene/cathedral.hpp"
+#include "brume/scene/cloudscape.hpp"
 #include "brume/scene/pavilion.hpp"
+#include "brume/scene/slime.hpp"
+#include "brume/scene/translucent_scene.hpp"
 
 namespace brume::sandbox {
 
-std::vector<std::string_view> procedural_scene_names() { return {"pavilion"}; }
+namespace {
+
+struct ProceduralScene {
+  std::string_view name;
+  scene::SceneData (*build)(std::uint64_t seed);
+  scene::CameraPath (*path)();
+};
+
+// The scenes of the five techniques' papers (engine/scene/README.md); pavilion is the default.
+constexpr ProceduralScene kScenes[] = {
+    {"pavilion", scene::build_pavilion, scene::pavilion_camera_path},
+    {"atrium", scene::build_atrium, scene::atrium_camera_path},
+    {"cathedral", scene::build_cathedral, scene::cathedral_camera_path},
+    {"translucent", scene::build_translucent, scene::translucent_camera_path},
+    {"slime", scene::build_slime, scene::slime_camera_path},
+    {"cloudscape", scene::build_cloudscape, scene::cloudscape_camera_path},
+};
+
+const ProceduralScene* find_scene(std::string_view name) {
+  for (const auto& s : kScenes)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<std::string_view> procedural_scene_names() {
+  std::vector<std::string_view> names;
+  for (const auto& s : kScenes) names.push_back(s.name);
+  return names;
+}
 
 bool is_procedural_scene(std::string_view name) {
   const auto names = procedural_scene_names();
@@ -19,17 +55,16 @@ bool is_procedural_scene(std::string_view name) {
 }
 
 Result<scene::SceneData> load_scene(const std::string& name_or_file, std::uint64_t seed) {
-  if (name_or_file == "pavilion") return scene::build_pavilion(seed);
+  if (const ProceduralScene* s = find_scene(name_or_file)) return s->build(seed);
   const std::filesystem::path p(name_or_file);
-  if (p.extension() == ".gltf" || p.extension() == ".glb")
-    return make_error("{}: loading glTF files in the sandbox is not available in this build", name_or_file);
+  if (p.extension() == ".gltf" || p.extension() == ".glb") return assets::load_gltf(p);
   std::string known;
   for (auto n : procedural_scene_names()) known += (known.empty() ? "" : ", ") + std::string(n);
   return make_error("unknown scene '{}' (procedural scenes: {}; or give a .gltf/.glb file)", name_or_file, known);
 }
 
 Result<scene::CameraPath> default_camera_path(const std::string& name_or_file, const scene::SceneData& s) {
-  if (name_or_file == "pavilion") return scene::pavilion_camera_path();
+  if (const ProceduralScene* p = find_scene(name_or_file)) return p->path();
   // An orbit at twice the scene's radius, 12 s per turn, looking at its centre.
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
   const auto world = scene::world_matrices(s);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "brume/airlight/airlight_module.hpp"
 #include "brume/scene/participating_medium.hpp"
 
 namespace brume::sandbox {
@@ -15,6 +16,16 @@ void medium_panel(SandboxSession& s) {
   if (!ImGui::CollapsingHeader("Airlight (Hong et al.)", ImGuiTreeNodeFlags_DefaultOpen)) return;
   bool enabled = s.renderer().module_enabled("airlight");
   if (ImGui::Checkbox("enabled", &enabled)) s.renderer().set_module_enabled("airlight", enabled);
+  if (auto* m = dynamic_cast<airlight::AirlightModule*>(s.renderer().module("airlight"))) {
+    bool only = m->airlight_only();
+    if (ImGui::Checkbox("airlight only (La, debug view)", &only)) m->set_airlight_only(only);
+    bool march = m->desc().method == airlight::AirlightMethod::raymarch;
+    int samples = m->desc().raymarch_samples;
+    if (ImGui::Checkbox("ray-march reference", &march))
+      m->set_method(march ? airlight::AirlightMethod::raymarch : airlight::AirlightMethod::analytic, samples);
+    if (march && ImGui::SliderInt("samples per ray", &samples, 4, 1024, "%d", ImGuiSliderFlags_Logarithmic))
+      m->set_method(airlight::AirlightMethod::raymarch, samples);
+  }
   if (s.instance().media.empty()) {
     ImGui::TextUnformatted("this scene has no participating medium");
     return;
@@ -75,6 +86,8 @@ void view_panel(SandboxSession& s, UiState& ui) {
   if (ImGui::SliderFloat("exposure", &exposure, 0.1f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
     s.renderer().set_exposure(exposure);
   ImGui::Checkbox("frame graph (graphviz text)", &ui.show_graph);
+  bool wire = s.renderer().wireframe();
+  if (ImGui::Checkbox("wireframe", &wire)) s.renderer().set_wireframe(wire);
   ImGui::TextUnformatted("WASD/QE move, right mouse look, wheel speed, Shift faster");
 }
 

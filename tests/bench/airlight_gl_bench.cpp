@@ -101,6 +101,7 @@ void run(benchmark::State& state, airlight::AirlightMethod method) {
     return;
   }
   w->airlight->set_method(method, static_cast<int>(state.range(0)));
+  w->airlight->set_airlight_only(state.range(1) != 0);
   for (int i = 0; i < 3; ++i) w->render_once();  // pipeline switch, shader compile, timer latency
   double gpu_sum = 0.0;
   int gpu_n = 0;
@@ -112,7 +113,6 @@ void run(benchmark::State& state, airlight::AirlightMethod method) {
     }
   }
   state.counters["airlight_gpu_ms"] = gpu_n ? gpu_sum / gpu_n : -1.0;
-  state.counters["samples"] = method == airlight::AirlightMethod::raymarch ? static_cast<double>(state.range(0)) : 0.0;
 }
 
 void analytic(benchmark::State& s) { run(s, airlight::AirlightMethod::analytic); }
@@ -120,5 +120,9 @@ void raymarch(benchmark::State& s) { run(s, airlight::AirlightMethod::raymarch);
 
 }  // namespace
 
-BENCHMARK(analytic)->Name("airlight/gl/analytic/320x180/4lights")->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
-BENCHMARK(raymarch)->Name("airlight/gl/raymarch/320x180/4lights")->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond)->Iterations(4)->UseRealTime();
+// Args: {ray-march samples, airlight only}. Airlight only (1) drops the surface term, which both
+// passes compute the same way, so that variant compares La alone.
+BENCHMARK(analytic)->Name("airlight/gl/analytic/320x180/4lights")->ArgNames({"samples", "la_only"})
+    ->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
+BENCHMARK(raymarch)->Name("airlight/gl/raymarch/320x180/4lights")->ArgNames({"samples", "la_only"})
+    ->Args({64, 0})->Args({1024, 0})->Args({1024, 1})->Unit(benchmark::kMillisecond)->Iterations(4)->UseRealTime();

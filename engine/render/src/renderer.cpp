@@ -61,6 +61,7 @@ Renderer::~Renderer() {
   framebuffers_.reset();
   backend_.reset();
   (void)device_.destroy(gbuffer_pipeline_);
+  (void)device_.destroy(gbuffer_wire_pipeline_);
   (void)device_.destroy(gbuffer_shader_);
   destroy_fullscreen_pipeline(device_, lighting_);
   destroy_fullscreen_pipeline(device_, tonemap_);
@@ -109,6 +110,13 @@ Status Renderer::init_core() {
   auto gpp = device_.create_graphics_pipeline(gp);
   BRUME_TRY(gpp);
   gbuffer_pipeline_ = *gpp;
+  if (device_.capabilities().polygon_mode_line) {
+    gp.name = "scene-gbuffer-wireframe";
+    gp.raster.polygon = rhi::PolygonMode::line;
+    auto wire = device_.create_graphics_pipeline(gp);
+    BRUME_TRY(wire);
+    gbuffer_wire_pipeline_ = *wire;
+  }
 
   auto lighting = create_fullscreen_pipeline(device_, "scene-lighting",
                                              stage(shaders::lighting_frag, shaders::lighting_frag_files));
@@ -163,7 +171,7 @@ std::vector<std::string_view> Renderer::module_names() const {
 }
 
 void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera) {
-  const auto pipeline = gbuffer_pipeline_;
+  const auto pipeline = wireframe_ && gbuffer_wire_pipeline_.valid() ? gbuffer_wire_pipeline_ : gbuffer_pipeline_;
   const FramebufferCache* fbs = framebuffers_.get();
   auto& data = graph_->add_pass<GBufferData>(
       "scene-gbuffer",

@@ -20,7 +20,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
   vec4 u_kt;      // rgb: extinction per channel (1/m)
   vec4 u_w_lo;
   vec4 u_w_hi;
-  vec4 u_params;  // x: g, y: 1 in exact mode, z: samples per ray
+  vec4 u_params;  // x: g, y: 1 in exact mode, z: samples per ray, w: 1 = La only
   vec4 u_albedo;  // rgb: sigma_s / kappa_t
 };
 
@@ -52,8 +52,9 @@ void main() {
   vec4 ks_n = texture(t_specular, v_uv);
   vec3 r = reflect(dir, n);
   AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
-  vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
-  vec3 color = hit ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
+  bool surface = hit && u_params.w < 0.5;
+  vec3 transmittance = surface ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
+  vec3 color = surface ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
   for (int i = 0; i < u_light_count.x; ++i) {
     vec3 lpos = u_light_position[i].xyz;
     vec3 I = u_light_intensity[i].rgb;
@@ -70,7 +71,7 @@ void main() {
     }
     la *= u_albedo.rgb * u_kt.rgb * I * dt;
     vec3 lp = vec3(0.0);
-    if (hit) {
+    if (surface) {
       vec3 to_light = lpos - p;
       float d_sp = length(to_light);
       vec3 l = to_light / max(d_sp, 1e-6);

@@ -19,7 +19,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
   vec4 u_kt;      // rgb: extinction per channel (1/m); w: 1 when all three are equal
   vec4 u_w_lo;    // (2k+1) g^k, k = 0..3
   vec4 u_w_hi;    // k = 4..7
-  vec4 u_params;  // x: g, y: 1 in exact mode
+  vec4 u_params;  // x: g, y: 1 in exact mode, w: 1 = La only (debug view)
   vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not)
 };
 
@@ -44,10 +44,11 @@ void main() {
   AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
   // One channel serves all three when kt and albedo are grey (the common case): 1/3 of the lookups.
   int channels = u_kt.w > 0.5 ? 1 : 3;
-  vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
+  bool surface = hit && u_params.w < 0.5;
+  vec3 transmittance = surface ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
 
   // Emitters (lantern globes) are seen through the fog like any surface.
-  vec3 color = hit ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
+  vec3 color = surface ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
   for (int i = 0; i < u_light_count.x; ++i) {
     vec3 s = u_light_position[i].xyz - eye;
     float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
@@ -71,7 +72,7 @@ void main() {
       } else {
         la[c] = a;
       }
-      if (!hit) continue;
+      if (!surface) continue;
       // Lp = Lp,d + albedo Lp,a; kd and ks enter linearly, so one set of J lookups serves every
       // channel of a grey medium (the clamp of a negative Legendre sum is applied per channel).
       vec2 j = airlight_surface_la_terms(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, ks_n.a, kt, ic);

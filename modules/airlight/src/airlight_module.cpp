@@ -22,7 +22,7 @@ struct AirlightBlock {
   glm::vec4 kt;
   glm::vec4 w_lo;
   glm::vec4 w_hi;
-  glm::vec4 params;  // g, exact, raymarch samples, 0
+  glm::vec4 params;  // g, exact, raymarch samples, 1 = airlight only (debug view)
   glm::vec4 albedo;  // sigma_s / kappa_t per channel
 };
 static_assert(sizeof(AirlightBlock) == 80, "AirlightBlock must match std140 in airlight_resolve.frag");
@@ -220,7 +220,8 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
     block.w_lo = glm::vec4(w[0], w[1], w[2], w[3]);
     block.w_hi = glm::vec4(w[4], w[5], w[6], w[7]);
   }
-  block.params = glm::vec4(m.g, exact ? 1.0f : 0.0f, static_cast<float>(desc_.raymarch_samples), 0.0f);
+  block.params = glm::vec4(m.g, exact ? 1.0f : 0.0f, static_cast<float>(desc_.raymarch_samples),
+                           airlight_only_ ? 1.0f : 0.0f);
   // In-scattering is proportional to sigma_s = albedo kappa_t, attenuation to kappa_t (the paper: albedo 1).
   block.albedo = glm::vec4(m.albedo, 1.0f);
 

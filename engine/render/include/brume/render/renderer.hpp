@@ -46,6 +46,9 @@ class Renderer {
   [[nodiscard]] std::vector<std::string_view> module_names() const;
 
   void set_exposure(float exposure) { desc_.exposure = exposure; }
+  // Debug view: the G-buffer drawn as lines (needs Capabilities::polygon_mode_line; else ignored).
+  void set_wireframe(bool on) { wireframe_ = on; }
+  [[nodiscard]] bool wireframe() const { return wireframe_; }
   [[nodiscard]] float exposure() const { return desc_.exposure; }
 
   // One frame: modules' extract, graph build, compile, execute. The FrameView's camera size
@@ -85,7 +88,8 @@ class Renderer {
   std::vector<ModuleSlot> modules_;
 
   rhi::SamplerHandle linear_clamp_, nearest_clamp_;
-  rhi::PipelineHandle gbuffer_pipeline_;
+  rhi::PipelineHandle gbuffer_pipeline_, gbuffer_wire_pipeline_;
+  bool wireframe_ = false;
   rhi::ShaderHandle gbuffer_shader_;
   FullscreenPipeline lighting_, tonemap_;
   rhi::TextureHandle output_;

@@ -57,6 +57,9 @@ class AirlightModule final : public render::RenderModule {
 
   // Switches between the analytic pass and the ray-marching reference (takes effect next frame).
   void set_method(AirlightMethod method, int raymarch_samples);
+  // Debug view: La alone (no surface radiance, no emission): what the fog itself adds.
+  void set_airlight_only(bool on) { airlight_only_ = on; }
+  [[nodiscard]] bool airlight_only() const { return airlight_only_; }
   [[nodiscard]] const AirlightModuleDesc& desc() const { return desc_; }
 
  private:
@@ -67,6 +70,7 @@ class AirlightModule final : public render::RenderModule {
   AirlightModuleDesc desc_;
   std::unique_ptr<Gpu> gpu_;
   double last_build_s_ = 0.0;
+  bool airlight_only_ = false;
 };
 
 }  // namespace brume::airlight
