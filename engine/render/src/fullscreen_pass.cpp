@@ -26,6 +26,19 @@ void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p) {
   p = {};
 }
 
+void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline) {
+  rhi::RenderPassDesc rp;
+  rp.framebuffer = framebuffer;
+  rp.colors[0].op = rhi::LoadOp::dont_care;
+  cl.begin_render_pass(rp);
+  cl.bind_pipeline(pipeline);
+}
+
+void draw_fullscreen(rhi::CommandList& cl) {
+  cl.draw(3);
+  cl.end_render_pass();
+}
+
 void bind_gbuffer(rhi::CommandList& cl, const graph::PassResources& res, const SceneGBuffer& g, rhi::SamplerHandle s) {
   cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(g.depth)), s);
   cl.bind_texture(BRUME_TEX_GBUFFER_NORMAL, texture_of(res.texture(g.normal)), s);

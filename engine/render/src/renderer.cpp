@@ -240,16 +240,11 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
       [pipeline, sampler, fbs, camera, lights](const LightingData& d, const graph::PassResources& res,
                                                 graph::ExecuteContext& ctx) {
         auto& cl = ctx.commands<rhi::CommandList>();
-        rhi::RenderPassDesc rp;
-        rp.framebuffer = fbs->get(d.framebuffer);
-        rp.colors[0].op = rhi::LoadOp::dont_care;
-        cl.begin_render_pass(rp);
-        cl.bind_pipeline(pipeline);
+        begin_fullscreen(cl, fbs->get(d.framebuffer), pipeline);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         bind_gbuffer(cl, res, d.gbuffer, sampler);
-        cl.draw(3);
-        cl.end_render_pass();
+        draw_fullscreen(cl);
       });
   (void)graph_->blackboard().add(SceneColor{data.color});
 }
@@ -272,15 +267,10 @@ void Renderer::add_tonemap_pass() {
       [pipeline, sampler, fbs, block](const TonemapData& d, const graph::PassResources& res,
                                       graph::ExecuteContext& ctx) {
         auto& cl = ctx.commands<rhi::CommandList>();
-        rhi::RenderPassDesc rp;
-        rp.framebuffer = fbs->get(d.framebuffer);
-        rp.colors[0].op = rhi::LoadOp::dont_care;
-        cl.begin_render_pass(rp);
-        cl.bind_pipeline(pipeline);
+        begin_fullscreen(cl, fbs->get(d.framebuffer), pipeline);
         cl.push_uniforms(BRUME_UBO_PASS, block);
         cl.bind_texture(BRUME_TEX_SCENE_COLOR, texture_of(res.texture(d.color)), sampler);
-        cl.draw(3);
-        cl.end_render_pass();
+        draw_fullscreen(cl);
       });
 }
 

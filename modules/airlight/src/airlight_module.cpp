@@ -254,11 +254,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
       [pipeline, nearest, linear, fbs, camera, lights, block](const ResolveData& d, const graph::PassResources& res,
                                                                graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
-        rhi::RenderPassDesc rp;
-        rp.framebuffer = fbs->get(d.framebuffer);
-        rp.colors[0].op = rhi::LoadOp::dont_care;
-        cl.begin_render_pass(rp);
-        cl.bind_pipeline(pipeline);
+        render::begin_fullscreen(cl, fbs->get(d.framebuffer), pipeline);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         cl.push_uniforms(BRUME_UBO_PASS, block);
@@ -268,8 +264,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.luts.h_hi)), linear);
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 2, render::texture_of(res.texture(d.luts.j_lo)), linear);
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 3, render::texture_of(res.texture(d.luts.j_hi)), linear);
-        cl.draw(3);
-        cl.end_render_pass();
+        render::draw_fullscreen(cl);
       });
   BRUME_TRY(graph.blackboard().add(render::SceneColor{data.color}));
   BRUME_TRY(graph.blackboard().add(data.luts));

@@ -20,6 +20,11 @@ struct FullscreenPipeline {
                                                                    rhi::StageSource fragment);
 void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p);
 
+// Opens a render pass on `framebuffer` (contents not loaded: the pass covers every pixel) and
+// binds `pipeline`; draw_fullscreen() draws the triangle and closes the pass.
+void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline);
+void draw_fullscreen(rhi::CommandList& cl);
+
 // Binds depth, normal, albedo, specular and emission at their BRUME_TEX_GBUFFER_* slots.
 void bind_gbuffer(rhi::CommandList& cl, const graph::PassResources& res, const SceneGBuffer& gbuffer,
                   rhi::SamplerHandle sampler);
