@@ -5,8 +5,9 @@ foreach(m airlight light_volumes sslpv clouds translucent_brdf)
   endif()
 endforeach()
 
-# The airlight module's frame-graph side (AirlightModule, airlight-resolve). Kept as its own library
-# while the CPU reference target is being finished; it will fold into brume_airlight.
+# The airlight module's frame-graph side (AirlightModule, airlight-resolve, airlight-raymarch), a
+# library of its own so the CPU reference (brume_airlight: math, tables, GLSL sources) stays free of
+# the render layer for tools and tests that only need the physics.
 if(TARGET brume_airlight AND TARGET brume_render)
   brume_add_library(brume_airlight_passes
     SOURCES airlight/src/airlight_module.cpp
