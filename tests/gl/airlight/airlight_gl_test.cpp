@@ -5,25 +5,17 @@
 #include <cmath>
 
 #include "airlight_gl_eval.hpp"
+#include "airlight_test_support.hpp"
 #include "brume/airlight/airlight_tabulated.hpp"
 #include "brume/math/rng.hpp"
 #include "brume/test/gl_context.hpp"
 #include "brume/test/reference_data.hpp"
 
 using namespace brume::airlight;
+using brume::airlight::test::ray_of;
 
 namespace {
 
-AirlightRay ray_of(const nlohmann::json& c) {
-  AirlightRay r;
-  r.dsv = c.at("dsv");
-  r.gamma = c.at("gamma");
-  r.kt = c.at("kt");
-  r.intensity = c.at("I0");
-  const auto& d = c.at("D");
-  r.length = d.is_string() ? std::numeric_limits<double>::infinity() : d.get<double>();
-  return r;
-}
 
 // Legendre H (512²) and J (64²×9), exact-HG tables for one g.
 AirlightTables tables_for(double g, bool with_j) {

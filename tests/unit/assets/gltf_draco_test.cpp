@@ -1,6 +1,7 @@
 // KHR_draco_mesh_compression: files our own Draco encoding writes decode to the same triangles;
 // a corrupt Draco stream is rejected with an error naming the primitive's extension.
 #include <catch2/catch.hpp>
+#include "brume/test/mesh_volume.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,6 +16,8 @@
 using namespace brume;
 using namespace brume::scene;
 using Catch::Matchers::Contains;
+
+using brume::test::signed_volume;
 
 namespace {
 
@@ -54,15 +57,6 @@ SceneData two_meshes() {
     s.nodes.push_back(n);
   }
   return s;
-}
-
-double signed_volume(const Primitive& p) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < p.indices.size(); t += 3) {
-    const glm::dvec3 a(p.positions[p.indices[t]]), b(p.positions[p.indices[t + 1]]), c(p.positions[p.indices[t + 2]]);
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
 }
 
 }  // namespace

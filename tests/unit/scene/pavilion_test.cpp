@@ -2,6 +2,7 @@
 // closed outward-facing columns (divergence theorem), lights inside their lanterns, and a default
 // camera path that keeps clear of the columns.
 #include <catch2/catch.hpp>
+#include "brume/test/mesh_volume.hpp"
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,8 @@
 
 using namespace brume::scene;
 
+using brume::test::signed_volume;
+
 namespace {
 
 const MeshData& mesh_named(const SceneData& s, const std::string& name) {
@@ -20,17 +23,6 @@ const MeshData& mesh_named(const SceneData& s, const std::string& name) {
     if (m.name == name) return m;
   FAIL("no mesh named " << name);
   return s.meshes.front();
-}
-
-// Signed volume by the divergence theorem: sum over triangles of det(a, b, c) / 6. Positive only
-// when the triangles wind counter-clockwise seen from outside.
-double signed_volume(const Primitive& p) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < p.indices.size(); t += 3) {
-    const glm::dvec3 a(p.positions[p.indices[t]]), b(p.positions[p.indices[t + 1]]), c(p.positions[p.indices[t + 2]]);
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Marching tetrahedra and the slime: a sampled sphere comes out closed, outward-facing and of
 // the right volume; the slime is deterministic, closed every frame, and changes topology.
 #include <catch2/catch.hpp>
+#include "brume/test/mesh_volume.hpp"
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
@@ -12,6 +13,8 @@
 #include "brume/scene/slime.hpp"
 
 using namespace brume::scene;
+
+using brume::test::signed_volume;
 
 namespace {
 
@@ -27,15 +30,6 @@ bool watertight(const Primitive& p) {
   for (const auto& [e, n] : directed)
     if (directed.find({e.second, e.first}) == directed.end()) return false;
   return true;
-}
-
-double signed_volume(const Primitive& p) {
-  double v = 0.0;
-  for (std::size_t t = 0; t < p.indices.size(); t += 3) {
-    const glm::dvec3 a(p.positions[p.indices[t]]), b(p.positions[p.indices[t + 1]]), c(p.positions[p.indices[t + 2]]);
-    v += glm::dot(a, glm::cross(b, c)) / 6.0;
-  }
-  return v;
 }
 
 // Connected components of the triangle graph (union-find over shared vertices).
