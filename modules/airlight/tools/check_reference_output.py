@@ -5,6 +5,7 @@ Bound: |La - ref| <= max(rel * ref, 1e-9). Exits 1 naming each failing case, 2 i
 """
 import argparse
 import json
+import os
 import subprocess
 import sys
 
@@ -14,6 +15,12 @@ ap.add_argument("--ref", required=True)
 ap.add_argument("--rel", type=float, required=True)
 ap.add_argument("args", nargs="*")
 a = ap.parse_args()
+# BRUME_REFERENCE_DIR moves ../shared/reference, as it does for the Catch2 suites.
+if os.environ.get("BRUME_REFERENCE_DIR"):
+    a.ref = os.path.join(os.environ["BRUME_REFERENCE_DIR"], os.path.basename(a.ref))
+if not os.path.isfile(a.ref):
+    print(f"reference file missing: {a.ref} (set BRUME_REFERENCE_DIR)")
+    sys.exit(1)
 run = subprocess.run([a.tool, "airlight", a.ref] + a.args, capture_output=True, text=True)
 if run.returncode != 0:
     print(f"brume-reference failed ({run.returncode}): {run.stderr}")
