@@ -24,6 +24,11 @@ function(brume_add_test_suite name)
 endfunction()
 
 add_subdirectory(support)
+# The reference values are copies of an independently computed set; a changed byte means a number
+# the tests trust was edited here (tests/data/reference/README.md).
+add_test(NAME data/reference/checksums COMMAND sha256sum --check --strict SHA256SUMS
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/reference)
+set_tests_properties(data/reference/checksums PROPERTIES LABELS null)
 if(BRUME_WITH_GL)
   add_subdirectory(gl)
 endif()

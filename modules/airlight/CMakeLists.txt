@@ -40,7 +40,7 @@ if(TARGET brume_airlight_gl_eval)
   target_compile_definitions(brume-reference PRIVATE BRUME_REFERENCE_WITH_GL=1)
 endif()
 if(BRUME_BUILD_TESTS)
-  set(_airlight_ref ${PROJECT_SOURCE_DIR}/../shared/reference/airlight_point_light.json)
+  set(_airlight_ref ${PROJECT_SOURCE_DIR}/tests/data/reference/airlight_point_light.json)
   set(_airlight_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_reference_output.py
     --tool $<TARGET_FILE:brume-reference> --ref ${_airlight_ref})
   # cpu: the double reference agrees with the file to 1e-8 (see tests/unit/airlight); tables/gl: the

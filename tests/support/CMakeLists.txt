@@ -1,4 +1,5 @@
-# Test helpers shared by every suite: paths to shared/reference, tolerance helpers.
+# Test helpers shared by every suite: the reference-data loader (tests/data/reference), abort checks,
+# mesh volumes.
 add_library(brume_test_support STATIC src/reference_data.cpp)
 target_include_directories(brume_test_support PUBLIC include)
 target_link_libraries(brume_test_support PUBLIC brume_base nlohmann_json::nlohmann_json Catch2::Catch2)

@@ -2,7 +2,7 @@
 //
 //   brume-reference airlight CASES.json [--phase exact|legendre] [--order N] [--path cpu|tables|gl]
 // cases: objects with dsv, gamma, kt, D (number or "inf"), g, I0 (the format of
-// ../shared/reference/airlight_point_light.json). --path cpu: the double CPU reference
+// tests/data/reference/airlight_point_light.json). --path cpu: the double CPU reference
 // (airlight_exact); tables: the float table path on the CPU; gl: the same GLSL on a headless
 // GL 4.5 context (llvmpipe in CI). Bad input exits 2 with a message naming the file, case and field.
 #include <cmath>

@@ -15,7 +15,7 @@ ap.add_argument("--ref", required=True)
 ap.add_argument("--rel", type=float, required=True)
 ap.add_argument("args", nargs="*")
 a = ap.parse_args()
-# BRUME_REFERENCE_DIR moves ../shared/reference, as it does for the Catch2 suites.
+# BRUME_REFERENCE_DIR replaces tests/data/reference, as it does for the Catch2 suites.
 if os.environ.get("BRUME_REFERENCE_DIR"):
     a.ref = os.path.join(os.environ["BRUME_REFERENCE_DIR"], os.path.basename(a.ref))
 if not os.path.isfile(a.ref):

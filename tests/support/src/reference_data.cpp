@@ -1,4 +1,5 @@
-// Reference-file loading for tests; BRUME_REFERENCE_DIR overrides where ../shared/reference is.
+// Reference-file loading for tests: tests/data/reference in the source tree, unless BRUME_REFERENCE_DIR
+// names another copy (to run the suites against a newer or a held-back set).
 #include "brume/test/reference_data.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,14 +11,15 @@ namespace brume::test {
 std::filesystem::path source_dir() { return std::filesystem::path(BRUME_SOURCE_DIR); }
 
 std::filesystem::path reference_dir() {
-  if (const char* env = std::getenv("BRUME_REFERENCE_DIR")) return env;
-  return source_dir().parent_path() / "shared" / "reference";
+  if (const char* env = std::getenv("BRUME_REFERENCE_DIR"); env != nullptr && *env != '\0') return env;
+  return source_dir() / "tests" / "data" / "reference";
 }
 
 nlohmann::json load_reference(const std::string& name) {
   const auto path = reference_dir() / name;
   std::ifstream in(path);
-  if (!in) FAIL("reference file missing: " << path.string() << " (set BRUME_REFERENCE_DIR)");
+  if (!in) FAIL("reference file missing: " << path.string()
+                                    << " (tests/data/reference, or the directory BRUME_REFERENCE_DIR names)");
   nlohmann::json j;
   try {
     in >> j;

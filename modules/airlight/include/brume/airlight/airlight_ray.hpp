@@ -1,6 +1,6 @@
 // One view ray against one point light in the angle form of Sun et al. / Hong et al., plus the phase it sees.
 //
-// Conventions (checked against ../shared/reference/airlight_point_light.json):
+// Conventions (checked against tests/data/reference/airlight_point_light.json):
 //  * viewer at the origin, light at distance dsv (m), γ = angle between the view direction and
 //    the direction to the light, the ray runs from 0 to `length` (m; +inf when nothing is hit);
 //  * h = dsv sin γ (closest approach), t = dsv cos γ (where it happens along the ray);

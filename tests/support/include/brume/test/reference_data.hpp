@@ -1,4 +1,4 @@
-// Loads ../shared/reference/*.json (beside the project root). A missing file FAILS the test, loudly.
+// Loads the reference values in tests/data/reference/*.json. A missing file FAILS the test, loudly.
 #pragma once
 
 #include <filesystem>
@@ -7,7 +7,8 @@
 
 namespace brume::test {
 
-// The project's source root (compiled in), and ../shared/reference beside it.
+// The project's source root (compiled in), and the reference directory: tests/data/reference, or
+// BRUME_REFERENCE_DIR when it is set and not empty.
 std::filesystem::path source_dir();
 std::filesystem::path reference_dir();
 
