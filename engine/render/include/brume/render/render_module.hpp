@@ -9,6 +9,7 @@
 #include "brume/render/frame_view.hpp"
 #include "brume/render/framebuffer_cache.hpp"
 #include "brume/render/gpu_scene.hpp"
+#include "brume/render/module_parameters.hpp"
 #include "brume/render/uniform_blocks.hpp"
 
 namespace brume::jobs {
@@ -56,6 +57,9 @@ class RenderModule {
 
   // Declares the module's passes for this frame, reading and adding blackboard entries.
   virtual Status add_passes(graph::FrameGraph& graph, const FrameView& view, ModuleContext& ctx) = 0;
+
+  // The module's tunable parameters, for hosts that list and change them by name; nullptr if none.
+  virtual ParameterSet* parameters() { return nullptr; }
 };
 
 }  // namespace brume::render
