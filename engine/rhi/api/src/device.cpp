@@ -151,6 +151,29 @@ Result<SamplerHandle> Device::create_sampler(const SamplerDesc& desc) {
 }
 
 // ---- shaders ----
+namespace {
+// The CPU twins must mirror the GLSL stages one to one, or the null device would rasterise
+// something other than what GL draws.
+Status check_cpu_raster_stages(const ShaderDesc& desc, std::string_view name) {
+  const CpuRasterStages& r = desc.cpu_raster;
+  if (r.empty()) return {};
+  if (!desc.compute.empty())
+    return rhi_error(ErrorCode::shader_mixed_stages, "ShaderDesc '{}': cpu_raster stages on a compute shader", name);
+  if (!desc.geometry.empty())
+    return rhi_error(ErrorCode::unsupported, "ShaderDesc '{}': cpu_raster with a geometry stage (not rasterised on the CPU)",
+                     name);
+  if (!r.vertex)
+    return rhi_error(ErrorCode::shader_no_stage, "ShaderDesc '{}': cpu_raster.fragment without cpu_raster.vertex", name);
+  if (desc.fragment.empty() != !r.fragment)
+    return rhi_error(ErrorCode::shader_no_stage, "ShaderDesc '{}': cpu_raster.fragment {} but the GLSL fragment stage is {}",
+                     name, r.fragment ? "given" : "missing", desc.fragment.empty() ? "empty" : "given");
+  if (r.varyings > kMaxVaryings)
+    return rhi_error(ErrorCode::unsupported, "ShaderDesc '{}': cpu_raster.varyings {} (at most {})", name, r.varyings,
+                     kMaxVaryings);
+  return {};
+}
+}  // namespace
+
 Result<ShaderHandle> Device::create_shader(const ShaderDesc& desc) {
   const auto name = or_unnamed(desc.name);
   const bool compute = !desc.compute.empty();
@@ -163,6 +186,7 @@ Result<ShaderHandle> Device::create_shader(const ShaderDesc& desc) {
   if (desc.cpu_kernel && !compute)
     return rhi_error(ErrorCode::shader_kernel_without_compute, "ShaderDesc '{}': cpu_kernel on a graphics shader",
                      name);
+  BRUME_TRY(check_cpu_raster_stages(desc, name));
   if (compute && !caps_.compute)
     return rhi_error(ErrorCode::unsupported, "ShaderDesc '{}': the device has no compute shaders", name);
   if (!desc.geometry.empty() && !caps_.geometry_shaders)
@@ -184,7 +208,7 @@ Result<ShaderHandle> Device::create_shader(const ShaderDesc& desc) {
                        name, local.x, local.y, local.z, caps_.max_compute_invocations);
   }
   ShaderInfo info{std::string(name), compute, !desc.geometry.empty(), !desc.fragment.empty(), local,
-                  desc.cpu_kernel};
+                  desc.cpu_kernel, desc.cpu_raster};
   const ShaderHandle h = shaders_.insert(std::move(info));
   ShaderDesc resolved = desc;
   resolved.local_size = local;

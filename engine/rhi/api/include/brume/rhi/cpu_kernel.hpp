@@ -19,6 +19,8 @@
 
 namespace brume::rhi {
 
+struct SamplerDesc;  // types.hpp
+
 struct Uint3 {
   std::uint32_t x = 0, y = 0, z = 0;
   friend constexpr bool operator==(Uint3, Uint3) = default;
@@ -62,6 +64,8 @@ struct KernelBindings {
   std::array<std::span<const std::byte>, 16> uniform_buffers{};
   std::array<KernelImage, 8> images{};     // storage images at the bound mip level
   std::array<KernelImage, 16> textures{};  // sampled textures, mip 0
+  // The sampler bound with textures[i] (cpu_sampling.hpp reads its filter and wrap); nullptr when unbound.
+  std::array<const SamplerDesc*, 16> samplers{};
 
   // Typed views; a binding that is missing or too small is a programming error of the kernel.
   template <class T>

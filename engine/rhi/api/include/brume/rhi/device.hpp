@@ -38,6 +38,7 @@ struct ShaderInfo {
   bool has_fragment = false;
   Uint3 local_size{};
   CpuKernel cpu_kernel{};
+  CpuRasterStages cpu_raster{};
 };
 struct PipelineInfo {
   std::string name{};

@@ -15,6 +15,7 @@
 
 #include "brume/base/handle.hpp"
 #include "brume/rhi/cpu_kernel.hpp"
+#include "brume/rhi/cpu_raster.hpp"
 
 namespace brume::rhi {
 
@@ -152,6 +153,8 @@ struct ShaderDesc {
   Uint3 local_size{0, 0, 0};
   // Compute only, optional: what the null device runs for each dispatch (see cpu_kernel.hpp).
   CpuKernel cpu_kernel{};
+  // Graphics only, optional: the vertex/fragment twins the null device rasterises with (cpu_raster.hpp).
+  CpuRasterStages cpu_raster{};
 };
 
 // ---- pipelines ----
