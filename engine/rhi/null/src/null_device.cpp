@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "brume/jobs/job_system.hpp"
+#include "null_raster.hpp"
 
 namespace brume::rhi {
 
@@ -258,6 +259,26 @@ class NullDeviceImpl final : public NullDevice {
     return img;
   }
 
+  // The pass's targets and viewport for the rasteriser (no host targets on the default framebuffer).
+  void set_pass_targets(null_raster::DrawState& s, const RenderPassDesc& d) {
+    s.color_count = 0;
+    s.depth = {};
+    s.target_width = s.target_height = 0;
+    s.viewport = d.viewport;
+    if (!d.framebuffer.valid()) return;
+    const FramebufferInfo& fb = *framebuffer_info(d.framebuffer);
+    const auto target = [&](const Attachment& a) {
+      return null_raster::Target{image_of(a.texture, a.mip), a.layered ? 0 : a.layer};
+    };
+    for (std::uint32_t k = 0; k < fb.color_count; ++k) s.colors[k] = target(fb.desc.colors[k]);
+    s.color_count = fb.color_count;
+    if (fb.desc.depth.texture.valid()) s.depth = target(fb.desc.depth);
+    s.target_width = fb.width;
+    s.target_height = fb.height;
+    if (s.viewport.width == 0) s.viewport.width = fb.width;
+    if (s.viewport.height == 0) s.viewport.height = fb.height;
+  }
+
   void clear_attachment(const Attachment& a, const std::array<float, 4>& value) {
     const KernelImage img = image_of(a.texture, a.mip);
     const std::uint32_t z0 = a.layered ? 0 : a.layer;
@@ -280,6 +301,7 @@ class NullDeviceImpl final : public NullDevice {
       timer_names_;
   std::uint64_t draws_ = 0;
   std::uint64_t dispatches_ = 0;
+  null_raster::Rasterizer rasterizer_{desc_.jobs};
 };
 
 Status NullDeviceImpl::backend_submit(const CommandList& list) {
@@ -298,12 +320,14 @@ Status NullDeviceImpl::backend_submit(const CommandList& list) {
   line("submit '{}' {} commands", list.name(), list.size());
   const PipelineInfo* pipeline = nullptr;
   KernelBindings bind;
+  null_raster::DrawState raster{};
   for (const Command& c : list.commands()) {
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
           if constexpr (std::is_same_v<T, cmd::BeginRenderPass>) {
             const RenderPassDesc& d = list.render_pass(x);
+            set_pass_targets(raster, d);
             std::string loads;
             if (d.framebuffer.valid()) {
               const FramebufferInfo& fb = *framebuffer_info(d.framebuffer);
@@ -335,8 +359,11 @@ Status NullDeviceImpl::backend_submit(const CommandList& list) {
             pipeline = pipeline_info(x.pipeline);
             fast_line("  bind_pipeline pip", pipeline_names_.of(x.pipeline.index));
           } else if constexpr (std::is_same_v<T, cmd::BindVertexBuffer>) {
+            raster.vertex_buffers[x.slot] = std::span<const std::byte>(buffers_[x.buffer.index]).subspan(x.offset);
             fast_line("  bind_vertex_buffer ", x.slot, " buf", buffer_names_.of(x.buffer.index), " +", x.offset);
           } else if constexpr (std::is_same_v<T, cmd::BindIndexBuffer>) {
+            raster.index_buffer = std::span<const std::byte>(buffers_[x.buffer.index]).subspan(x.offset);
+            raster.index_type = x.type;
             fast_line("  bind_index_buffer buf", buffer_names_.of(x.buffer.index), ' ',
                       x.type == IndexType::uint16 ? 16 : 32, " +", x.offset);
           } else if constexpr (std::is_same_v<T, cmd::BindUniformBuffer>) {
@@ -351,6 +378,7 @@ Status NullDeviceImpl::backend_submit(const CommandList& list) {
             line("  bind_storage_buffer {} buf{} +{} {}B", x.slot, buffer_names_.of(x.buffer.index), x.offset, size);
           } else if constexpr (std::is_same_v<T, cmd::BindTexture>) {
             bind.textures[x.slot] = image_of(x.texture, 0);
+            bind.samplers[x.slot] = sampler_desc(x.sampler);
             line("  bind_texture {} tex{} smp{}", x.slot, texture_names_.of(x.texture.index),
                  sampler_names_.of(x.sampler.index));
           } else if constexpr (std::is_same_v<T, cmd::BindImage>) {
@@ -361,14 +389,19 @@ Status NullDeviceImpl::backend_submit(const CommandList& list) {
             bind.uniform_buffers[x.slot] = list.bytes(x.data);
             line("  push_uniforms {} {}B #{:016x}", x.slot, x.data.size, fnv1a64(bytes_view(list.bytes(x.data))));
           } else if constexpr (std::is_same_v<T, cmd::SetViewport>) {
+            raster.viewport = x.viewport;
             line("  set_viewport {},{} {}x{}", x.viewport.x, x.viewport.y, x.viewport.width, x.viewport.height);
           } else if constexpr (std::is_same_v<T, cmd::Draw>) {
             ++draws_;
             fast_line("  draw ", x.vertex_count, ' ', x.instance_count, ' ', x.first_vertex, ' ', x.first_instance);
+            rasterizer_.draw(raster, pipeline->graphics, shader_info(pipeline->shader)->cpu_raster, bind,
+                             {x.vertex_count, x.instance_count, x.first_vertex, 0, x.first_instance, false});
           } else if constexpr (std::is_same_v<T, cmd::DrawIndexed>) {
             ++draws_;
             fast_line("  draw_indexed ", x.index_count, ' ', x.instance_count, ' ', x.first_index, ' ', x.base_vertex,
                       ' ', x.first_instance);
+            rasterizer_.draw(raster, pipeline->graphics, shader_info(pipeline->shader)->cpu_raster, bind,
+                             {x.index_count, x.instance_count, x.first_index, x.base_vertex, x.first_instance, true});
           } else if constexpr (std::is_same_v<T, cmd::Dispatch>) {
             ++dispatches_;
             line("  dispatch {}x{}x{}", x.groups.x, x.groups.y, x.groups.z);
