@@ -10,11 +10,11 @@ endforeach()
 # the render layer for tools and tests that only need the physics.
 if(TARGET brume_airlight AND TARGET brume_render)
   brume_add_library(brume_airlight_passes
-    SOURCES airlight/src/airlight_module.cpp
-    DEPS brume_airlight brume_render)
+    SOURCES airlight/src/airlight_module.cpp airlight/src/airlight_resolve_kernel.cpp
+    DEPS brume_airlight brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
     HEADER brume/airlight/airlight_passes_shaders.hpp
-    FILES airlight/shaders/airlight_resolve.frag airlight/shaders/airlight_raymarch.frag
+    FILES airlight/shaders/airlight_pass_inputs.glsl airlight/shaders/airlight_resolve.frag airlight/shaders/airlight_raymarch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
 endif()
 # Public airlight headers include the constants shared with GLSL: install them beside the headers.

@@ -1,19 +1,16 @@
 // xoshiro256** (Blackman & Vigna) with its state filled by SplitMix64, as its authors recommend.
 #include "brume/math/rng.hpp"
 
+#include "brume/math/split_mix64.hpp"
+
 namespace brume::math {
 namespace {
-std::uint64_t splitmix64(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 }  // namespace
 
 Rng::Rng(std::uint64_t seed) {
-  for (auto& s : s_) s = splitmix64(seed);
+  SplitMix64 seeder(seed);
+  for (auto& s : s_) s = seeder.next();
 }
 
 std::uint64_t Rng::next_u64() {

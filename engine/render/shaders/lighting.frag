@@ -1,12 +1,7 @@
 #version 450 core
 // Clear-air lighting of the G-buffer: inverse-square point lights, Phong (kd cos + ks cos^n).
 #include "render_common.glsl"
-
-layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
-layout(binding = BRUME_TEX_GBUFFER_NORMAL) uniform sampler2D t_normal;
-layout(binding = BRUME_TEX_GBUFFER_ALBEDO) uniform sampler2D t_albedo;
-layout(binding = BRUME_TEX_GBUFFER_SPECULAR) uniform sampler2D t_specular;
-layout(binding = BRUME_TEX_GBUFFER_EMISSION) uniform sampler2D t_emission;
+#include "gbuffer_inputs.glsl"
 
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;

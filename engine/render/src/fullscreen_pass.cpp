@@ -1,6 +1,8 @@
 // Full-screen pass helpers shared by the core passes and the modules' deferred passes.
 #include "brume/render/fullscreen_pass.hpp"
 
+#include <utility>
+
 #include "brume/graph/pass_builder.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
@@ -9,8 +11,11 @@
 namespace brume::render {
 
 Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
-                                                      rhi::StageSource fragment) {
-  auto shader = device.create_shader({.name = name, .vertex = fullscreen_vertex_stage(), .fragment = fragment});
+                                                      rhi::StageSource fragment, rhi::CpuFragmentKernel cpu_fragment) {
+  rhi::ShaderDesc desc{.name = name, .vertex = fullscreen_vertex_stage(), .fragment = fragment};
+  if (cpu_fragment)
+    desc.cpu_raster = {.vertex = rhi::fullscreen_vertex_kernel(), .fragment = std::move(cpu_fragment), .varyings = 1};
+  auto shader = device.create_shader(desc);
   BRUME_TRY(shader);
   auto pipeline = device.create_graphics_pipeline({.name = name, .shader = *shader});
   if (!pipeline) {
@@ -48,7 +53,9 @@ void bind_gbuffer(rhi::CommandList& cl, const graph::PassResources& res, const S
 }
 
 SceneGBuffer read_gbuffer(graph::PassBuilder& b, const SceneGBuffer& g) {
-  return {b.read(g.depth), b.read(g.normal), b.read(g.albedo), b.read(g.specular), b.read(g.emission)};
+  constexpr auto kSampled = graph::TextureUsage::sampled;
+  return {b.read(g.depth, kSampled), b.read(g.normal, kSampled), b.read(g.albedo, kSampled),
+          b.read(g.specular, kSampled), b.read(g.emission, kSampled)};
 }
 
 }  // namespace brume::render

@@ -5,23 +5,8 @@
 #define BRUME_AIRLIGHT_HARDWARE_FILTER 1
 #include "airlight_math.glsl"
 
-layout(binding = BRUME_TEX_GBUFFER_DEPTH) uniform sampler2D t_depth;
-layout(binding = BRUME_TEX_GBUFFER_NORMAL) uniform sampler2D t_normal;
-layout(binding = BRUME_TEX_GBUFFER_ALBEDO) uniform sampler2D t_albedo;
-layout(binding = BRUME_TEX_GBUFFER_SPECULAR) uniform sampler2D t_specular;
-layout(binding = BRUME_TEX_GBUFFER_EMISSION) uniform sampler2D t_emission;
-layout(binding = BRUME_TEX_MODULE_FIRST + 0) uniform sampler2D t_h_lo;
-layout(binding = BRUME_TEX_MODULE_FIRST + 1) uniform sampler2D t_h_hi;
-layout(binding = BRUME_TEX_MODULE_FIRST + 2) uniform sampler3D t_j_lo;
-layout(binding = BRUME_TEX_MODULE_FIRST + 3) uniform sampler3D t_j_hi;
-
-layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
-  vec4 u_kt;      // rgb: extinction per channel (1/m); w: 1 when all three are equal
-  vec4 u_w_lo;    // (2k+1) g^k, k = 0..3
-  vec4 u_w_hi;    // k = 4..7
-  vec4 u_params;  // x: g, y: 1 in exact mode, w: 1 = La only (debug view)
-  vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not)
-};
+#include "gbuffer_inputs.glsl"
+#include "airlight_pass_inputs.glsl"
 
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;

@@ -1,6 +1,6 @@
 // JobSystem: a fixed pool of workers with work stealing, parallel_for, job graphs, one pinned GL thread.
 //
-// CONTRACT (other areas code against these signatures; the implementation may add, never change):
+// Guarantees:
 //  * parallel_for(count, grain, fn): calls fn(begin, end) over [0, count) in chunks of `grain`
 //    (the last may be shorter). Chunk boundaries depend only on count and grain, never on the
 //    thread count or timing, so a kernel that writes out[i] from in[i] is bit-identical for 1, 2
@@ -12,7 +12,7 @@
 //  * JobSystemDesc{.worker_threads = 0} is serial mode: everything runs on the calling thread in
 //    submission order (deterministic, for tests and debugging).
 //
-// Additions (beyond the contract above):
+// Further guarantees:
 //  * Thread count: thread_count() = worker_threads + 1, the caller of wait()/parallel_for()
 //    helping. The pinned thread is not counted: it runs only pinned jobs.
 //  * pinned_thread = false: pinned jobs run on the thread that constructed the JobSystem (the

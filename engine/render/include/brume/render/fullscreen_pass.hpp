@@ -12,12 +12,15 @@
 namespace brume::render {
 
 // A full-screen triangle (fullscreen_vertex_stage()) with `fragment`; no depth, one target, replace.
+// With `cpu_fragment` the shader also carries its CPU twin (rhi::fullscreen_vertex_kernel() and
+// the kernel, v_uv as varying 0), so the null device rasterises the pass instead of only recording it.
 struct FullscreenPipeline {
   rhi::ShaderHandle shader;
   rhi::PipelineHandle pipeline;
 };
 [[nodiscard]] Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
-                                                                   rhi::StageSource fragment);
+                                                                   rhi::StageSource fragment,
+                                                                   rhi::CpuFragmentKernel cpu_fragment = {});
 void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p);
 
 // Opens a render pass on `framebuffer` (contents not loaded: the pass covers every pixel) and

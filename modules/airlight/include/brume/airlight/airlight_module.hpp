@@ -4,9 +4,11 @@
 // point light L = e^{−κt d_vp} (Lp,d + Lp,a) + La (Hong et al. Eq. 2), and publishes the result as
 // SceneColor (so the core clear-air lighting is skipped) and the tables as AirlightLuts (for the
 // light-volume technique, which needs the same antiderivative per light). κt and g change between
-// frames at no cost in `legendre` mode; `exact` mode rebuilds its tables when g changes.
+// frames at no cost in `legendre` mode; `exact` mode rebuilds its tables when g changes. On the
+// null device the pass runs its CPU twin (the module's float table path), so null frames have pixels.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -14,6 +16,7 @@
 #include "airlight_constants.h"
 #include "brume/airlight/airlight_params.hpp"
 #include "brume/graph/resource_handle.hpp"
+#include "brume/render/module_parameters.hpp"
 #include "brume/render/render_module.hpp"
 
 namespace brume::airlight {
@@ -30,9 +33,12 @@ struct AirlightLuts {
 // `raymarch_samples` samples and the exact HG phase, the reference it is measured against.
 enum class AirlightMethod { analytic, raymarch };
 
+inline constexpr int kMinRaymarchSamples = 1;
+inline constexpr int kMaxRaymarchSamples = 4096;
+
 struct AirlightModuleDesc {
   AirlightMethod method = AirlightMethod::analytic;
-  int raymarch_samples = 64;
+  int raymarch_samples = 64;  // kMinRaymarchSamples .. kMaxRaymarchSamples
   int h_size_a = BRUME_AIRLIGHT_H_SIZE_A;
   int h_size_b = BRUME_AIRLIGHT_H_SIZE_B;
   int j_size_a = BRUME_AIRLIGHT_J_SIZE_A;
@@ -43,7 +49,12 @@ struct AirlightModuleDesc {
 // The weights (2k+1) g^k for k = 0..7, zero above `order` (the CPU side of the paper's Sec. 3.4).
 [[nodiscard]] std::array<float, 8> legendre_weights(double g, int order);
 
-class AirlightModule final : public render::RenderModule {
+// Parameters (render::ParameterSet), the ones the sandbox panel shows:
+//   airlight.method            choice analytic | raymarch
+//   airlight.raymarch_samples  integer in [1, 4096] (used by raymarch)
+//   airlight.debug_view        choice full | airlight-only (La alone: what the fog itself adds)
+// The table sizes are fixed at init (building the tables takes about a second) and not listed.
+class AirlightModule final : public render::RenderModule, public render::ParameterSet {
  public:
   explicit AirlightModule(const AirlightModuleDesc& desc = {});
   ~AirlightModule() override;
@@ -51,11 +62,17 @@ class AirlightModule final : public render::RenderModule {
   [[nodiscard]] std::string_view name() const override { return "airlight"; }
   Status init(render::ModuleContext& ctx) override;
   Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx) override;
+  render::ParameterSet* parameters() override { return this; }
+
+  [[nodiscard]] std::vector<render::ParameterInfo> parameter_infos() const override;
+  [[nodiscard]] std::string parameter_value(std::string_view name) const override;
+  Status set_parameter(std::string_view name, std::string_view value) override;
 
   // Seconds the last table build took (Legendre at init; exact when g changed).
   [[nodiscard]] double last_table_build_s() const { return last_build_s_; }
 
-  // Switches between the analytic pass and the ray-marching reference (takes effect next frame).
+  // Switches between the analytic pass and the ray-marching reference (takes effect next frame);
+  // samples are clamped to [kMinRaymarchSamples, kMaxRaymarchSamples].
   void set_method(AirlightMethod method, int raymarch_samples);
   // Debug view: La alone (no surface radiance, no emission): what the fog itself adds.
   void set_airlight_only(bool on) { airlight_only_ = on; }
@@ -65,7 +82,7 @@ class AirlightModule final : public render::RenderModule {
  private:
   struct Gpu;
   Status ensure_exact_tables(render::ModuleContext& ctx, double g);
-  Status create_pipeline(render::ModuleContext& ctx);
+  Status create_pass(render::ModuleContext& ctx);
 
   AirlightModuleDesc desc_;
   std::unique_ptr<Gpu> gpu_;
