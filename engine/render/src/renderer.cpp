@@ -11,6 +11,7 @@
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/render_shaders.hpp"
 #include "brume/render/uniform_blocks.hpp"
+#include "core_cpu_kernels.hpp"
 
 namespace brume::render {
 namespace {
@@ -96,7 +97,8 @@ Status Renderer::init_core() {
 
   auto gs = device_.create_shader({.name = "scene-gbuffer",
                                    .vertex = stage(shaders::gbuffer_vert, shaders::gbuffer_vert_files),
-                                   .fragment = stage(shaders::gbuffer_frag, shaders::gbuffer_frag_files)});
+                                   .fragment = stage(shaders::gbuffer_frag, shaders::gbuffer_frag_files),
+                                   .cpu_raster = core_cpu::gbuffer_stages()});
   BRUME_TRY(gs);
   gbuffer_shader_ = *gs;
   rhi::GraphicsPipelineDesc gp;
@@ -119,11 +121,13 @@ Status Renderer::init_core() {
   }
 
   auto lighting = create_fullscreen_pipeline(device_, "scene-lighting",
-                                             stage(shaders::lighting_frag, shaders::lighting_frag_files));
+                                             stage(shaders::lighting_frag, shaders::lighting_frag_files),
+                                             core_cpu::lighting_fragment());
   BRUME_TRY(lighting);
   lighting_ = *lighting;
   auto tonemap = create_fullscreen_pipeline(device_, "scene-tonemap",
-                                            stage(shaders::tonemap_frag, shaders::tonemap_frag_files));
+                                            stage(shaders::tonemap_frag, shaders::tonemap_frag_files),
+                                            core_cpu::tonemap_fragment());
   BRUME_TRY(tonemap);
   tonemap_ = *tonemap;
 
