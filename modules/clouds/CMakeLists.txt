@@ -1,0 +1,24 @@
+# brume_clouds: technique 4 (Max et al. 2004). So far its numerical core: the diffusion equation on
+# voxel grids (assembly, red-black Gauss-Seidel, multigrid) and the `diffusion` reference tool.
+brume_add_library(brume_clouds
+  SOURCES src/diffusion_system.cpp src/red_black_gauss_seidel.cpp src/multigrid.cpp src/diffusion_solver.cpp
+    src/box_problem.cpp src/cloud_diffusion.cpp
+  DEPS brume_jobs brume_base glm::glm)
+
+# brume_clouds_reference: `brume-reference diffusion PROBLEM.json` as a function for the dispatcher.
+brume_add_library(brume_clouds_reference
+  SOURCES src/problem_json.cpp src/diffusion_reference.cpp
+  DEPS brume_clouds nlohmann_json::nlohmann_json)
+brume_add_executable(brume-clouds-reference SOURCES tools/brume_clouds_reference_main.cpp
+  DEPS brume_clouds_reference)
+
+if(BRUME_BUILD_TESTS)
+  # The tool on committed problems: the Dirichlet slab's exact 3-point solution, second-order
+  # convergence to the continuum slab and point source, and bad input.
+  add_test(NAME clouds/brume-clouds-reference/diffusion
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_diffusion_tool.py
+      --tool $<TARGET_FILE:brume-clouds-reference>
+      --problems ${CMAKE_CURRENT_SOURCE_DIR}/tools/problems
+      --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/diffusion.json)
+  set_tests_properties(clouds/brume-clouds-reference/diffusion PROPERTIES LABELS null)
+endif()
