@@ -11,14 +11,25 @@ using namespace brume;
 using namespace brume::rhi;
 using namespace brume::rhi::test;
 
-TEST_CASE("gl_context: create_gl_device refuses when no context is current", "[gl][rhi]") {
+BRUME_RHI_ERROR_TEST(gl_context, "gl_context: create_gl_device refuses when no context is current", "[gl][rhi]") {
   brume::test::gl_context().release_current();
   auto r = create_gl_device();
   brume::test::gl_context().make_current();
   REQUIRE(!r.ok());
-  CHECK(error_code(r.error()) == ErrorCode::gl_context);
+  CHECK(code_of(r) == ErrorCode::gl_context);
   INFO(r.error().message);
   CHECK(r.error().message.find("no OpenGL context is current") != std::string::npos);
+}
+
+TEST_CASE("Every code only the GL backend produces is produced by a test registered for it", "[gl][rhi]") {
+  // The null suite covers the rest of the catalogue the same way (rhi_error_cases.hpp).
+  for (ErrorCode c : all_error_codes()) {
+    if (!produced_by_gl_only(c)) continue;
+    INFO(to_string(c));
+    const CoverageResult r = run_error_cases(c);
+    CHECK(r.registered);
+    CHECK(r.produced);
+  }
 }
 
 TEST_CASE("The GL device reports GL 4.5 limits as capabilities", "[gl][rhi]") {
@@ -33,7 +44,7 @@ TEST_CASE("The GL device reports GL 4.5 limits as capabilities", "[gl][rhi]") {
   CHECK(dev->backend_name() == "gl");
 }
 
-TEST_CASE("shader_compile: the error names the shader, the included file and line, and quotes the line",
+BRUME_RHI_ERROR_TEST(shader_compile, "shader_compile: the error names the shader, the included file and line, and quotes the line",
           "[gl][rhi]") {
   // A resolved source as brume_add_shaders writes it: string 0 is the stage file, string 1 the
   // included lib.glsl, whose line 2 has the error.
@@ -50,7 +61,7 @@ TEST_CASE("shader_compile: the error names the shader, the included file and lin
   auto dev = make_gl_device();
   auto r = dev->create_shader({.name = "broken", .compute = {src, files}});
   REQUIRE(!r.ok());
-  CHECK(error_code(r.error()) == ErrorCode::shader_compile);
+  CHECK(code_of(r) == ErrorCode::shader_compile);
   INFO(r.error().message);
   CHECK(r.error().message.find("shader broken: lib.glsl:2: ") != std::string::npos);
   CHECK(r.error().message.find("\n  > float lib_bad() { return undefined_thing; }") != std::string::npos);
@@ -70,7 +81,7 @@ TEST_CASE("format_shader_log maps Mesa and NVIDIA log lines through the file tab
         "shader s: <fragment source 7>:1: error: x\nshader s (fragment): warning without location");
 }
 
-TEST_CASE("shader_link: a vertex/fragment interface mismatch fails the link with the program's name", "[gl][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_link, "shader_link: a vertex/fragment interface mismatch fails the link with the program's name", "[gl][rhi]") {
   auto dev = make_gl_device();
   constexpr std::string_view vs =
       "#version 450 core\nlayout(location = 0) out vec3 v;\nvoid main() { v = vec3(1.0); gl_Position = vec4(0.0); }\n";
@@ -79,16 +90,16 @@ TEST_CASE("shader_link: a vertex/fragment interface mismatch fails the link with
   auto r = dev->create_shader({.name = "mismatch", .vertex = {vs, {}}, .fragment = {fs, {}}});
   REQUIRE(!r.ok());
   INFO(r.error().message);
-  CHECK(error_code(r.error()) == ErrorCode::shader_link);
+  CHECK(code_of(r) == ErrorCode::shader_link);
   CHECK(r.error().message.find("shader mismatch: link failed") != std::string::npos);
 }
 
-TEST_CASE("shader_local_size: a ShaderDesc local size that contradicts the GLSL is rejected by GL", "[gl][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_local_size, "shader_local_size: a ShaderDesc local size that contradicts the GLSL is rejected by GL", "[gl][rhi]") {
   auto dev = make_gl_device();
   auto r = dev->create_shader(
       {.name = "cs", .compute = {test_shaders::parity_comp, test_shaders::parity_comp_files}, .local_size = {32, 1, 1}});
   REQUIRE(!r.ok());
-  CHECK(error_code(r.error()) == ErrorCode::shader_local_size);
+  CHECK(code_of(r) == ErrorCode::shader_local_size);
 }
 
 TEST_CASE("A timer around a render pass reports a positive GPU duration", "[gl][rhi]") {

@@ -103,7 +103,7 @@ TEST_CASE("Compute reads an SSBO, writes an r32ui image, a second pass loads it 
   const PipelineHandle pr = must(dev->create_compute_pipeline({.name = "read", .shader = read}));
   CommandList cl("compute");
   cl.bind_pipeline(pw);
-  cl.bind_storage_buffer(0, bin);
+  cl.bind_storage_buffer(0, bin, 0, 0, StorageAccess::read_only);
   cl.bind_image(0, img, 0, ImageAccess::write_only);
   cl.dispatch(2, 2);
   cl.barrier(BarrierFlags::image);
@@ -189,7 +189,7 @@ TEST_CASE("A 3-D texture of a linear function samples back that function under t
   const PipelineHandle pipe = must(dev->create_compute_pipeline({.name = "sample3d", .shader = cs}));
   CommandList cl("sample");
   cl.bind_pipeline(pipe);
-  cl.bind_storage_buffer(0, bp);
+  cl.bind_storage_buffer(0, bp, 0, 0, StorageAccess::read_only);
   cl.bind_storage_buffer(1, bo);
   cl.bind_texture(0, vol, smp);
   cl.dispatch(1);
@@ -205,8 +205,9 @@ TEST_CASE("A 3-D texture of a linear function samples back that function under t
   // Nearest filtering picks the containing texel: proves the test is sensitive to filtering.
   const SamplerHandle nearest = must(dev->create_sampler({.min_filter = Filter::nearest, .mag_filter = Filter::nearest}));
   CommandList cl2("nearest");
+  cl2.barrier(BarrierFlags::storage_buffer);  // its stores into `out` follow the first list's
   cl2.bind_pipeline(pipe);
-  cl2.bind_storage_buffer(0, bp);
+  cl2.bind_storage_buffer(0, bp, 0, 0, StorageAccess::read_only);
   cl2.bind_storage_buffer(1, bo);
   cl2.bind_texture(0, vol, nearest);
   cl2.dispatch(1);

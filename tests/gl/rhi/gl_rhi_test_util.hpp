@@ -1,4 +1,4 @@
-// Helpers of the GL RHI tests: a GL device for the suite's context and typed readbacks.
+// Helpers of the GL RHI tests: a GL device for the suite's context, typed readbacks, code_of and error-code tests.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brume/rhi/gl/gl_device.hpp"
+#include "../../unit/rhi/rhi_error_cases.hpp"
 
 namespace brume::rhi::test {
 

@@ -100,6 +100,7 @@ TEST_CASE("Diffusion of a linear field keeps it fixed; a point source spreads wi
   const PipelineHandle p = *dev->create_compute_pipeline({.name = "diffuse", .shader = s});
   auto step = [&] {
     CommandList cl("diffuse");
+    cl.barrier(BarrierFlags::image);  // this step's stores into b follow the previous step's
     cl.bind_pipeline(p);
     cl.bind_texture(0, a, smp);
     cl.bind_image(0, b);

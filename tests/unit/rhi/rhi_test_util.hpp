@@ -1,4 +1,4 @@
-// Helpers shared by the RHI null-device tests: byte views and "this call failed with exactly that code".
+// Helpers shared by the RHI null-device tests: byte views; code_of and error-code tests (rhi_error_cases.hpp).
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brume/rhi/errors.hpp"
+#include "rhi_error_cases.hpp"
 
 namespace brume::rhi::test {
 
@@ -22,19 +23,4 @@ std::vector<T> as_vector(const std::vector<std::byte>& b) {
   return out;
 }
 
-// The error's code, for CHECK(code_of(r) == ErrorCode::x); ErrorCode{0} when r succeeded.
-template <class R>
-ErrorCode code_of(const R& r) {
-  if (r.ok()) return ErrorCode{0};
-  INFO("message: " << r.error().message);
-  return error_code(r.error());
-}
-
 }  // namespace brume::rhi::test
-
-namespace Catch {
-template <>
-struct StringMaker<brume::rhi::ErrorCode> {
-  static std::string convert(brume::rhi::ErrorCode c) { return std::string(brume::rhi::to_string(c)); }
-};
-}  // namespace Catch

@@ -2,8 +2,8 @@
 //
 // The fact checked: validation sits above the backend and maps each misuse to its catalogue entry,
 // and a rejected call or list changes nothing. Backend-only codes (shader_compile, shader_link,
-// gl_context) are produced by the GL suite; gl_backend (driver failure on validated input) is not
-// producible on purpose and is listed as such below.
+// gl_context) are produced by the GL suite; gl_backend (driver failure on validated input) cannot
+// be provoked on purpose (rhi_error_cases.hpp lists both). missing_barrier: barrier_test.cpp.
 #include <algorithm>
 #include <limits>
 
@@ -12,7 +12,7 @@
 
 using namespace brume;
 using namespace brume::rhi;
-using brume::rhi::test::code_of;
+using namespace brume::rhi::test;
 
 namespace {
 
@@ -86,35 +86,26 @@ TEST_CASE("The catalogue lists every code once, with a name and a description", 
   CHECK(to_string(static_cast<ErrorCode>(1)) == "unknown");
 }
 
-TEST_CASE("Every catalogue code is covered by a test of this project", "[null][rhi]") {
-  // Kept by hand: adding a code without adding its test (here or in tests/gl/rhi) fails this case.
-  const std::vector<ErrorCode> tested = {
-      ErrorCode::stale_handle, ErrorCode::unsupported, ErrorCode::buffer_size_zero, ErrorCode::buffer_usage_none,
-      ErrorCode::buffer_initial_data_size, ErrorCode::buffer_range, ErrorCode::texture_extent_zero,
-      ErrorCode::texture_format_none, ErrorCode::texture_too_large, ErrorCode::texture_mip_levels,
-      ErrorCode::texture_cube_shape, ErrorCode::texture_depth_format_usage, ErrorCode::texture_region,
-      ErrorCode::data_size, ErrorCode::texture_layers, ErrorCode::texture_usage_none, ErrorCode::sampler_lod_range,
-      ErrorCode::sampler_anisotropy, ErrorCode::shader_no_stage, ErrorCode::shader_mixed_stages,
-      ErrorCode::shader_kernel_without_compute, ErrorCode::shader_local_size, ErrorCode::shader_compile /* gl */,
-      ErrorCode::shader_link /* gl */, ErrorCode::shader_no_kernel, ErrorCode::pipeline_shader_kind,
-      ErrorCode::pipeline_vertex_layout, ErrorCode::pipeline_color_targets, ErrorCode::framebuffer_empty,
-      ErrorCode::framebuffer_attachment, ErrorCode::framebuffer_size_mismatch, ErrorCode::framebuffer_color_gap,
-      ErrorCode::cmd_pass_state, ErrorCode::cmd_outside_pass, ErrorCode::cmd_inside_pass, ErrorCode::cmd_no_pipeline,
-      ErrorCode::cmd_binding_slot, ErrorCode::cmd_buffer_usage, ErrorCode::cmd_texture_usage,
-      ErrorCode::cmd_missing_binding, ErrorCode::cmd_dispatch_size, ErrorCode::cmd_debug_group,
-      ErrorCode::cmd_timer_state, ErrorCode::cmd_barrier_empty, ErrorCode::cmd_uniform_size,
-      ErrorCode::cmd_copy_mismatch, ErrorCode::cmd_framebuffer_mismatch, ErrorCode::gl_context /* gl */,
-  };
-  // Driver failures on validated input; no portable way to provoke one.
-  const std::vector<ErrorCode> untestable = {ErrorCode::gl_backend};
+TEST_CASE("Every catalogue code is produced by a test registered for it", "[null][rhi]") {
+  // The codes come from the X-macro; what counts as tested is what a registered body made the
+  // device return (observed by code_of). GL-only codes are checked the same way by the GL suite.
   for (ErrorCode c : all_error_codes()) {
+    if (produced_by_gl_only(c) || unprovokable(c)) continue;
     INFO(to_string(c));
-    CHECK((std::find(tested.begin(), tested.end(), c) != tested.end() ||
-           std::find(untestable.begin(), untestable.end(), c) != untestable.end()));
+    const CoverageResult r = run_error_cases(c);
+    CHECK(r.registered);
+    CHECK(r.produced);
   }
 }
 
-TEST_CASE("stale_handle: a destroyed buffer's handle is rejected, the slot's new occupant is not reachable by it",
+TEST_CASE("The coverage check fails for a code no registered test produces", "[null][rhi]") {
+  // Registered cases exist only for catalogue codes; a value outside the catalogue has none.
+  const CoverageResult r = run_error_cases(static_cast<ErrorCode>(3099));
+  CHECK(!r.registered);
+  CHECK(!r.produced);
+}
+
+BRUME_RHI_ERROR_TEST(stale_handle, "stale_handle: a destroyed buffer's handle is rejected, the slot's new occupant is not reachable by it",
           "[null][rhi]") {
   Fixture f;
   const BufferHandle old = *f.dev->create_buffer({.name = "a", .size = 16, .usage = BufferUsage::storage});
@@ -130,7 +121,7 @@ TEST_CASE("stale_handle: a destroyed buffer's handle is rejected, the slot's new
   CHECK(f.dev->buffer_info(reused)->size == 32);
 }
 
-TEST_CASE("unsupported: capabilities switched off reject compute, geometry, depth clamp, timers and windows",
+BRUME_RHI_ERROR_TEST(unsupported, "unsupported: capabilities switched off reject compute, geometry, depth clamp, timers and windows",
           "[null][rhi]") {
   Fixture f(Capabilities{.compute = false, .geometry_shaders = false, .timer_queries = false, .depth_clamp = false,
                          .polygon_mode_line = false});
@@ -148,24 +139,24 @@ TEST_CASE("unsupported: capabilities switched off reject compute, geometry, dept
   CHECK(f.submit(cl) == ErrorCode::unsupported);
 }
 
-TEST_CASE("buffer_size_zero", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(buffer_size_zero, "buffer_size_zero", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_buffer({.name = "z", .usage = BufferUsage::storage})) == ErrorCode::buffer_size_zero);
 }
 
-TEST_CASE("buffer_usage_none", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(buffer_usage_none, "buffer_usage_none", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_buffer({.name = "u", .size = 4})) == ErrorCode::buffer_usage_none);
 }
 
-TEST_CASE("buffer_initial_data_size", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(buffer_initial_data_size, "buffer_initial_data_size", "[null][rhi]") {
   Fixture f;
   const std::vector<std::byte> three(3);
   CHECK(code_of(f.dev->create_buffer({.name = "d", .size = 4, .usage = BufferUsage::vertex, .initial_data = three})) ==
         ErrorCode::buffer_initial_data_size);
 }
 
-TEST_CASE("buffer_range: updates, reads, binds and copies past the end, misaligned uniform offsets", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(buffer_range, "buffer_range: updates, reads, binds and copies past the end, misaligned uniform offsets", "[null][rhi]") {
   Fixture f;
   const std::vector<std::byte> eight(8);
   CHECK(code_of(f.dev->update_buffer(f.storage, 1020, eight)) == ErrorCode::buffer_range);
@@ -184,25 +175,25 @@ TEST_CASE("buffer_range: updates, reads, binds and copies past the end, misalign
   CHECK(f.submit(d) == ErrorCode::buffer_range);
 }
 
-TEST_CASE("texture_extent_zero", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_extent_zero, "texture_extent_zero", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_texture({.name = "t", .width = 4})) == ErrorCode::texture_extent_zero);
 }
 
-TEST_CASE("texture_format_none", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_format_none, "texture_format_none", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_texture({.name = "t", .format = Format::undefined, .width = 4, .height = 4})) ==
         ErrorCode::texture_format_none);
 }
 
-TEST_CASE("texture_too_large", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_too_large, "texture_too_large", "[null][rhi]") {
   Fixture f(Capabilities{.max_texture_size_3d = 64});
   CHECK(code_of(f.dev->create_texture({.name = "t", .type = TextureType::tex3d, .width = 8, .height = 8,
                                        .depth_or_layers = 65})) == ErrorCode::texture_too_large);
   CHECK(code_of(f.dev->create_texture({.name = "t", .width = 16385, .height = 1})) == ErrorCode::texture_too_large);
 }
 
-TEST_CASE("texture_mip_levels: 0 or more levels than the full chain", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_mip_levels, "texture_mip_levels: 0 or more levels than the full chain", "[null][rhi]") {
   Fixture f;
   // A 16x4 texture has levels 16, 8, 4, 2, 1: five, so six is one too many.
   CHECK(code_of(f.dev->create_texture({.name = "t", .width = 16, .height = 4, .mip_levels = 6})) ==
@@ -212,7 +203,7 @@ TEST_CASE("texture_mip_levels: 0 or more levels than the full chain", "[null][rh
   CHECK(f.dev->create_texture({.name = "t", .width = 16, .height = 4, .mip_levels = 5}).ok());
 }
 
-TEST_CASE("texture_cube_shape", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_cube_shape, "texture_cube_shape", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_texture({.name = "c", .type = TextureType::cube, .width = 8, .height = 4,
                                        .depth_or_layers = 6})) == ErrorCode::texture_cube_shape);
@@ -220,7 +211,7 @@ TEST_CASE("texture_cube_shape", "[null][rhi]") {
         ErrorCode::texture_cube_shape);
 }
 
-TEST_CASE("texture_depth_format_usage", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_depth_format_usage, "texture_depth_format_usage", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_texture({.name = "d", .type = TextureType::tex3d, .format = Format::depth24, .width = 4,
                                        .height = 4, .depth_or_layers = 4})) == ErrorCode::texture_depth_format_usage);
@@ -228,7 +219,7 @@ TEST_CASE("texture_depth_format_usage", "[null][rhi]") {
                                        .usage = TextureUsage::storage})) == ErrorCode::texture_depth_format_usage);
 }
 
-TEST_CASE("texture_region: outside the mip level or a missing mip", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_region, "texture_region: outside the mip level or a missing mip", "[null][rhi]") {
   Fixture f;
   // mip 1 of a 16x16 texture is 8x8.
   CHECK(code_of(f.dev->read_texture(f.sampled, {.mip = 1, .x = 4, .width = 5})) == ErrorCode::texture_region);
@@ -238,13 +229,13 @@ TEST_CASE("texture_region: outside the mip level or a missing mip", "[null][rhi]
   CHECK(f.submit(cl) == ErrorCode::texture_region);
 }
 
-TEST_CASE("data_size", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(data_size, "data_size", "[null][rhi]") {
   Fixture f;
   const std::vector<std::byte> wrong(16 * 16 * 4 - 1);
   CHECK(code_of(f.dev->update_texture(f.sampled, {}, wrong)) == ErrorCode::data_size);
 }
 
-TEST_CASE("texture_layers", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_layers, "texture_layers", "[null][rhi]") {
   Fixture f(Capabilities{.max_array_layers = 8});
   CHECK(code_of(f.dev->create_texture({.name = "t", .width = 4, .height = 4, .depth_or_layers = 2})) ==
         ErrorCode::texture_layers);
@@ -252,44 +243,44 @@ TEST_CASE("texture_layers", "[null][rhi]") {
                                        .depth_or_layers = 9})) == ErrorCode::texture_layers);
 }
 
-TEST_CASE("texture_usage_none", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(texture_usage_none, "texture_usage_none", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_texture({.name = "t", .width = 4, .height = 4, .usage = TextureUsage::none})) ==
         ErrorCode::texture_usage_none);
 }
 
-TEST_CASE("sampler_lod_range", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(sampler_lod_range, "sampler_lod_range", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_sampler({.min_lod = 2.0f, .max_lod = 1.0f})) == ErrorCode::sampler_lod_range);
   CHECK(code_of(f.dev->create_sampler({.max_lod = std::numeric_limits<float>::quiet_NaN()})) ==
         ErrorCode::sampler_lod_range);
 }
 
-TEST_CASE("sampler_anisotropy", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(sampler_anisotropy, "sampler_anisotropy", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_sampler({.max_anisotropy = 0.5f})) == ErrorCode::sampler_anisotropy);
   CHECK(code_of(f.dev->create_sampler({.max_anisotropy = 17.0f})) == ErrorCode::sampler_anisotropy);
 }
 
-TEST_CASE("shader_no_stage", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_no_stage, "shader_no_stage", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_shader({.name = "s"})) == ErrorCode::shader_no_stage);
   CHECK(code_of(f.dev->create_shader({.name = "s", .fragment = {kFragment, {}}})) == ErrorCode::shader_no_stage);
 }
 
-TEST_CASE("shader_mixed_stages", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_mixed_stages, "shader_mixed_stages", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_shader({.name = "s", .vertex = {kVertex, {}}, .compute = {kCompute, {}}})) ==
         ErrorCode::shader_mixed_stages);
 }
 
-TEST_CASE("shader_kernel_without_compute", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_kernel_without_compute, "shader_kernel_without_compute", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_shader({.name = "s", .vertex = {kVertex, {}}, .cpu_kernel = noop_kernel})) ==
         ErrorCode::shader_kernel_without_compute);
 }
 
-TEST_CASE("shader_local_size: not a literal, zero, or above the device limit", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_local_size, "shader_local_size: not a literal, zero, or above the device limit", "[null][rhi]") {
   Fixture f;
   constexpr std::string_view kNamed = "#version 450 core\nlayout(local_size_x = kGroup) in;\nvoid main() {}\n";
   CHECK(code_of(f.dev->create_shader({.name = "s", .compute = {kNamed, {}}})) == ErrorCode::shader_local_size);
@@ -306,7 +297,7 @@ TEST_CASE("shader_local_size: not a literal, zero, or above the device limit", "
   CHECK(f.dev->shader_info(*s)->local_size == Uint3{4, 3, 2});
 }
 
-TEST_CASE("shader_no_kernel: the null device cannot run a compute shader without a CPU kernel", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(shader_no_kernel, "shader_no_kernel: the null device cannot run a compute shader without a CPU kernel", "[null][rhi]") {
   Fixture f;
   const ShaderHandle s = *f.dev->create_shader({.name = "gpu-only", .compute = {kCompute, {}}});
   const PipelineHandle p = *f.dev->create_compute_pipeline({.name = "gpu-only", .shader = s});
@@ -316,13 +307,13 @@ TEST_CASE("shader_no_kernel: the null device cannot run a compute shader without
   CHECK(f.submit(cl) == ErrorCode::shader_no_kernel);
 }
 
-TEST_CASE("pipeline_shader_kind", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(pipeline_shader_kind, "pipeline_shader_kind", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_graphics_pipeline({.shader = f.cs})) == ErrorCode::pipeline_shader_kind);
   CHECK(code_of(f.dev->create_compute_pipeline({.shader = f.gfx})) == ErrorCode::pipeline_shader_kind);
 }
 
-TEST_CASE("pipeline_vertex_layout: attribute past its stride or on a slot without stride", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(pipeline_vertex_layout, "pipeline_vertex_layout: attribute past its stride or on a slot without stride", "[null][rhi]") {
   Fixture f;
   GraphicsPipelineDesc d{.name = "p", .shader = f.gfx};
   d.vertex_layout.attributes[1] = {VertexFormat::float4, 0, 4};
@@ -334,18 +325,18 @@ TEST_CASE("pipeline_vertex_layout: attribute past its stride or on a slot withou
   CHECK(code_of(f.dev->create_graphics_pipeline(d)) == ErrorCode::pipeline_vertex_layout);
 }
 
-TEST_CASE("pipeline_color_targets", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(pipeline_color_targets, "pipeline_color_targets", "[null][rhi]") {
   Fixture f(Capabilities{.max_color_targets = 4});
   CHECK(code_of(f.dev->create_graphics_pipeline({.shader = f.gfx, .color_targets = 5})) ==
         ErrorCode::pipeline_color_targets);
 }
 
-TEST_CASE("framebuffer_empty", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(framebuffer_empty, "framebuffer_empty", "[null][rhi]") {
   Fixture f;
   CHECK(code_of(f.dev->create_framebuffer({.name = "e"})) == ErrorCode::framebuffer_empty);
 }
 
-TEST_CASE("framebuffer_attachment: usage, aspect, mip and layer", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(framebuffer_attachment, "framebuffer_attachment: usage, aspect, mip and layer", "[null][rhi]") {
   Fixture f;
   FramebufferDesc d{.name = "f"};
   d.colors[0] = {f.sampled};  // no render_target usage
@@ -361,7 +352,7 @@ TEST_CASE("framebuffer_attachment: usage, aspect, mip and layer", "[null][rhi]")
   CHECK(code_of(f.dev->create_framebuffer(d)) == ErrorCode::framebuffer_attachment);
 }
 
-TEST_CASE("framebuffer_size_mismatch", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(framebuffer_size_mismatch, "framebuffer_size_mismatch", "[null][rhi]") {
   Fixture f;
   FramebufferDesc d{.name = "f"};
   d.colors[0] = {f.color};
@@ -369,7 +360,7 @@ TEST_CASE("framebuffer_size_mismatch", "[null][rhi]") {
   CHECK(code_of(f.dev->create_framebuffer(d)) == ErrorCode::framebuffer_size_mismatch);
 }
 
-TEST_CASE("framebuffer_color_gap", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(framebuffer_color_gap, "framebuffer_color_gap", "[null][rhi]") {
   Fixture f(Capabilities{.max_color_targets = 2});
   FramebufferDesc d{.name = "f"};
   d.colors[1] = {f.color};  // colors[0] empty
@@ -383,7 +374,7 @@ TEST_CASE("framebuffer_color_gap", "[null][rhi]") {
   CHECK(code_of(f.dev->create_framebuffer(three)) == ErrorCode::framebuffer_color_gap);
 }
 
-TEST_CASE("cmd_pass_state: nested begin, end without begin, pass left open", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_pass_state, "cmd_pass_state: nested begin, end without begin, pass left open", "[null][rhi]") {
   Fixture f;
   CommandList nested("nested");
   nested.begin_render_pass(f.pass());
@@ -397,7 +388,7 @@ TEST_CASE("cmd_pass_state: nested begin, end without begin, pass left open", "[n
   CHECK(f.submit(open) == ErrorCode::cmd_pass_state);
 }
 
-TEST_CASE("cmd_outside_pass", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_outside_pass, "cmd_outside_pass", "[null][rhi]") {
   Fixture f;
   CommandList cl("outside");
   cl.bind_pipeline(f.gpipe);
@@ -408,7 +399,7 @@ TEST_CASE("cmd_outside_pass", "[null][rhi]") {
   CHECK(f.submit(vp) == ErrorCode::cmd_outside_pass);
 }
 
-TEST_CASE("cmd_inside_pass", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_inside_pass, "cmd_inside_pass", "[null][rhi]") {
   Fixture f;
   CommandList cl("inside");
   cl.begin_render_pass(f.pass());
@@ -418,7 +409,7 @@ TEST_CASE("cmd_inside_pass", "[null][rhi]") {
   CHECK(f.submit(cl) == ErrorCode::cmd_inside_pass);
 }
 
-TEST_CASE("cmd_no_pipeline: no pipeline, or one of the other kind", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_no_pipeline, "cmd_no_pipeline: no pipeline, or one of the other kind", "[null][rhi]") {
   Fixture f;
   CommandList a("none");
   a.dispatch(1);
@@ -435,7 +426,7 @@ TEST_CASE("cmd_no_pipeline: no pipeline, or one of the other kind", "[null][rhi]
   CHECK(f.submit(c) == ErrorCode::cmd_no_pipeline);
 }
 
-TEST_CASE("cmd_binding_slot", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_binding_slot, "cmd_binding_slot", "[null][rhi]") {
   Fixture f;
   CommandList a("storage");
   a.bind_storage_buffer(16, f.storage);
@@ -448,7 +439,7 @@ TEST_CASE("cmd_binding_slot", "[null][rhi]") {
   CHECK(f.submit(c) == ErrorCode::cmd_binding_slot);
 }
 
-TEST_CASE("cmd_buffer_usage", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_buffer_usage, "cmd_buffer_usage", "[null][rhi]") {
   Fixture f;
   CommandList a("uniform as storage");
   a.bind_storage_buffer(0, f.uniform);
@@ -458,7 +449,7 @@ TEST_CASE("cmd_buffer_usage", "[null][rhi]") {
   CHECK(f.submit(b) == ErrorCode::cmd_buffer_usage);
 }
 
-TEST_CASE("cmd_texture_usage: usage flags, integer texture with linear filter, comparison on colour", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_texture_usage, "cmd_texture_usage: usage flags, integer texture with linear filter, comparison on colour", "[null][rhi]") {
   Fixture f;
   CommandList a("image without storage");
   a.bind_image(0, f.sampled);
@@ -478,7 +469,7 @@ TEST_CASE("cmd_texture_usage: usage flags, integer texture with linear filter, c
   CHECK(f.submit(d) == ErrorCode::cmd_texture_usage);
 }
 
-TEST_CASE("cmd_missing_binding: vertex buffer the layout reads, index buffer of an indexed draw", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_missing_binding, "cmd_missing_binding: vertex buffer the layout reads, index buffer of an indexed draw", "[null][rhi]") {
   Fixture f;
   CommandList a("no vb");
   a.begin_render_pass(f.pass());
@@ -494,7 +485,7 @@ TEST_CASE("cmd_missing_binding: vertex buffer the layout reads, index buffer of 
   CHECK(f.submit(b) == ErrorCode::cmd_missing_binding);
 }
 
-TEST_CASE("cmd_dispatch_size", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_dispatch_size, "cmd_dispatch_size", "[null][rhi]") {
   Fixture f;
   CommandList a("zero");
   a.bind_pipeline(f.cpipe);
@@ -510,7 +501,7 @@ TEST_CASE("cmd_dispatch_size", "[null][rhi]") {
   CHECK(f.submit(c) == ErrorCode::cmd_dispatch_size);
 }
 
-TEST_CASE("cmd_debug_group", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_debug_group, "cmd_debug_group", "[null][rhi]") {
   Fixture f;
   CommandList a("pop");
   a.pop_debug_group();
@@ -520,7 +511,7 @@ TEST_CASE("cmd_debug_group", "[null][rhi]") {
   CHECK(f.submit(b) == ErrorCode::cmd_debug_group);
 }
 
-TEST_CASE("cmd_timer_state", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_timer_state, "cmd_timer_state", "[null][rhi]") {
   Fixture f;
   CommandList a("end");
   a.end_timer(f.timer);
@@ -545,14 +536,14 @@ TEST_CASE("cmd_timer_state", "[null][rhi]") {
   CHECK(f.submit(d) == ErrorCode{0});
 }
 
-TEST_CASE("cmd_barrier_empty", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_barrier_empty, "cmd_barrier_empty", "[null][rhi]") {
   Fixture f;
   CommandList cl("barrier");
   cl.barrier(BarrierFlags::none);
   CHECK(f.submit(cl) == ErrorCode::cmd_barrier_empty);
 }
 
-TEST_CASE("cmd_uniform_size", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_uniform_size, "cmd_uniform_size", "[null][rhi]") {
   Fixture f(Capabilities{.max_uniform_block_size = 256});
   CommandList a("empty push");
   a.push_uniforms(0, std::span<const std::byte>{});
@@ -562,7 +553,7 @@ TEST_CASE("cmd_uniform_size", "[null][rhi]") {
   CHECK(f.submit(b) == ErrorCode::cmd_uniform_size);
 }
 
-TEST_CASE("cmd_copy_mismatch: formats differ or the copy does not fit", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_copy_mismatch, "cmd_copy_mismatch: formats differ or the copy does not fit", "[null][rhi]") {
   Fixture f;
   CommandList a("formats");
   a.copy_texture(f.sampled, {}, f.storage_image);
@@ -572,7 +563,7 @@ TEST_CASE("cmd_copy_mismatch: formats differ or the copy does not fit", "[null][
   CHECK(f.submit(b) == ErrorCode::cmd_copy_mismatch);
 }
 
-TEST_CASE("cmd_framebuffer_mismatch: too many pipeline targets, sampling an attachment", "[null][rhi]") {
+BRUME_RHI_ERROR_TEST(cmd_framebuffer_mismatch, "cmd_framebuffer_mismatch: too many pipeline targets, sampling an attachment", "[null][rhi]") {
   Fixture f;
   const PipelineHandle two = *f.dev->create_graphics_pipeline({.shader = f.gfx, .color_targets = 2});
   CommandList a("targets");

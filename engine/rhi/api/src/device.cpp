@@ -351,12 +351,21 @@ Result<TimerHandle> Device::create_timer(std::string_view name) {
 }
 
 // ---- destroy ----
+namespace {
+// A destroyed resource's pending stores die with it (its index may be reused).
+void forget_writes(WriteTracker& w, BufferHandle h) { w.forget(WriteTracker::Kind::buffer, h.index); }
+void forget_writes(WriteTracker& w, TextureHandle h) { w.forget(WriteTracker::Kind::texture, h.index); }
+template <class H>
+void forget_writes(WriteTracker&, H) {}
+}  // namespace
+
 #define BRUME_RHI_DESTROY(Type, pool, what)                                                           \
   Status Device::destroy(Type h) {                                                                     \
     if (!pool.contains(h))                                                                             \
       return rhi_error(ErrorCode::stale_handle, "destroy(" what "): stale or invalid handle {}:{}", h.index, \
                        h.generation);                                                                  \
     backend_destroy(h);                                                                                \
+    forget_writes(writes_, h);                                                                         \
     pool.erase(h);                                                                                     \
     return {};                                                                                         \
   }
@@ -432,10 +441,13 @@ Result<std::vector<std::byte>> Device::read_texture(TextureHandle h, const Textu
 }
 
 Status Device::submit(const CommandList& list) {
-  BRUME_TRY(validate(list));
+  WriteTracker writes = writes_;  // committed only when the list executes
+  BRUME_TRY(validate(list, writes));
+  BRUME_TRY(backend_submit(list));
   for (const Command& c : list.commands())
     if (const auto* e = std::get_if<cmd::EndTimer>(&c)) timer_submitted_[e->timer.index] = true;
-  return backend_submit(list);
+  writes_ = std::move(writes);
+  return {};
 }
 
 Status Device::begin_timer(TimerHandle h) {

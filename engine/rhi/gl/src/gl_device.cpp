@@ -71,6 +71,8 @@ void GlDevice::backend_destroy(BufferHandle h) {
   buffers_[h.index] = 0;
 }
 Status GlDevice::backend_update_buffer(BufferHandle h, std::uint64_t offset, std::span<const std::byte> data) {
+  // Immediate transfers are ordered after every submitted list, shader stores included.
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glNamedBufferSubData(buffers_[h.index], static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(data.size()),
                        data.data());
   return {};
@@ -111,6 +113,7 @@ void GlDevice::backend_destroy(TextureHandle h) {
 Status GlDevice::backend_update_texture(TextureHandle h, const TextureRegion& r, std::span<const std::byte> data) {
   const GlTexture& t = textures_[h.index];
   const auto mip = static_cast<GLint>(r.mip);
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);  // ordered after shader stores of submitted lists
   if (t.target == GL_TEXTURE_2D)
     glTextureSubImage2D(t.id, mip, static_cast<GLint>(r.x), static_cast<GLint>(r.y), static_cast<GLsizei>(r.width),
                         static_cast<GLsizei>(r.height), t.format.format, t.format.type, data.data());

@@ -71,6 +71,7 @@ class GlDevice final : public Device {
   }
 
  private:
+  struct Executor;
   template <class T>
   static T& slot(std::vector<T>& v, std::uint32_t index) {
     if (v.size() <= index) v.resize(index + 1);

@@ -42,12 +42,14 @@ class CommandList {
   void bind_uniform_buffer(std::uint32_t slot, BufferHandle b, std::uint64_t offset = 0, std::uint64_t size = 0) {
     add(cmd::BindUniformBuffer{slot, b, offset, size});
   }
-  void bind_storage_buffer(std::uint32_t slot, BufferHandle b, std::uint64_t offset = 0, std::uint64_t size = 0) {
-    add(cmd::BindStorageBuffer{slot, b, offset, size});
+  // access: read_only bindings are not writes (no barrier needed before the buffer's next use).
+  void bind_storage_buffer(std::uint32_t slot, BufferHandle b, std::uint64_t offset = 0, std::uint64_t size = 0,
+                           StorageAccess access = StorageAccess::read_write) {
+    add(cmd::BindStorageBuffer{slot, b, offset, size, access});
   }
   void bind_texture(std::uint32_t slot, TextureHandle t, SamplerHandle s) { add(cmd::BindTexture{slot, t, s}); }
   void bind_image(std::uint32_t slot, TextureHandle t, std::uint32_t mip = 0,
-                  ImageAccess access = ImageAccess::read_write) {
+                  StorageAccess access = StorageAccess::read_write) {
     add(cmd::BindImage{slot, t, mip, access});
   }
   // Small per-pass parameters: the bytes are copied now and bound as uniform block `slot`.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 
 #include "brume/rhi/types.hpp"
@@ -26,9 +27,9 @@ struct BindVertexBuffer { std::uint32_t slot; BufferHandle buffer; std::uint64_t
 struct BindIndexBuffer { BufferHandle buffer; IndexType type; std::uint64_t offset; };
 // size 0 = from offset to the end of the buffer.
 struct BindUniformBuffer { std::uint32_t slot; BufferHandle buffer; std::uint64_t offset; std::uint64_t size; };
-struct BindStorageBuffer { std::uint32_t slot; BufferHandle buffer; std::uint64_t offset; std::uint64_t size; };
+struct BindStorageBuffer { std::uint32_t slot; BufferHandle buffer; std::uint64_t offset; std::uint64_t size; StorageAccess access; };
 struct BindTexture { std::uint32_t slot; TextureHandle texture; SamplerHandle sampler; };
-struct BindImage { std::uint32_t slot; TextureHandle texture; std::uint32_t mip; ImageAccess access; };
+struct BindImage { std::uint32_t slot; TextureHandle texture; std::uint32_t mip; StorageAccess access; };
 struct PushUniforms { std::uint32_t slot; InlineBytes data; };
 struct SetViewport { Viewport viewport; };
 struct Draw { std::uint32_t vertex_count, instance_count, first_vertex, first_instance; };
@@ -57,5 +58,32 @@ static_assert(sizeof(Command) <= 72, "a command grew: move its bulky part out of
 
 // "begin_render_pass", "draw", ... (used in error messages and traces).
 [[nodiscard]] std::string_view command_name(const Command& c);
+
+// ---- executors ----
+// A command executor (validation, each backend) is a type with one operator() per command.
+// visit_command refuses, at compile time, an executor that lacks a handler for some alternative
+// of Command, or that has a catch-all (a template or `auto` parameter would accept a command
+// added later and silently do nothing with it).
+namespace detail {
+struct NotACommand {};
+template <class Executor, class Variant>
+inline constexpr bool handles_all = false;
+template <class Executor, class... Cs>
+inline constexpr bool handles_all<Executor, std::variant<Cs...>> = (std::is_invocable_v<Executor&, const Cs&> && ...);
+}  // namespace detail
+
+template <class Executor>
+inline constexpr bool handles_every_command = detail::handles_all<Executor, Command>;
+template <class Executor>
+inline constexpr bool has_catch_all_handler = std::is_invocable_v<Executor&, const detail::NotACommand&>;
+
+template <class Executor>
+decltype(auto) visit_command(Executor& executor, const Command& c) {
+  static_assert(handles_every_command<Executor>,
+                "rhi command executor: an operator() is missing for some alternative of rhi::Command");
+  static_assert(!has_catch_all_handler<Executor>,
+                "rhi command executor: a catch-all operator() would skip unknown commands; give one per command");
+  return std::visit(executor, c);
+}
 
 }  // namespace brume::rhi

@@ -27,6 +27,7 @@
 #include "brume/rhi/command_list.hpp"
 #include "brume/rhi/errors.hpp"
 #include "brume/rhi/types.hpp"
+#include "brume/rhi/write_tracker.hpp"
 
 namespace brume::rhi {
 
@@ -158,7 +159,9 @@ class Device {
   void destroy_all();
 
  private:
-  Status validate(const CommandList& list) const;
+  struct CommandValidator;
+  // Checks every command; replays the list's shader stores and barriers into `writes`.
+  Status validate(const CommandList& list, WriteTracker& writes) const;
 
   Capabilities caps_{};
   SlotPool<BufferInfo, BufferTag> buffers_{};
@@ -170,6 +173,7 @@ class Device {
   SlotPool<TimerInfo, TimerTag> timers_{};
   std::vector<bool> timer_submitted_{};  // by index: begun and ended in a submitted list or by marks
   std::vector<bool> timer_open_{};       // by index: begun by begin_timer, not yet ended
+  WriteTracker writes_{};                // shader stores of submitted lists not yet behind a barrier
 };
 
 // Bytes of a region's host data (region already resolved).

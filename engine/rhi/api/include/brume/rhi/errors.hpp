@@ -63,6 +63,7 @@
   X(cmd_uniform_size, 3082, "pushed uniform data is empty or larger than the device limit")        \
   X(cmd_copy_mismatch, 3083, "a texture copy's source and destination differ in format or the regions do not fit") \
   X(cmd_framebuffer_mismatch, 3084, "the bound pipeline writes more colour targets than the framebuffer has, or sampling reads an attachment of the pass") \
+  X(missing_barrier, 3085, "a command uses a resource a shader stored to, without a barrier covering that access in between") \
   X(gl_context, 3090, "no current OpenGL 4.5 core context or a needed extension is missing")       \
   X(gl_backend, 3091, "the OpenGL driver failed an operation")
 

@@ -245,7 +245,10 @@ struct RenderPassDesc {
 
 // ---- commands' enums ----
 enum class IndexType : std::uint8_t { uint16, uint32 };
-enum class ImageAccess : std::uint8_t { read_write, read_only, write_only };
+// How a shader uses a storage image or storage buffer binding. Anything but read_only counts as a
+// write that later accesses need a barrier for (the device cannot see which bytes a shader stores).
+enum class StorageAccess : std::uint8_t { read_write, read_only, write_only };
+using ImageAccess = StorageAccess;
 // What later commands read that earlier commands wrote through storage buffers/images (GL memory barriers).
 enum class BarrierFlags : std::uint32_t {
   none = 0,
