@@ -7,5 +7,6 @@ brume_add_library(brume_graph
     src/execute.cpp
     src/frame_graph.cpp
     src/graph_error.cpp
+    src/resource_usage.cpp
     src/resource_validation.cpp
   DEPS brume_base brume_jobs)

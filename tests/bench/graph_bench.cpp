@@ -14,8 +14,12 @@ using namespace brume::graph;
 
 class CountingAllocator final : public ResourceAllocator {
  public:
-  brume::Result<std::uint64_t> create_texture(const TextureDesc&, std::string_view) override { return ++next_; }
-  brume::Result<std::uint64_t> create_buffer(const BufferDesc&, std::string_view) override { return ++next_; }
+  brume::Result<std::uint64_t> create_texture(const TextureDesc&, TextureUsage, std::string_view) override {
+    return ++next_;
+  }
+  brume::Result<std::uint64_t> create_buffer(const BufferDesc&, BufferUsage, std::string_view) override {
+    return ++next_;
+  }
   void destroy_texture(std::uint64_t) override {}
   void destroy_buffer(std::uint64_t) override {}
 
@@ -45,13 +49,14 @@ void build_frame(FrameGraph& g, const std::vector<std::string>& names) {
     const Outputs& o = g.add_pass<Outputs>(
         names[static_cast<std::size_t>(i)],
         [&](PassBuilder& b, Outputs& d) {
-          if (!kept.empty()) b.read(kept.back()->t[0]);
-          if (kept.size() >= 2) b.read(kept[kept.size() - 2]->t[1]);
+          if (!kept.empty()) b.read(kept.back()->t[0], TextureUsage::sampled);
+          if (kept.size() >= 2) b.read(kept[kept.size() - 2]->t[1], TextureUsage::sampled);
           for (int k = 0; k < 3; ++k) {
             const std::size_t r = static_cast<std::size_t>(i * 3 + k);
-            d.t[static_cast<std::size_t>(k)] = b.write(b.create_texture(names[kPasses + r], descs[r % 4]));
+            d.t[static_cast<std::size_t>(k)] =
+                b.write(b.create_texture(names[kPasses + r], descs[r % 4]), TextureUsage::color_target);
           }
-          if (i == kPasses - 1) (void)b.write(back);
+          if (i == kPasses - 1) (void)b.write(back, TextureUsage::color_target);
         },
         [](const Outputs&, const PassResources&, ExecuteContext&) {});
     if (!debug) kept.push_back(&o);

@@ -178,6 +178,7 @@ void compute_lifetimes(GraphState& s) {
   for (detail::ResourceNode& r : s.resources) {
     r.first_use = r.last_use = r.physical = kNone;
     r.backend_id = 0;
+    r.usage = 0;
   }
   for (detail::HistoryEntry& h : s.histories) h.written = false;
   for (std::uint32_t pos = 0; pos < s.order.size(); ++pos) {
@@ -186,15 +187,17 @@ void compute_lifetimes(GraphState& s) {
       detail::ResourceNode& r = s.resources[s.nodes[s.accesses[a].node].resource];
       if (r.first_use == kNone) r.first_use = pos;
       r.last_use = pos;
+      r.usage |= s.accesses[a].usage;
       if (s.accesses[a].write && r.history_current) s.histories[r.history].written = true;
     }
   }
 }
 
+// Aliased transients share one backend resource, created with one usage set: only
+// transients with the same usage set (and, for textures, the same desc) share.
 bool can_alias(const detail::PhysicalSlot& slot, const detail::ResourceNode& r) {
-  if (!slot.transient || slot.kind != r.kind || slot.last_use >= r.first_use) return false;
-  if (r.kind == ResourceKind::kTexture) return slot.texture == r.texture;
-  return slot.buffer.usage == r.buffer.usage;
+  if (!slot.transient || slot.kind != r.kind || slot.last_use >= r.first_use || slot.usage != r.usage) return false;
+  return r.kind == ResourceKind::kBuffer || slot.texture == r.texture;
 }
 
 // Greedy interval assignment in order of first use: a transient takes the first slot of its
@@ -245,6 +248,7 @@ void assign_physical(GraphState& s) {
       slot.kind = r.kind;
       slot.texture = r.texture;
       slot.buffer = r.buffer;
+      slot.usage = r.usage;
       slot.first_resource = i;
       s.physical.push_back(slot);
     }
@@ -255,30 +259,31 @@ void assign_physical(GraphState& s) {
   }
 }
 
-// Backend ids for the transient slots: reuse a free pooled resource (same texture desc; same
-// usage and at least the size for buffers, smallest first), else create one.
+// Backend ids for the transient slots: reuse a free pooled resource (same usage set; same
+// texture desc, or at least the size for buffers, smallest first), else create one.
 Status acquire_from_pool(GraphState& s) {
   for (detail::PhysicalSlot& slot : s.physical) {
     if (!slot.transient) continue;
     std::size_t best = s.pool.size();
     for (std::size_t e = 0; e < s.pool.size(); ++e) {
       const detail::PoolEntry& p = s.pool[e];
-      if (p.in_use || p.kind != slot.kind) continue;
+      if (p.in_use || p.kind != slot.kind || p.usage != slot.usage) continue;
       if (slot.kind == ResourceKind::kTexture) {
         if (p.texture == slot.texture) {
           best = e;
           break;
         }
-      } else if (p.buffer.usage == slot.buffer.usage && p.buffer.size >= slot.buffer.size &&
+      } else if (p.buffer.size >= slot.buffer.size &&
                  (best == s.pool.size() || p.buffer.size < s.pool[best].buffer.size)) {
         best = e;
       }
     }
     if (best == s.pool.size()) {
       const detail::ResourceNode& r = s.resources[slot.first_resource];
-      Result<std::uint64_t> id = slot.kind == ResourceKind::kTexture
-                                     ? s.allocator->create_texture(slot.texture, r.name)
-                                     : s.allocator->create_buffer(slot.buffer, r.name);
+      Result<std::uint64_t> id =
+          slot.kind == ResourceKind::kTexture
+              ? s.allocator->create_texture(slot.texture, static_cast<TextureUsage>(slot.usage), r.name)
+              : s.allocator->create_buffer(slot.buffer, static_cast<BufferUsage>(slot.usage), r.name);
       if (!id.ok()) {
         return make_error(code(GraphErrc::kAllocationFailed), "{} '{}': the allocator failed: {}",
                           detail::kind_name(slot.kind), r.name, id.error().message);
@@ -287,6 +292,7 @@ Status acquire_from_pool(GraphState& s) {
       entry.kind = slot.kind;
       entry.texture = slot.texture;
       entry.buffer = slot.buffer;
+      entry.usage = slot.usage;
       entry.id = *id;
       s.pool.push_back(entry);
     }
@@ -336,6 +342,75 @@ void compute_dependencies(GraphState& s) {
   }
 }
 
+// An access that stores through an image or a storage buffer: GL does not order it with later
+// accesses until a memory barrier names their kind.
+bool incoherent_write(ResourceKind kind, const detail::Access& a) {
+  if (!a.write) return false;
+  return kind == ResourceKind::kTexture ? has_any(static_cast<TextureUsage>(a.usage), TextureUsage::storage_write)
+                                        : has_any(static_cast<BufferUsage>(a.usage), BufferUsage::storage_write);
+}
+
+BarrierFlags barrier_flags_of(ResourceKind kind, std::uint32_t usage) {
+  return kind == ResourceKind::kTexture ? barrier_flags_for(static_cast<TextureUsage>(usage))
+                                        : barrier_flags_for(static_cast<BufferUsage>(usage));
+}
+
+// Every kind of access the next frame may make of a physical resource: a transient's own usage
+// set (the pool reuses it only for the same set), a history texture's registered usage, and
+// for an import whatever its kind allows.
+BarrierFlags next_frame_flags(const GraphState& s, const detail::PhysicalSlot& slot) {
+  if (slot.transient) return barrier_flags_of(slot.kind, slot.usage);
+  const detail::ResourceNode& r = s.resources[slot.first_resource];
+  if (r.origin == ResourceOrigin::kHistory) return barrier_flags_of(slot.kind, r.allowed_usage);
+  return barrier_flags_of(slot.kind, slot.kind == ResourceKind::kTexture ? static_cast<std::uint32_t>(kAllTextureUsages)
+                                                                         : static_cast<std::uint32_t>(kAllBufferUsages));
+}
+
+// Barriers in execution order. Time runs in half-pass steps: a pass's `before` barrier at
+// 2*pos, its commands (and stores) between 2*pos and 2*pos+1. A glMemoryBarrier covers every
+// earlier store of every resource, so a slot's store at time t is visible to accesses of kind
+// b once some barrier with bit b was issued after t: the last issue time of each bit is all
+// the state needed. Every slot starts the frame clean (nothing pending from earlier frames);
+// the last pass's `after` barrier makes that true for the next frame.
+void derive_barriers(GraphState& s) {
+  constexpr std::uint32_t kBits = 7;
+  std::uint32_t issued[kBits];
+  for (std::uint32_t& t : issued) t = kNone;
+  auto pending = [&](std::uint32_t dirty_time, BarrierFlags wanted) {
+    std::uint32_t need = 0;
+    for (std::uint32_t b = 0; b < kBits; ++b) {
+      if ((static_cast<std::uint32_t>(wanted) & (1u << b)) == 0) continue;
+      if (issued[b] == kNone || issued[b] < dirty_time) need |= 1u << b;
+    }
+    return static_cast<BarrierFlags>(need);
+  };
+  s.slot_dirty_time.assign(s.physical.size(), kNone);
+  for (detail::PassNode& p : s.passes) p.barriers = {};
+  const auto n = static_cast<std::uint32_t>(s.order.size());
+  for (std::uint32_t pos = 0; pos < n; ++pos) {
+    detail::PassNode& pass = s.passes[s.order[pos]];
+    BarrierFlags before = BarrierFlags::none;
+    for (std::uint32_t a = pass.access_begin; a < pass.access_end; ++a) {
+      const detail::ResourceNode& r = s.resources[s.nodes[s.accesses[a].node].resource];
+      const std::uint32_t dirty = s.slot_dirty_time[r.physical];
+      if (dirty != kNone) before |= pending(dirty, barrier_flags_of(r.kind, s.accesses[a].usage));
+    }
+    pass.barriers.before = before;
+    for (std::uint32_t b = 0; b < kBits; ++b)
+      if ((static_cast<std::uint32_t>(before) & (1u << b)) != 0) issued[b] = 2 * pos;
+    for (std::uint32_t a = pass.access_begin; a < pass.access_end; ++a) {
+      const detail::ResourceNode& r = s.resources[s.nodes[s.accesses[a].node].resource];
+      if (incoherent_write(r.kind, s.accesses[a])) s.slot_dirty_time[r.physical] = 2 * pos + 1;
+    }
+  }
+  if (n == 0) return;
+  BarrierFlags after = BarrierFlags::none;
+  for (std::size_t k = 0; k < s.physical.size(); ++k) {
+    if (s.slot_dirty_time[k] != kNone) after |= pending(s.slot_dirty_time[k], next_frame_flags(s, s.physical[k]));
+  }
+  s.passes[s.order[n - 1]].barriers.after = after;
+}
+
 }  // namespace
 
 Status FrameGraph::compile() {
@@ -367,6 +442,7 @@ Status FrameGraph::compile() {
     return st;
   }
   compute_dependencies(s);
+  derive_barriers(s);
   s.compiled = true;
   return {};
 }

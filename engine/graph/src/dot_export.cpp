@@ -16,9 +16,14 @@ std::string FrameGraph::to_dot() const {
       out += fmt::format("  p{} [shape=box, style=dashed, color=gray50, fontcolor=gray50, label=\"{}\\n(culled)\"];\n",
                          p, pass.name);
     } else {
-      out += fmt::format("  p{} [shape=box, style=\"rounded,filled\", fillcolor={}, label=\"{}\\n#{}\"];\n", p,
+      std::string barriers;
+      if (pass.barriers.before != BarrierFlags::none)
+        barriers += fmt::format("\\nbarrier before: {}", to_string(pass.barriers.before));
+      if (pass.barriers.after != BarrierFlags::none)
+        barriers += fmt::format("\\nbarrier after: {}", to_string(pass.barriers.after));
+      out += fmt::format("  p{} [shape=box, style=\"rounded,filled\", fillcolor={}, label=\"{}\\n#{}{}\"];\n", p,
                          pass.side_effect || pass.implied_side_effect ? "salmon" : "orange", pass.name,
-                         pass.position);
+                         pass.position, barriers);
     }
   }
   // Only versions some pass touched: version 0 of a transient exists only to be written.
@@ -38,12 +43,16 @@ std::string FrameGraph::to_dot() const {
   }
   for (std::uint32_t p = 0; p < s.passes.size(); ++p) {
     const detail::PassNode& pass = s.passes[p];
-    const char* style = pass.culled ? " [style=dashed, color=gray50]" : "";
+    const char* style = pass.culled ? ", style=dashed, color=gray50" : "";
     for (std::uint32_t a = pass.access_begin; a < pass.access_end; ++a) {
-      if (s.accesses[a].write) {
-        out += fmt::format("  p{} -> r{}{};\n", p, s.accesses[a].node, style);
+      const detail::Access& access = s.accesses[a];
+      const std::string usage = s.resources[s.nodes[access.node].resource].kind == ResourceKind::kTexture
+                                    ? to_string(static_cast<TextureUsage>(access.usage))
+                                    : to_string(static_cast<BufferUsage>(access.usage));
+      if (access.write) {
+        out += fmt::format("  p{} -> r{} [label=\"{}\"{}];\n", p, access.node, usage, style);
       } else {
-        out += fmt::format("  r{} -> p{}{};\n", s.accesses[a].node, p, style);
+        out += fmt::format("  r{} -> p{} [label=\"{}\"{}];\n", access.node, p, usage, style);
       }
     }
   }

@@ -29,7 +29,7 @@ void FrameGraph::execute(const ExecuteDesc& desc) {
     const detail::PassNode& pass = s.passes[p];
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      lists[pos] = desc.sink != nullptr ? desc.sink->open(pos, pass.name) : CommandListRef{};
+      lists[pos] = desc.sink != nullptr ? desc.sink->open(pos, pass.name, pass.barriers) : CommandListRef{};
       ExecuteContext ctx(s.frame, pos, lists[pos]);
       const PassResources res(s, p);
       pass.callback->execute(res, ctx);
@@ -44,7 +44,7 @@ void FrameGraph::execute(const ExecuteDesc& desc) {
     if (errors[pos]) failed = true;
     if (failed) return;  // nothing after a failed pass reaches the backend
     if (desc.gpu_timer != nullptr) desc.gpu_timer->begin_pass(s.frame, pos);
-    if (desc.sink != nullptr) desc.sink->submit(pos, lists[pos]);
+    if (desc.sink != nullptr) desc.sink->submit(pos, lists[pos], s.passes[s.order[pos]].barriers);
     if (desc.gpu_timer != nullptr) desc.gpu_timer->end_pass(s.frame, pos);
   };
 

@@ -94,9 +94,64 @@ ResourceHandle<Tag> create(GraphState& s, std::uint32_t pass, std::string_view n
 }
 
 template <class Tag>
-ResourceHandle<Tag> read(GraphState& s, std::uint32_t pass, ResourceHandle<Tag> h) {
-  const std::uint32_t node = resolve(s, pass, h, "read");
-  if (node == kNone) return h;
+using UsageOf = std::conditional_t<std::is_same_v<Tag, TextureTag>, TextureUsage, BufferUsage>;
+
+template <class Usage>
+std::uint32_t bits_of(Usage u) {
+  return static_cast<std::uint32_t>(u);
+}
+
+// The first thing wrong with `usage` for this access, or nothing. Checked per call: the
+// checks are a few bit operations, the messages are formatted only on failure.
+template <class Tag>
+std::optional<Error> usage_error(const GraphState& s, std::uint32_t pass, std::uint32_t node, UsageOf<Tag> usage,
+                                 bool write) {
+  using Usage = UsageOf<Tag>;
+  constexpr bool kTexture = std::is_same_v<Tag, TextureTag>;
+  const ResourceNode& r = s.resources[s.nodes[node].resource];
+  const std::string_view verb = write ? "write" : "read";
+  const std::uint32_t all = kTexture ? bits_of(kAllTextureUsages) : bits_of(kAllBufferUsages);
+  const std::uint32_t u = bits_of(usage);
+  if (u == 0 || (u & ~all) != 0) {
+    return make_error(code(GraphErrc::kInvalidUsage), "pass '{}': {} of {} '{}' with usage {} (must be a non-empty set of {} bits)",
+                      s.passes[pass].name, verb, detail::kind_name(r.kind), r.name, u,
+                      kTexture ? "TextureUsage" : "BufferUsage");
+  }
+  std::uint32_t allowed = 0;
+  if (write) {
+    allowed = kTexture ? bits_of(kTextureWriteUsages) : bits_of(kBufferWriteUsages);
+    // storage_read with storage_write: a read-modify-write of the version written over.
+    if (has_any(usage, Usage::storage_write)) allowed |= bits_of(Usage::storage_read);
+  } else {
+    allowed = kTexture ? bits_of(kTextureReadUsages) : bits_of(kBufferReadUsages);
+  }
+  if ((u & ~allowed) != 0) {
+    return make_error(code(GraphErrc::kUsageDirection), "pass '{}': {} of {} '{}' as {}: {} is not a {} usage{}",
+                      s.passes[pass].name, verb, detail::kind_name(r.kind), r.name, to_string(usage),
+                      to_string(static_cast<Usage>(u & ~allowed)), write ? "writing" : "reading",
+                      write ? " (declare it with read())" : " (declare it with write())");
+  }
+  if constexpr (kTexture) {
+    const bool depth = is_depth_format(r.texture.format);
+    const Usage bad = depth ? usage & (Usage::storage_read | Usage::storage_write | Usage::color_target)
+                            : usage & Usage::depth_target;
+    if (bad != Usage::none) {
+      return make_error(code(GraphErrc::kUsageFormat), "pass '{}': {} of texture '{}' as {}: a {} format cannot be {}",
+                        s.passes[pass].name, verb, r.name, to_string(usage), depth ? "depth" : "color",
+                        to_string(bad));
+    }
+  }
+  if ((u & ~r.allowed_usage) != 0) {
+    return make_error(code(GraphErrc::kHistoryUsage),
+                      "pass '{}': {} of history texture '{}' as {}, but it was registered with usage {}",
+                      s.passes[pass].name, verb, r.name, to_string(usage),
+                      to_string(static_cast<Usage>(r.allowed_usage)));
+  }
+  return std::nullopt;
+}
+
+// Records that `pass` reads version `node` as `usage` (bits); false after recording why not.
+bool declare_read(GraphState& s, std::uint32_t pass, std::uint32_t node, std::uint32_t usage) {
   const VersionNode& n = s.nodes[node];
   const ResourceNode& r = s.resources[n.resource];
   if (r.latest_node != node) {
@@ -105,26 +160,48 @@ ResourceHandle<Tag> read(GraphState& s, std::uint32_t pass, ResourceHandle<Tag> 
                       "pass '{}': reads {} '{}' v{}, but pass '{}' already wrote v{} (use the handle write() returned)",
                       s.passes[pass].name, detail::kind_name(r.kind), r.name, n.version,
                       s.passes[latest.producer].name, latest.version));
-    return h;
+    return false;
   }
   if (n.producer == kNone && r.needs_write) {
     s.fail(make_error(code(GraphErrc::kReadBeforeWrite), "pass '{}': reads {} '{}' before any pass wrote it",
                       s.passes[pass].name, detail::kind_name(r.kind), r.name));
+    return false;
+  }
+  // Reading what this pass itself wrote, or a version it already reads, adds no dependency,
+  // only the usage.
+  const bool own = n.producer == pass;
+  const detail::PassNode& p = s.passes[pass];
+  for (std::uint32_t a = p.access_begin; a < static_cast<std::uint32_t>(s.accesses.size()); ++a) {
+    if (s.accesses[a].node == node && s.accesses[a].write == own) {
+      s.accesses[a].usage |= usage;
+      return true;
+    }
+  }
+  s.accesses.push_back(detail::Access{node, false, usage});
+  return true;
+}
+
+template <class Tag>
+ResourceHandle<Tag> read(GraphState& s, std::uint32_t pass, ResourceHandle<Tag> h, UsageOf<Tag> usage) {
+  const std::uint32_t node = resolve(s, pass, h, "read");
+  if (node == kNone) return h;
+  if (auto bad = usage_error<Tag>(s, pass, node, usage, false)) {
+    s.fail(std::move(*bad));
     return h;
   }
-  // Reading what this pass itself wrote, or a version it already reads, adds no dependency.
-  if (n.producer == pass) return h;
-  const detail::PassNode& p = s.passes[pass];
-  for (std::uint32_t a = p.access_begin; a < static_cast<std::uint32_t>(s.accesses.size()); ++a)
-    if (s.accesses[a].node == node && !s.accesses[a].write) return h;
-  s.accesses.push_back(detail::Access{node, false});
+  (void)declare_read(s, pass, node, bits_of(usage));
   return h;
 }
 
 template <class Tag>
-ResourceHandle<Tag> write(GraphState& s, std::uint32_t pass, ResourceHandle<Tag> h) {
+ResourceHandle<Tag> write(GraphState& s, std::uint32_t pass, ResourceHandle<Tag> h, UsageOf<Tag> usage) {
+  using Usage = UsageOf<Tag>;
   const std::uint32_t node = resolve(s, pass, h, "write");
   if (node == kNone) return {};
+  if (auto bad = usage_error<Tag>(s, pass, node, usage, true)) {
+    s.fail(std::move(*bad));
+    return {};
+  }
   const std::uint32_t res = s.nodes[node].resource;
   ResourceNode& r = s.resources[res];
   if (r.latest_node != node) {
@@ -137,11 +214,12 @@ ResourceHandle<Tag> write(GraphState& s, std::uint32_t pass, ResourceHandle<Tag>
                       s.passes[s.nodes[later].producer].name));
     return {};
   }
+  if (has_any(usage, Usage::storage_read) && !declare_read(s, pass, node, bits_of(Usage::storage_read))) return {};
   const auto new_node = static_cast<std::uint32_t>(s.nodes.size());
   s.nodes.push_back(VersionNode{res, s.nodes[node].version + 1, pass, node, 0});
-  r.latest_node = new_node;
-  if (r.origin != ResourceOrigin::kTransient) s.passes[pass].implied_side_effect = true;
-  s.accesses.push_back(detail::Access{new_node, true});
+  s.resources[res].latest_node = new_node;
+  if (s.resources[res].origin != ResourceOrigin::kTransient) s.passes[pass].implied_side_effect = true;
+  s.accesses.push_back(detail::Access{new_node, true, bits_of(usage)});
   return handle_of<Tag>(s, new_node);
 }
 
@@ -156,6 +234,11 @@ ResourceInfo info_of(const GraphState& s, std::uint32_t res) {
   i.last_use = r.last_use;
   i.physical = r.physical;
   i.backend_id = r.backend_id;
+  if (r.kind == ResourceKind::kTexture) {
+    i.texture_usage = static_cast<TextureUsage>(r.usage);
+  } else {
+    i.buffer_usage = static_cast<BufferUsage>(r.usage);
+  }
   return i;
 }
 
@@ -175,10 +258,10 @@ TextureHandle PassBuilder::import_texture(std::string_view name, const TextureDe
 BufferHandle PassBuilder::import_buffer(std::string_view name, const BufferDesc& desc, std::uint64_t id) {
   return create<BufferTag>(*state_, pass_, name, desc, ResourceOrigin::kImported, id);
 }
-TextureHandle PassBuilder::read(TextureHandle h) { return graph::read(*state_, pass_, h); }
-BufferHandle PassBuilder::read(BufferHandle h) { return graph::read(*state_, pass_, h); }
-TextureHandle PassBuilder::write(TextureHandle h) { return graph::write(*state_, pass_, h); }
-BufferHandle PassBuilder::write(BufferHandle h) { return graph::write(*state_, pass_, h); }
+TextureHandle PassBuilder::read(TextureHandle h, TextureUsage usage) { return graph::read(*state_, pass_, h, usage); }
+BufferHandle PassBuilder::read(BufferHandle h, BufferUsage usage) { return graph::read(*state_, pass_, h, usage); }
+TextureHandle PassBuilder::write(TextureHandle h, TextureUsage usage) { return graph::write(*state_, pass_, h, usage); }
+BufferHandle PassBuilder::write(BufferHandle h, BufferUsage usage) { return graph::write(*state_, pass_, h, usage); }
 void PassBuilder::side_effect() { state_->passes[pass_].side_effect = true; }
 void PassBuilder::run_after(std::string_view pass_name) {
   state_->after_names.emplace_back(pass_name);
@@ -311,7 +394,7 @@ BufferHandle FrameGraph::import_buffer(std::string_view name, const BufferDesc& 
   return create<BufferTag>(*state_, kNone, name, desc, ResourceOrigin::kImported, id);
 }
 
-HistoryTexture FrameGraph::history_texture(std::string_view name, const TextureDesc& desc) {
+HistoryTexture FrameGraph::history_texture(std::string_view name, const TextureDesc& desc, TextureUsage usage) {
   GraphState& s = *state_;
   BRUME_ASSERT(!s.in_setup, "FrameGraph::history_texture() inside a setup lambda");
   BRUME_ASSERT(!s.compiled, "FrameGraph::history_texture() after compile()");
@@ -324,33 +407,42 @@ HistoryTexture FrameGraph::history_texture(std::string_view name, const TextureD
     s.fail(bad->with_context(where));
     return {};
   }
-  auto it = std::find_if(s.histories.begin(), s.histories.end(), [&](const detail::HistoryEntry& h) { return h.name == name; });
-  if (it != s.histories.end() && it->registered) {
-    if (it->desc == desc) return it->handles;
-    s.fail(make_error(code(GraphErrc::kHistoryMismatch),
-                      "{}: registered twice this frame with different descs ({}x{}x{} vs {}x{}x{})", where,
-                      it->desc.width, it->desc.height, it->desc.depth, desc.width, desc.height, desc.depth));
+  const auto u = static_cast<std::uint32_t>(usage);
+  if (u == 0 || (u & ~static_cast<std::uint32_t>(kAllTextureUsages)) != 0) {
+    s.fail(make_error(code(GraphErrc::kInvalidUsage), "{}: usage {} (must be a non-empty set of TextureUsage bits)",
+                      where, u));
     return {};
   }
-  if (it != s.histories.end() && !(it->desc == desc)) {
-    // Resized or reformatted: the old contents mean nothing at the new size.
+  auto it = std::find_if(s.histories.begin(), s.histories.end(), [&](const detail::HistoryEntry& h) { return h.name == name; });
+  if (it != s.histories.end() && it->registered) {
+    if (it->desc == desc && it->usage == usage) return it->handles;
+    s.fail(make_error(code(GraphErrc::kHistoryMismatch),
+                      "{}: registered twice this frame with different descs or usages ({}x{}x{} {} vs {}x{}x{} {})",
+                      where, it->desc.width, it->desc.height, it->desc.depth, to_string(it->usage), desc.width,
+                      desc.height, desc.depth, to_string(usage)));
+    return {};
+  }
+  if (it != s.histories.end() && (!(it->desc == desc) || it->usage != usage)) {
+    // Resized, reformatted or used differently: the textures are made anew, without contents.
     for (std::uint64_t& id : it->ids) {
       if (id != 0) s.allocator->destroy_texture(id);
       id = 0;
     }
     it->desc = desc;
+    it->usage = usage;
     it->contents_valid = false;
   }
   if (it == s.histories.end()) {
     detail::HistoryEntry h;
     h.name = std::string(name);
     h.desc = desc;
+    h.usage = usage;
     s.histories.push_back(std::move(h));
     it = std::prev(s.histories.end());
   }
   for (std::uint32_t k = 0; k < 2; ++k) {
     if (it->ids[k] != 0) continue;
-    Result<std::uint64_t> id = s.allocator->create_texture(desc, it->name);
+    Result<std::uint64_t> id = s.allocator->create_texture(desc, usage, it->name);
     if (!id.ok()) {
       s.fail(make_error(code(GraphErrc::kAllocationFailed), "{}: the allocator failed: {}", where, id.error().message));
       return {};
@@ -371,6 +463,7 @@ HistoryTexture FrameGraph::history_texture(std::string_view name, const TextureD
     r.external_id = it->ids[current ? it->write_index : 1 - it->write_index];
     r.history = history_index;
     r.history_current = current;
+    r.allowed_usage = u;
     return handle_of<TextureTag>(s, add_resource(s, std::move(r)));
   };
   it->handles.previous = make(false);
@@ -390,7 +483,7 @@ PassInfo FrameGraph::pass(std::uint32_t index) const {
   BRUME_ASSERT(index < s.passes.size(), "FrameGraph::pass(): index out of range");
   const detail::PassNode& p = s.passes[index];
   return PassInfo{p.name, s.compiled ? p.culled : false, p.side_effect || p.implied_side_effect,
-                  s.compiled ? p.position : kNotExecuted};
+                  s.compiled ? p.position : kNotExecuted, s.compiled ? p.barriers : PassBarriers{}};
 }
 
 std::span<const std::uint32_t> FrameGraph::execution_order() const { return state_->order; }

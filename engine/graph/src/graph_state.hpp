@@ -32,12 +32,14 @@ struct ResourceNode {
   std::uint64_t external_id = 0;  // imported and history resources
   std::uint32_t history = kNone;  // index into GraphState::histories
   bool history_current = false;
+  std::uint32_t allowed_usage = ~0u;  // history textures: the usage they were created with
   std::uint32_t latest_node = kNone;
   // compile results
   std::uint32_t first_use = kNone;
   std::uint32_t last_use = kNone;
   std::uint32_t physical = kNone;
   std::uint64_t backend_id = 0;
+  std::uint32_t usage = 0;  // union over executed passes (TextureUsage or BufferUsage bits)
 };
 
 // One version of one resource: what a handle names.
@@ -49,10 +51,12 @@ struct VersionNode {
   std::uint32_t refcount = 0;      // compile scratch: live readers
 };
 
-// A read names the version read; a write names the version it produced.
+// A read names the version read; a write names the version it produced. `usage` holds
+// TextureUsage or BufferUsage bits, by the resource's kind.
 struct Access {
   std::uint32_t node = kNone;
   bool write = false;
+  std::uint32_t usage = 0;
 };
 
 struct PassNode {
@@ -68,11 +72,13 @@ struct PassNode {
   bool culled = false;
   std::uint32_t position = kNone;
   std::uint32_t refcount = 0;
+  PassBarriers barriers;
 };
 
 struct HistoryEntry {
   std::string name;
   TextureDesc desc;
+  TextureUsage usage = TextureUsage::none;
   std::uint64_t ids[2] = {0, 0};
   std::uint32_t write_index = 0;        // ids[write_index] is `current` this frame
   bool contents_valid = false;          // ids[1 - write_index] holds last frame's output
@@ -86,6 +92,7 @@ struct PoolEntry {
   ResourceKind kind = ResourceKind::kTexture;
   TextureDesc texture;
   BufferDesc buffer;
+  std::uint32_t usage = 0;
   std::uint64_t id = 0;
   std::uint64_t last_used_frame = 0;
   bool in_use = false;
@@ -96,6 +103,7 @@ struct PhysicalSlot {
   bool transient = true;
   TextureDesc texture;
   BufferDesc buffer;  // transient buffers: the largest size among the aliased resources
+  std::uint32_t usage = 0;  // transients: the usage set every aliased resource has
   std::uint32_t last_use = 0;
   std::uint32_t first_resource = kNone;  // for the debug name
   std::uint64_t backend_id = 0;
@@ -148,6 +156,7 @@ struct GraphState {
   std::vector<std::uint32_t> slot_writer;
   std::vector<std::vector<std::uint32_t>> slot_readers;
   std::vector<std::uint32_t> dep_mark;
+  std::vector<std::uint32_t> slot_dirty_time;  // barrier derivation: when a slot was last stored to
 
   void fail(Error e) {
     if (!first_error) first_error = std::move(e);

@@ -60,9 +60,6 @@ std::optional<Error> validate_texture_desc(const TextureDesc& d) {
 
 std::optional<Error> validate_buffer_desc(const BufferDesc& d) {
   if (d.size == 0) return desc_error("size", d.size, "must be at least 1 byte");
-  constexpr std::uint32_t kAllUsage = (1u << 6) - 1;
-  const auto usage = static_cast<std::uint32_t>(d.usage);
-  if (usage == 0 || (usage & ~kAllUsage) != 0) return desc_error("usage", usage, "must be a non-empty set of BufferUsage bits");
   return std::nullopt;
 }
 

@@ -181,11 +181,16 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
       "scene-gbuffer",
       [&](graph::PassBuilder& b, GBufferData& d) {
         const auto w = desc_.width, h = desc_.height;
-        d.depth = b.write(b.create_texture("scene-depth", target_desc(w, h, graph::TextureFormat::kDepth32F)));
-        d.normal = b.write(b.create_texture("scene-normal", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
-        d.albedo = b.write(b.create_texture("scene-albedo", target_desc(w, h, graph::TextureFormat::kRGBA8)));
-        d.specular = b.write(b.create_texture("scene-specular", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
-        d.emission = b.write(b.create_texture("scene-emission", target_desc(w, h, graph::TextureFormat::kRGBA16F)));
+        d.depth = b.write(b.create_texture("scene-depth", target_desc(w, h, graph::TextureFormat::kDepth32F)),
+                          graph::TextureUsage::depth_target);
+        d.normal = b.write(b.create_texture("scene-normal", target_desc(w, h, graph::TextureFormat::kRGBA16F)),
+                           graph::TextureUsage::color_target);
+        d.albedo = b.write(b.create_texture("scene-albedo", target_desc(w, h, graph::TextureFormat::kRGBA8)),
+                           graph::TextureUsage::color_target);
+        d.specular = b.write(b.create_texture("scene-specular", target_desc(w, h, graph::TextureFormat::kRGBA16F)),
+                             graph::TextureUsage::color_target);
+        d.emission = b.write(b.create_texture("scene-emission", target_desc(w, h, graph::TextureFormat::kRGBA16F)),
+                             graph::TextureUsage::color_target);
         d.framebuffer = framebuffers_->request({d.normal, d.albedo, d.specular, d.emission}, d.depth);
         const auto& meshes = scene_.meshes();
         for (std::size_t i = 0; i < view.draws.size(); ++i) {
@@ -238,7 +243,8 @@ void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlo
       [&](graph::PassBuilder& b, LightingData& d) {
         d.gbuffer = read_gbuffer(b, gb);
         d.color = b.write(b.create_texture(
-            "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)));
+            "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)),
+            graph::TextureUsage::color_target);
         d.framebuffer = framebuffers_->request({d.color});
       },
       [pipeline, sampler, fbs, camera, lights](const LightingData& d, const graph::PassResources& res,
@@ -263,9 +269,10 @@ void Renderer::add_tonemap_pass() {
   graph_->add_pass<TonemapData>(
       "scene-tonemap",
       [&](graph::PassBuilder& b, TonemapData& d) {
-        d.color = b.read(color.color);
+        d.color = b.read(color.color, graph::TextureUsage::sampled);
         d.output = b.write(b.import_texture(
-            "render-output", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA8), output_id));
+            "render-output", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA8), output_id),
+            graph::TextureUsage::color_target);
         d.framebuffer = framebuffers_->request({d.output});
       },
       [pipeline, sampler, fbs, block](const TonemapData& d, const graph::PassResources& res,

@@ -2,6 +2,7 @@
 #include "brume/render/rhi_frame_backend.hpp"
 
 #include "brume/base/log.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 
@@ -23,7 +24,39 @@ Result<rhi::Format> to_rhi_format(graph::TextureFormat f) {
     case G::kRGBA8Srgb:
     case G::kR11G11B10F: break;
   }
-  return make_error("graph texture format {} has no RHI equivalent", static_cast<int>(f));
+  return make_error(RenderErrc::unsupported_format, "graph texture format {} has no RHI equivalent", static_cast<int>(f));
+}
+
+rhi::TextureUsage to_rhi_usage(graph::TextureUsage u) {
+  using G = graph::TextureUsage;
+  rhi::TextureUsage r = rhi::TextureUsage::none;
+  if (graph::has_any(u, G::sampled)) r = r | rhi::TextureUsage::sampled;
+  if (graph::has_any(u, G::storage_read | G::storage_write)) r = r | rhi::TextureUsage::storage;
+  if (graph::has_any(u, G::color_target | G::depth_target)) r = r | rhi::TextureUsage::render_target;
+  return r;
+}
+
+rhi::BufferUsage to_rhi_usage(graph::BufferUsage u) {
+  using G = graph::BufferUsage;
+  rhi::BufferUsage r = rhi::BufferUsage::none;
+  if (graph::has_any(u, G::uniform)) r = r | rhi::BufferUsage::uniform;
+  if (graph::has_any(u, G::storage_read | G::storage_write)) r = r | rhi::BufferUsage::storage;
+  if (graph::has_any(u, G::vertex)) r = r | rhi::BufferUsage::vertex;
+  if (graph::has_any(u, G::index)) r = r | rhi::BufferUsage::index;
+  return r;
+}
+
+rhi::BarrierFlags to_rhi_barriers(graph::BarrierFlags f) {
+  using G = graph::BarrierFlags;
+  rhi::BarrierFlags r = rhi::BarrierFlags::none;
+  if (graph::has_any(f, G::storage_buffer)) r = r | rhi::BarrierFlags::storage_buffer;
+  if (graph::has_any(f, G::image)) r = r | rhi::BarrierFlags::image;
+  if (graph::has_any(f, G::texture_fetch)) r = r | rhi::BarrierFlags::texture_fetch;
+  if (graph::has_any(f, G::uniform)) r = r | rhi::BarrierFlags::uniform;
+  if (graph::has_any(f, G::vertex_index)) r = r | rhi::BarrierFlags::vertex_index;
+  if (graph::has_any(f, G::framebuffer)) r = r | rhi::BarrierFlags::framebuffer;
+  if (graph::has_any(f, G::transfer)) r = r | rhi::BarrierFlags::transfer;
+  return r;
 }
 
 RhiFrameBackend::RhiFrameBackend(rhi::Device& device) : device_(device) {
@@ -55,7 +88,8 @@ void RhiFrameBackend::begin_frame(std::uint64_t frame, std::uint32_t pass_count)
 
 Status RhiFrameBackend::take_submit_status() { return std::exchange(submit_status_, Status{}); }
 
-Result<std::uint64_t> RhiFrameBackend::create_texture(const graph::TextureDesc& desc, std::string_view debug_name) {
+Result<std::uint64_t> RhiFrameBackend::create_texture(const graph::TextureDesc& desc, graph::TextureUsage usage,
+                                                      std::string_view debug_name) {
   auto format = to_rhi_format(desc.format);
   if (!format) return format.error().with_context(debug_name);
   rhi::TextureDesc d;
@@ -68,23 +102,18 @@ Result<std::uint64_t> RhiFrameBackend::create_texture(const graph::TextureDesc& 
   d.height = desc.height;
   d.depth_or_layers = desc.dimension == graph::TextureDimension::k3D ? desc.depth : desc.layers;
   d.mip_levels = desc.mip_levels;
-  // Transients may be used as anything; depth formats cannot be storage images.
-  d.usage = rhi::is_depth(*format) ? (rhi::TextureUsage::sampled | rhi::TextureUsage::render_target)
-                                   : (rhi::TextureUsage::sampled | rhi::TextureUsage::render_target |
-                                      rhi::TextureUsage::storage);
+  d.usage = to_rhi_usage(usage);
+  if (!rhi::any(d.usage)) d.usage = rhi::TextureUsage::sampled;
   auto h = device_.create_texture(d);
   if (!h) return h.error();
   return id_of(*h);
 }
 
-Result<std::uint64_t> RhiFrameBackend::create_buffer(const graph::BufferDesc& desc, std::string_view debug_name) {
-  rhi::BufferUsage usage = rhi::BufferUsage::none;
-  if (graph::has_usage(desc.usage, graph::BufferUsage::kStorage)) usage = usage | rhi::BufferUsage::storage;
-  if (graph::has_usage(desc.usage, graph::BufferUsage::kUniform)) usage = usage | rhi::BufferUsage::uniform;
-  if (graph::has_usage(desc.usage, graph::BufferUsage::kVertex)) usage = usage | rhi::BufferUsage::vertex;
-  if (graph::has_usage(desc.usage, graph::BufferUsage::kIndex)) usage = usage | rhi::BufferUsage::index;
-  if (!rhi::any(usage)) usage = rhi::BufferUsage::storage;
-  auto h = device_.create_buffer({.name = debug_name, .size = desc.size, .usage = usage});
+Result<std::uint64_t> RhiFrameBackend::create_buffer(const graph::BufferDesc& desc, graph::BufferUsage usage,
+                                                     std::string_view debug_name) {
+  rhi::BufferUsage u = to_rhi_usage(usage);
+  if (!rhi::any(u)) u = rhi::BufferUsage::storage;
+  auto h = device_.create_buffer({.name = debug_name, .size = desc.size, .usage = u});
   if (!h) return h.error();
   return id_of(*h);
 }
@@ -92,7 +121,8 @@ Result<std::uint64_t> RhiFrameBackend::create_buffer(const graph::BufferDesc& de
 void RhiFrameBackend::destroy_texture(std::uint64_t id) { (void)device_.destroy(texture_of(id)); }
 void RhiFrameBackend::destroy_buffer(std::uint64_t id) { (void)device_.destroy(buffer_of(id)); }
 
-graph::CommandListRef RhiFrameBackend::open(std::uint32_t position, std::string_view pass_name) {
+graph::CommandListRef RhiFrameBackend::open(std::uint32_t position, std::string_view pass_name,
+                                            const graph::PassBarriers& barriers) {
   rhi::CommandList* list = nullptr;
   {
     // lists_ is sized in begin_frame; the lock only guards a late resize for graphs that grew.
@@ -105,11 +135,13 @@ graph::CommandListRef RhiFrameBackend::open(std::uint32_t position, std::string_
   const auto& t = timers_[frame_ % kTimerFrames];
   if (position < t.size()) list->begin_timer(t[position]);
   list->push_debug_group(pass_name);
+  if (record_barriers_ && barriers.before != graph::BarrierFlags::none) list->barrier(to_rhi_barriers(barriers.before));
   return {list, &typeid(rhi::CommandList)};
 }
 
-void RhiFrameBackend::submit(std::uint32_t position, graph::CommandListRef ref) {
+void RhiFrameBackend::submit(std::uint32_t position, graph::CommandListRef ref, const graph::PassBarriers& barriers) {
   auto* list = static_cast<rhi::CommandList*>(ref.list);
+  if (record_barriers_ && barriers.after != graph::BarrierFlags::none) list->barrier(to_rhi_barriers(barriers.after));
   list->pop_debug_group();
   const auto& t = timers_[frame_ % kTimerFrames];
   if (position < t.size()) list->end_timer(t[position]);

@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,7 +30,8 @@ TextureDesc desc_of(std::uint32_t k) {
 }
 
 // What the passes observed while executing: for each virtual resource (by name) the backend id
-// it was given and the execution positions of the passes that used it.
+// it was given, the execution positions of the passes that used it and the union of the
+// usages those passes declared.
 struct Observed {
   std::uint64_t id = 0;
   std::uint32_t first = ~0u;
@@ -36,18 +39,38 @@ struct Observed {
   bool is_texture = true;
   TextureDesc texture;
   BufferDesc buffer;
+  std::uint32_t usage = 0;
 };
 
 struct Declared {
   std::vector<TextureHandle> textures;
   std::vector<std::string> texture_names;
+  std::vector<TextureUsage> texture_usages;
   std::vector<BufferHandle> buffers;
   std::vector<std::string> buffer_names;
+  std::vector<BufferUsage> buffer_usages;
 };
 
-// A random graph of `n` passes over textures (descs from a set of `descs`) and buffers.
+template <class T, std::size_t N>
+T pick(TestRng& rng, const std::array<T, N>& from) {
+  return from[rng.next(static_cast<std::uint32_t>(N))];
+}
+
+constexpr std::array<TextureUsage, 3> kTextureReads = {TextureUsage::sampled, TextureUsage::storage_read,
+                                                       TextureUsage::copy_src};
+constexpr std::array<TextureUsage, 3> kTextureCreates = {TextureUsage::color_target, TextureUsage::storage_write,
+                                                         TextureUsage::copy_dst};
+constexpr std::array<TextureUsage, 3> kTextureRewrites = {
+    TextureUsage::color_target, TextureUsage::storage_write, TextureUsage::storage_read | TextureUsage::storage_write};
+constexpr std::array<BufferUsage, 3> kBufferReads = {BufferUsage::uniform, BufferUsage::storage_read,
+                                                     BufferUsage::vertex};
+constexpr std::array<BufferUsage, 2> kBufferWrites = {BufferUsage::storage_write, BufferUsage::copy_dst};
+
+// A random graph of `n` passes over textures (descs from a set of `descs`) and buffers, with
+// usages drawn from small sets (`usages` = false: sampled reads and color-target writes only).
 // Every pass records, in execute, which backend ids it got for every resource it declared.
-void build_random(FrameGraph& g, TestRng& rng, std::uint32_t n, std::uint32_t descs, std::map<std::string, Observed>& seen) {
+void build_random(FrameGraph& g, TestRng& rng, std::uint32_t n, std::uint32_t descs, std::map<std::string, Observed>& seen,
+                  bool usages = true) {
   struct LatestT {
     TextureHandle h;
     std::string name;
@@ -58,41 +81,51 @@ void build_random(FrameGraph& g, TestRng& rng, std::uint32_t n, std::uint32_t de
   };
   std::vector<LatestT> tex;
   std::vector<LatestB> buf;
+  const auto tex_usage = [&](const auto& from, TextureUsage fixed) { return usages ? pick(rng, from) : fixed; };
   for (std::uint32_t p = 0; p < n; ++p) {
     const std::string pass = "test-pass-" + std::to_string(p);
     const Declared& d = g.add_pass<Declared>(
         pass,
         [&](PassBuilder& b, Declared& out) {
+          auto add_texture = [&](TextureHandle h, const std::string& name, TextureUsage u) {
+            out.textures.push_back(h);
+            out.texture_names.push_back(name);
+            out.texture_usages.push_back(u);
+          };
           for (std::uint32_t k = tex.empty() ? 0 : rng.next(3); k > 0; --k) {
             const std::size_t i = rng.next(static_cast<std::uint32_t>(tex.size()));
-            out.textures.push_back(b.read(tex[i].h));
-            out.texture_names.push_back(tex[i].name);
+            const TextureUsage u = tex_usage(kTextureReads, TextureUsage::sampled);
+            add_texture(b.read(tex[i].h, u), tex[i].name, u);
             if (rng.next(3) == 0) {  // read-modify-write: the next version replaces the readable one
-              tex[i].h = b.write(tex[i].h);
-              out.textures.push_back(tex[i].h);
-              out.texture_names.push_back(tex[i].name);
+              const TextureUsage w = tex_usage(kTextureRewrites, TextureUsage::color_target);
+              tex[i].h = b.write(tex[i].h, w);
+              add_texture(tex[i].h, tex[i].name, w);
             }
           }
           for (std::uint32_t k = rng.next(3); k > 0; --k) {
             const std::string name = pass + "-tex-" + std::to_string(k);
-            const TextureHandle t = b.write(b.create_texture(name, desc_of(rng.next(descs))));
+            const TextureUsage w = tex_usage(kTextureCreates, TextureUsage::color_target);
+            const TextureHandle t = b.write(b.create_texture(name, desc_of(rng.next(descs))), w);
             tex.push_back(LatestT{t, name});
-            out.textures.push_back(t);
-            out.texture_names.push_back(name);
+            add_texture(t, name, w);
           }
           if (!buf.empty() && rng.next(2) == 0) {
             const std::size_t i = rng.next(static_cast<std::uint32_t>(buf.size()));
-            out.buffers.push_back(b.read(buf[i].h));
+            const BufferUsage u = usages ? pick(rng, kBufferReads) : BufferUsage::storage_read;
+            out.buffers.push_back(b.read(buf[i].h, u));
             out.buffer_names.push_back(buf[i].name);
+            out.buffer_usages.push_back(u);
           }
           if (rng.next(3) == 0) {
             const std::string name = pass + "-buf";
             BufferDesc bd;
             bd.size = 256u * (1 + rng.next(4));
-            const BufferHandle h = b.write(b.create_buffer(name, bd));
+            const BufferUsage w = usages ? pick(rng, kBufferWrites) : BufferUsage::storage_write;
+            const BufferHandle h = b.write(b.create_buffer(name, bd), w);
             buf.push_back(LatestB{h, name});
             out.buffers.push_back(h);
             out.buffer_names.push_back(name);
+            out.buffer_usages.push_back(w);
           }
           if (rng.next(4) == 0) b.side_effect();
         },
@@ -103,6 +136,7 @@ void build_random(FrameGraph& g, TestRng& rng, std::uint32_t n, std::uint32_t de
             o.texture = r.desc(data.textures[i]);
             o.first = std::min(o.first, ctx.position());
             o.last = std::max(o.last, ctx.position());
+            o.usage |= static_cast<std::uint32_t>(data.texture_usages[i]);
           }
           for (std::size_t i = 0; i < data.buffers.size(); ++i) {
             Observed& o = seen[data.buffer_names[i]];
@@ -111,6 +145,7 @@ void build_random(FrameGraph& g, TestRng& rng, std::uint32_t n, std::uint32_t de
             o.buffer = r.desc(data.buffers[i]);
             o.first = std::min(o.first, ctx.position());
             o.last = std::max(o.last, ctx.position());
+            o.usage |= static_cast<std::uint32_t>(data.buffer_usages[i]);
           }
         });
     (void)d;
@@ -124,21 +159,31 @@ TEST_CASE("graph aliasing: a chain of same-desc textures needs exactly two physi
   // once, and an interval graph needs exactly as many colours as its largest clique.
   RecordingAllocator alloc;
   FrameGraph g(alloc);
-  TextureHandle prev = g.add_pass<Out>("test-0", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-t-0", {})); },
-                                       [](const Out&, const PassResources&, ExecuteContext&) {}).t;
+  TextureHandle prev =
+      g.add_pass<Out>(
+           "test-0", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-t-0", {}), TextureUsage::color_target); },
+           [](const Out&, const PassResources&, ExecuteContext&) {})
+          .t;
   std::vector<TextureHandle> all{prev};
   for (int i = 1; i < 8; ++i) {
     prev = g.add_pass<Out>(
                 "test-" + std::to_string(i),
                 [&](PassBuilder& b, Out& d) {
-                  b.read(prev);
-                  d.t = b.write(b.create_texture("test-t-" + std::to_string(i), {}));
-                  if (i == 7) b.side_effect();
+                  b.read(prev, TextureUsage::sampled);
+                  d.t = b.write(b.create_texture("test-t-" + std::to_string(i), {}), TextureUsage::color_target);
                 },
                 [](const Out&, const PassResources&, ExecuteContext&) {})
                .t;
     all.push_back(prev);
   }
+  // The last texture is sampled too, so all eight have one usage set and may share.
+  (void)g.add_pass<NoData>(
+      "test-end",
+      [&](PassBuilder& b, NoData&) {
+        b.read(prev, TextureUsage::sampled);
+        b.side_effect();
+      },
+      [](const NoData&, const PassResources&, ExecuteContext&) {});
   REQUIRE(g.compile().ok());
   CHECK(alloc.creations == 2);
   for (std::size_t i = 0; i + 1 < all.size(); ++i) CHECK(g.resource(all[i]).backend_id != g.resource(all[i + 1]).backend_id);
@@ -148,8 +193,9 @@ TEST_CASE("graph aliasing: a chain of same-desc textures needs exactly two physi
 TEST_CASE("graph aliasing: no two resources sharing a backend id overlap in time (brute force, random graphs)", "[null]") {
   // For every pair of virtual resources that the executing passes saw under one backend id,
   // the intervals of execution positions where passes used them must be disjoint, and the
-  // backend resource must fit both (same texture desc; buffer at least as large). The
-  // intervals come from what passes observed while running, not from the graph's own tables.
+  // backend resource must fit both (same texture desc; buffer at least as large) and have been
+  // created with exactly the union of the usages the executed passes declared. Intervals and
+  // usages come from what passes observed while running, not from the graph's own tables.
   std::size_t shared_pairs = 0;
   for (std::uint64_t seed = 1; seed <= 150; ++seed) {
     TestRng rng(seed);
@@ -168,9 +214,10 @@ TEST_CASE("graph aliasing: no two resources sharing a backend id overlap in time
       REQUIRE(made.alive);
       if (a.is_texture) {
         CHECK(made.texture == a.texture);
+        CHECK(static_cast<std::uint32_t>(made.texture_usage) == a.usage);
       } else {
         CHECK(made.buffer.size >= a.buffer.size);
-        CHECK(made.buffer.usage == a.buffer.usage);
+        CHECK(static_cast<std::uint32_t>(made.buffer_usage) == a.usage);
       }
       for (std::size_t j = i + 1; j < list.size(); ++j) {
         const Observed& b = *list[j];
@@ -185,33 +232,37 @@ TEST_CASE("graph aliasing: no two resources sharing a backend id overlap in time
   CHECK(shared_pairs > 500);
 }
 
-TEST_CASE("graph aliasing: one desc uses as many textures as the most simultaneously live ones", "[null]") {
+TEST_CASE("graph aliasing: one desc and usage set uses as many textures as the most simultaneously live ones", "[null]") {
   // Greedy assignment in order of first use is optimal for interval graphs, so the number of
   // distinct backend textures equals the maximum number of virtual textures live at one
-  // position, counted here from the observed intervals.
+  // position, counted here from the observed intervals. With random usages the same holds for
+  // each usage set on its own (only equal sets share).
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
     TestRng rng(seed);
     RecordingAllocator alloc;
     FrameGraph g(alloc);
     std::map<std::string, Observed> seen;
-    build_random(g, rng, 10 + rng.next(30), 1, seen);  // a single texture desc
+    build_random(g, rng, 10 + rng.next(30), 1, seen, seed % 2 == 0);  // a single texture desc
     REQUIRE(g.compile().ok());
     g.execute();
-    std::map<std::uint64_t, int> ids;
+    std::map<std::uint32_t, std::set<std::uint64_t>> ids;  // by usage set
     std::uint32_t positions = 0;
     for (const auto& [name, o] : seen) {
       if (!o.is_texture) continue;
-      ids[o.id] = 1;
+      ids[o.usage].insert(o.id);
       positions = std::max(positions, o.last + 1);
     }
-    std::size_t max_live = 0;
-    for (std::uint32_t p = 0; p < positions; ++p) {
-      std::size_t live = 0;
-      for (const auto& [name, o] : seen) live += o.is_texture && o.first <= p && p <= o.last ? 1 : 0;
-      max_live = std::max(max_live, live);
-    }
     INFO("seed " << seed);
-    CHECK(ids.size() == max_live);
+    for (const auto& [usage, distinct] : ids) {
+      std::size_t max_live = 0;
+      for (std::uint32_t p = 0; p < positions; ++p) {
+        std::size_t live = 0;
+        for (const auto& [name, o] : seen) live += o.is_texture && o.usage == usage && o.first <= p && p <= o.last ? 1 : 0;
+        max_live = std::max(max_live, live);
+      }
+      INFO("usage " << to_string(static_cast<TextureUsage>(usage)));
+      CHECK(distinct.size() == max_live);
+    }
   }
 }
 

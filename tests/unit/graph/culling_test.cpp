@@ -24,22 +24,22 @@ TEST_CASE("graph culling: unread outputs are culled transitively, side effects a
   auto log = [&ran](const auto&, const PassResources& r, ExecuteContext&) { ran.emplace_back(r.pass_name()); };
   const TextureHandle backbuffer = g.import_texture("core-backbuffer", {}, 99);
   const Out& a = g.add_pass<Out>(
-      "test-a", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-a-out", {})); }, log);
+      "test-a", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-a-out", {}), TextureUsage::color_target); }, log);
   const Out& bb = g.add_pass<Out>(
-      "test-b", [&](PassBuilder& b, Out& d) { b.read(a.t); d.t = b.write(b.create_texture("test-b-out", {})); }, log);
-  (void)g.add_pass<Out>("test-c", [&](PassBuilder& b, Out& d) { b.read(bb.t); d.t = b.write(backbuffer); }, log);
+      "test-b", [&](PassBuilder& b, Out& d) { b.read(a.t, TextureUsage::sampled); d.t = b.write(b.create_texture("test-b-out", {}), TextureUsage::color_target); }, log);
+  (void)g.add_pass<Out>("test-c", [&](PassBuilder& b, Out& d) { b.read(bb.t, TextureUsage::sampled); d.t = b.write(backbuffer, TextureUsage::color_target); }, log);
   const Out& dd = g.add_pass<Out>(
-      "test-d", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-d-out", {})); }, log);
+      "test-d", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("test-d-out", {}), TextureUsage::color_target); }, log);
   (void)g.add_pass<Out>(
-      "test-e", [&](PassBuilder& b, Out& d) { b.read(dd.t); d.t = b.write(b.create_texture("test-e-out", {})); }, log);
+      "test-e", [&](PassBuilder& b, Out& d) { b.read(dd.t, TextureUsage::sampled); d.t = b.write(b.create_texture("test-e-out", {}), TextureUsage::color_target); }, log);
   (void)g.add_pass<NoData>(
       "test-f",
       [&](PassBuilder& b, NoData&) {
-        b.read(a.t);
+        b.read(a.t, TextureUsage::sampled);
         b.side_effect();
       },
       log);
-  (void)g.add_pass<NoData>("test-g", [&](PassBuilder& b, NoData&) { b.read(a.t); }, log);  // no output at all
+  (void)g.add_pass<NoData>("test-g", [&](PassBuilder& b, NoData&) { b.read(a.t, TextureUsage::sampled); }, log);  // no output at all
   REQUIRE(g.compile().ok());
   g.execute();
   // test-c writes an import and test-f has a side effect; a feeds both, b feeds c. d and e
@@ -79,12 +79,12 @@ TEST_CASE("graph culling: matches reverse reachability from side effects on rand
             const std::uint32_t reads = latest.empty() ? 0 : rng.next(3);
             for (std::uint32_t k = 0; k < reads; ++k) {
               const Version& v = latest[rng.next(static_cast<std::uint32_t>(latest.size()))];
-              b.read(v.h);
+              b.read(v.h, TextureUsage::sampled);
               feeds[v.producer].push_back(p);
             }
             const std::uint32_t writes = rng.next(3);
             for (std::uint32_t k = 0; k < writes; ++k) {
-              const TextureHandle t = b.write(b.create_texture(name + "-out-" + std::to_string(k), {}));
+              const TextureHandle t = b.write(b.create_texture(name + "-out-" + std::to_string(k), {}), TextureUsage::color_target);
               latest.push_back(Version{t, p});
             }
             if (effect[p]) b.side_effect();

@@ -27,9 +27,9 @@ TEST_CASE("graph dot: passes, culled passes and every access appear", "[null]") 
   FrameGraph g(alloc);
   auto noop = [](const auto&, const PassResources&, ExecuteContext&) {};
   const TextureHandle back = g.import_texture("core-backbuffer", {}, 5);
-  const Out& a = g.add_pass<Out>("fog-inject", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("fog-density", {})); }, noop);
-  (void)g.add_pass<Out>("fog-resolve", [&](PassBuilder& b, Out& d) { b.read(a.t); d.t = b.write(back); }, noop);
-  (void)g.add_pass<Out>("fog-debug", [&](PassBuilder& b, Out& d) { b.read(a.t); d.t = b.write(b.create_texture("fog-debug-view", {})); }, noop);
+  const Out& a = g.add_pass<Out>("fog-inject", [](PassBuilder& b, Out& d) { d.t = b.write(b.create_texture("fog-density", {}), TextureUsage::color_target); }, noop);
+  (void)g.add_pass<Out>("fog-resolve", [&](PassBuilder& b, Out& d) { b.read(a.t, TextureUsage::sampled); d.t = b.write(back, TextureUsage::color_target); }, noop);
+  (void)g.add_pass<Out>("fog-debug", [&](PassBuilder& b, Out& d) { b.read(a.t, TextureUsage::sampled); d.t = b.write(b.create_texture("fog-debug-view", {}), TextureUsage::color_target); }, noop);
   REQUIRE(g.compile().ok());
   const std::string dot = g.to_dot();
   CHECK(dot.rfind("digraph", 0) == 0);

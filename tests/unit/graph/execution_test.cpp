@@ -24,13 +24,13 @@ namespace {
 class TraceSink final : public CommandSink {
  public:
   using List = std::vector<std::string>;
-  CommandListRef open(std::uint32_t position, std::string_view) override {
+  CommandListRef open(std::uint32_t position, std::string_view, const PassBarriers&) override {
     std::lock_guard lock(mutex_);
     auto& slot = lists_[position];
     slot = std::make_unique<List>();
     return CommandListRef{slot.get(), &typeid(List)};
   }
-  void submit(std::uint32_t position, CommandListRef list) override {
+  void submit(std::uint32_t position, CommandListRef list, const PassBarriers&) override {
     trace.push_back("submit " + std::to_string(position));
     for (const std::string& s : *static_cast<List*>(list.list)) trace.push_back(s);
   }
@@ -79,10 +79,10 @@ void build_compute_graph(FrameGraph& g, std::uint64_t seed, HostMemory& mem, std
     const Io& io = g.add_pass<Io>(
         "test-pass-" + std::to_string(p),
         [&](PassBuilder& b, Io& d) {
-          for (std::uint32_t i : inputs) d.in.push_back(b.read(outs[i]));
+          for (std::uint32_t i : inputs) d.in.push_back(b.read(outs[i], TextureUsage::sampled));
           const TextureHandle target = to_import ? b.import_texture("test-import-" + std::to_string(p), {}, import_id)
                                                  : b.create_texture("test-out-" + std::to_string(p), {});
-          d.out = b.write(target);
+          d.out = b.write(target, TextureUsage::color_target);
         },
         [&mem, p](const Io& d, const PassResources& r, ExecuteContext& ctx) {
           std::vector<double>& out = mem.at(r.texture(d.out));
@@ -104,12 +104,14 @@ void build_compute_graph(FrameGraph& g, std::uint64_t seed, HostMemory& mem, std
 class HostAllocator final : public ResourceAllocator {
  public:
   explicit HostAllocator(HostMemory& m) : mem_(m) {}
-  brume::Result<std::uint64_t> create_texture(const TextureDesc&, std::string_view) override {
+  brume::Result<std::uint64_t> create_texture(const TextureDesc&, TextureUsage, std::string_view) override {
     const std::uint64_t id = next_++;
     mem_.cells[id].assign(kCells, -1.0);
     return id;
   }
-  brume::Result<std::uint64_t> create_buffer(const BufferDesc&, std::string_view) override { return next_++; }
+  brume::Result<std::uint64_t> create_buffer(const BufferDesc&, BufferUsage, std::string_view) override {
+    return next_++;
+  }
   void destroy_texture(std::uint64_t id) override { mem_.cells.erase(id); }
   void destroy_buffer(std::uint64_t) override {}
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "brume/graph/frame_graph.hpp"
+#include "brume/graph/graph_error.hpp"
 
 namespace brume::graph::test {
 
@@ -16,23 +17,27 @@ class RecordingAllocator final : public ResourceAllocator {
     ResourceKind kind = ResourceKind::kTexture;
     TextureDesc texture;
     BufferDesc buffer;
+    TextureUsage texture_usage = TextureUsage::none;
+    BufferUsage buffer_usage = BufferUsage::none;
     std::string name;
     bool alive = true;
   };
 
-  Result<std::uint64_t> create_texture(const TextureDesc& desc, std::string_view name) override {
-    if (fail_next) return make_error("recording allocator: told to fail ('{}')", name);
+  Result<std::uint64_t> create_texture(const TextureDesc& desc, TextureUsage usage, std::string_view name) override {
+    if (fail_next) return make_error(graph::GraphErrc::kAllocationFailed, "recording allocator: told to fail ('{}')", name);
     Created c;
     c.kind = ResourceKind::kTexture;
     c.texture = desc;
+    c.texture_usage = usage;
     c.name = std::string(name);
     return add(c);
   }
-  Result<std::uint64_t> create_buffer(const BufferDesc& desc, std::string_view name) override {
-    if (fail_next) return make_error("recording allocator: told to fail ('{}')", name);
+  Result<std::uint64_t> create_buffer(const BufferDesc& desc, BufferUsage usage, std::string_view name) override {
+    if (fail_next) return make_error(graph::GraphErrc::kAllocationFailed, "recording allocator: told to fail ('{}')", name);
     Created c;
     c.kind = ResourceKind::kBuffer;
     c.buffer = desc;
+    c.buffer_usage = usage;
     c.name = std::string(name);
     return add(c);
   }

@@ -11,6 +11,8 @@ using brume::graph::test::RecordingAllocator;
 
 namespace {
 
+constexpr TextureUsage kTaaUsage = TextureUsage::sampled | TextureUsage::color_target;
+
 struct Taa {
   TextureHandle previous;
   TextureHandle current;
@@ -27,13 +29,13 @@ struct TaaFrame {
 
 TaaFrame run_taa_frame(FrameGraph& g, std::map<std::uint64_t, double>& cells, const TextureDesc& desc) {
   TaaFrame out;
-  const HistoryTexture h = g.history_texture("taa-history", desc);
+  const HistoryTexture h = g.history_texture("taa-history", desc, kTaaUsage);
   const Taa& d = g.add_pass<Taa>(
       "taa-resolve",
       [&](PassBuilder& b, Taa& t) {
         t.valid = h.previous_valid;
-        if (h.previous_valid) t.previous = b.read(h.previous);
-        t.current = b.write(h.current);
+        if (h.previous_valid) t.previous = b.read(h.previous, TextureUsage::sampled);
+        t.current = b.write(h.current, TextureUsage::color_target);
       },
       [&cells, &out](const Taa& t, const PassResources& r, ExecuteContext& ctx) {
         if (t.valid) out.read = cells[r.texture(t.previous)];
@@ -95,7 +97,7 @@ TEST_CASE("graph history: a resize, a skipped frame or a culled writer invalidat
   CHECK_FALSE(run_taa_frame(g, cells, big).valid);
 
   // Registered but nobody writes `current`: next frame's previous is garbage.
-  (void)g.history_texture("taa-history", big);
+  (void)g.history_texture("taa-history", big, kTaaUsage);
   REQUIRE(g.compile().ok());
   g.execute();
   g.reset();
@@ -105,9 +107,9 @@ TEST_CASE("graph history: a resize, a skipped frame or a culled writer invalidat
 TEST_CASE("graph history: reading current before writing it is kReadBeforeWrite; unused history is freed", "[null]") {
   RecordingAllocator alloc;
   FrameGraph g(alloc);
-  const HistoryTexture h = g.history_texture("taa-history", {});
+  const HistoryTexture h = g.history_texture("taa-history", {}, kTaaUsage);
   (void)g.add_pass<Taa>(
-      "taa-resolve", [&](PassBuilder& b, Taa& t) { t.current = b.read(h.current); b.side_effect(); },
+      "taa-resolve", [&](PassBuilder& b, Taa& t) { t.current = b.read(h.current, TextureUsage::sampled); b.side_effect(); },
       [](const Taa&, const PassResources&, ExecuteContext&) {});
   const brume::Status st = g.compile();
   REQUIRE_FALSE(st.ok());

@@ -38,8 +38,10 @@ class LaggingTimer final : public GpuTimer {
 class LogSink final : public CommandSink {
  public:
   explicit LogSink(std::vector<std::string>& log) : log_(log) {}
-  CommandListRef open(std::uint32_t, std::string_view) override { return CommandListRef{&dummy_, &typeid(int)}; }
-  void submit(std::uint32_t position, CommandListRef) override { log_.push_back("submit " + std::to_string(position)); }
+  CommandListRef open(std::uint32_t, std::string_view, const PassBarriers&) override {
+    return CommandListRef{&dummy_, &typeid(int)};
+  }
+  void submit(std::uint32_t position, CommandListRef, const PassBarriers&) override { log_.push_back("submit " + std::to_string(position)); }
 
  private:
   std::vector<std::string>& log_;

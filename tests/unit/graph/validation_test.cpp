@@ -31,7 +31,7 @@ bool names(const Error& e, std::string_view what) { return e.message.find(what) 
 }  // namespace
 
 TEST_CASE("graph catalogue: every code has a distinct name and meaning", "[null]") {
-  // The catalogue is the contract tests and tools key on; a repeated value or name would make
+  // Tests and tools key on the catalogue; a repeated value or name would make
   // two failures indistinguishable.
   std::set<int> values;
   std::set<std::string_view> seen;
@@ -40,8 +40,8 @@ TEST_CASE("graph catalogue: every code has a distinct name and meaning", "[null]
   seen.insert(graph_error_name(value));
   BRUME_GRAPH_ERRORS(BRUME_TEST_COLLECT)
 #undef BRUME_TEST_COLLECT
-  CHECK(values.size() == 13);
-  CHECK(seen.size() == 13);
+  CHECK(values.size() == 17);
+  CHECK(seen.size() == 17);
   CHECK(seen.count("unknown") == 0);
   CHECK(graph_error_name(code(GraphErrc::kCycle)) == "kCycle");
   CHECK(graph_error_name(12345) == "unknown");
@@ -59,7 +59,7 @@ TEST_CASE("graph validation: kInvalidName for pass and resource names", "[null]"
   {
     FrameGraph g(alloc);
     (void)g.add_pass<NoData>(
-        "fog-inject", [](PassBuilder& b, NoData&) { (void)b.write(b.create_texture("density", {})); }, kNoop);
+        "fog-inject", [](PassBuilder& b, NoData&) { (void)b.write(b.create_texture("density", {}), TextureUsage::color_target); }, kNoop);
     const Error e = compile_error(g);
     CHECK(e.code == code(GraphErrc::kInvalidName));
     CHECK(names(e, "fog-inject"));
@@ -98,7 +98,7 @@ TEST_CASE("graph validation: kInvalidDesc names the field and value", "[null]") 
                         Case{depth_on_2d, "depth = 4"}, Case{layers_on_3d, "layers = 2"}}) {
     FrameGraph g(alloc);
     (void)g.add_pass<NoData>(
-        "fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(b.create_texture("fog-density", c.desc)); }, kNoop);
+        "fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(b.create_texture("fog-density", c.desc), TextureUsage::color_target); }, kNoop);
     const Error e = compile_error(g);
     CHECK(e.code == code(GraphErrc::kInvalidDesc));
     CHECK(names(e, c.field));
@@ -112,7 +112,7 @@ TEST_CASE("graph validation: kInvalidDesc names the field and value", "[null]") 
     (void)g.add_pass<NoData>(
         "fog-inject",
         [&](PassBuilder& b, NoData&) {
-          (void)b.write(b.create_texture("fog-density", full));
+          (void)b.write(b.create_texture("fog-density", full), TextureUsage::color_target);
           b.side_effect();
         },
         kNoop);
@@ -123,7 +123,7 @@ TEST_CASE("graph validation: kInvalidDesc names the field and value", "[null]") 
     BufferDesc empty;
     empty.size = 0;
     (void)g.add_pass<NoData>(
-        "fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(b.create_buffer("fog-list", empty)); }, kNoop);
+        "fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(b.create_buffer("fog-list", empty), BufferUsage::storage_write); }, kNoop);
     const Error e = compile_error(g);
     CHECK(e.code == code(GraphErrc::kInvalidDesc));
     CHECK(names(e, "size = 0"));
@@ -141,7 +141,7 @@ TEST_CASE("graph validation: kUnknownHandle for an invalid handle and one from t
   RecordingAllocator alloc;
   FrameGraph g(alloc);
   (void)g.add_pass<NoData>(
-      "fog-inject", [](PassBuilder& b, NoData&) { b.read(TextureHandle{}); b.side_effect(); }, kNoop);
+      "fog-inject", [](PassBuilder& b, NoData&) { b.read(TextureHandle{}, TextureUsage::sampled); b.side_effect(); }, kNoop);
   Error e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kUnknownHandle));
   CHECK(names(e, "fog-inject"));
@@ -150,7 +150,7 @@ TEST_CASE("graph validation: kUnknownHandle for an invalid handle and one from t
   const One& first = g.add_pass<One>(
       "fog-inject",
       [](PassBuilder& b, One& d) {
-        d.t = b.write(b.create_texture("fog-density", {}));
+        d.t = b.write(b.create_texture("fog-density", {}), TextureUsage::color_target);
         b.side_effect();
       },
       kNoop);
@@ -159,7 +159,7 @@ TEST_CASE("graph validation: kUnknownHandle for an invalid handle and one from t
   g.execute();
   g.reset();
   (void)g.add_pass<NoData>(
-      "fog-resolve", [&](PassBuilder& b, NoData&) { b.read(old); b.side_effect(); }, kNoop);
+      "fog-resolve", [&](PassBuilder& b, NoData&) { b.read(old, TextureUsage::sampled); b.side_effect(); }, kNoop);
   e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kUnknownHandle));
   CHECK(names(e, "fog-resolve"));
@@ -172,7 +172,7 @@ TEST_CASE("graph validation: kReadBeforeWrite", "[null]") {
   (void)g.add_pass<NoData>(
       "fog-resolve",
       [](PassBuilder& b, NoData&) {
-        b.read(b.create_texture("fog-density", {}));
+        b.read(b.create_texture("fog-density", {}), TextureUsage::sampled);
         b.side_effect();
       },
       kNoop);
@@ -188,7 +188,7 @@ TEST_CASE("graph validation: an imported resource is readable before any write",
   RecordingAllocator alloc;
   FrameGraph g(alloc);
   const TextureHandle shadow = g.import_texture("core-shadow-map", {}, 77);
-  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(shadow); b.side_effect(); }, kNoop);
+  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(shadow, TextureUsage::sampled); b.side_effect(); }, kNoop);
   CHECK(g.compile().ok());
 }
 
@@ -196,11 +196,11 @@ TEST_CASE("graph validation: kStaleVersion when reading a superseded version", "
   RecordingAllocator alloc;
   FrameGraph g(alloc);
   const One& a = g.add_pass<One>(
-      "fog-inject", [](PassBuilder& b, One& d) { d.t = b.write(b.create_texture("fog-density", {})); }, kNoop);
+      "fog-inject", [](PassBuilder& b, One& d) { d.t = b.write(b.create_texture("fog-density", {}), TextureUsage::color_target); }, kNoop);
   const TextureHandle v1 = a.t;
-  const One& c = g.add_pass<One>("fog-blur", [&](PassBuilder& b, One& d) { d.t = b.write(v1); }, kNoop);
+  const One& c = g.add_pass<One>("fog-blur", [&](PassBuilder& b, One& d) { d.t = b.write(v1, TextureUsage::color_target); }, kNoop);
   (void)c;
-  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(v1); b.side_effect(); }, kNoop);
+  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(v1, TextureUsage::sampled); b.side_effect(); }, kNoop);
   const Error e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kStaleVersion));
   CHECK(names(e, "fog-resolve"));
@@ -212,8 +212,8 @@ TEST_CASE("graph validation: kDuplicateWriter for two writes of one version", "[
   RecordingAllocator alloc;
   FrameGraph g(alloc);
   const TextureHandle density = g.import_texture("fog-density", {}, 5);
-  (void)g.add_pass<NoData>("fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(density); }, kNoop);
-  (void)g.add_pass<NoData>("fog-inject-more", [&](PassBuilder& b, NoData&) { (void)b.write(density); }, kNoop);
+  (void)g.add_pass<NoData>("fog-inject", [&](PassBuilder& b, NoData&) { (void)b.write(density, TextureUsage::color_target); }, kNoop);
+  (void)g.add_pass<NoData>("fog-inject-more", [&](PassBuilder& b, NoData&) { (void)b.write(density, TextureUsage::color_target); }, kNoop);
   const Error e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kDuplicateWriter));
   CHECK(names(e, "fog-inject-more"));
@@ -240,11 +240,11 @@ TEST_CASE("graph validation: kCycle through run_after and a resource edge", "[nu
   const One& inject = g.add_pass<One>(
       "fog-inject",
       [](PassBuilder& b, One& d) {
-        d.t = b.write(b.create_texture("fog-density", {}));
+        d.t = b.write(b.create_texture("fog-density", {}), TextureUsage::color_target);
         b.run_after("fog-resolve");
       },
       kNoop);
-  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(inject.t); b.side_effect(); }, kNoop);
+  (void)g.add_pass<NoData>("fog-resolve", [&](PassBuilder& b, NoData&) { b.read(inject.t, TextureUsage::sampled); b.side_effect(); }, kNoop);
   (void)g.add_pass<NoData>("fog-other", [](PassBuilder& b, NoData&) { b.side_effect(); }, kNoop);
   const Error e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kCycle));
@@ -259,7 +259,7 @@ TEST_CASE("graph validation: kAllocationFailed leaves nothing in use", "[null]")
   (void)g.add_pass<NoData>(
       "fog-inject",
       [](PassBuilder& b, NoData&) {
-        (void)b.write(b.create_texture("fog-density", {}));
+        (void)b.write(b.create_texture("fog-density", {}), TextureUsage::color_target);
         b.side_effect();
       },
       kNoop);
@@ -281,10 +281,10 @@ TEST_CASE("graph validation: kHistoryMismatch for one history with two descs in 
   a.width = 64;
   TextureDesc b = a;
   b.width = 32;
-  (void)g.history_texture("taa-history", a);
-  const HistoryTexture same = g.history_texture("taa-history", a);
+  (void)g.history_texture("taa-history", a, TextureUsage::sampled | TextureUsage::color_target);
+  const HistoryTexture same = g.history_texture("taa-history", a, TextureUsage::sampled | TextureUsage::color_target);
   CHECK(same.current.valid());
-  (void)g.history_texture("taa-history", b);
+  (void)g.history_texture("taa-history", b, TextureUsage::sampled | TextureUsage::color_target);
   const Error e = compile_error(g);
   CHECK(e.code == code(GraphErrc::kHistoryMismatch));
   CHECK(names(e, "taa-history"));

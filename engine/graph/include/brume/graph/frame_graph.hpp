@@ -25,6 +25,7 @@
 #include "brume/graph/pass_resources.hpp"
 #include "brume/graph/resource_allocator.hpp"
 #include "brume/graph/resource_handle.hpp"
+#include "brume/graph/resource_usage.hpp"
 #include "brume/graph/texture_desc.hpp"
 
 namespace brume::graph {
@@ -82,18 +83,23 @@ class FrameGraph {
   BufferHandle import_buffer(std::string_view name, const BufferDesc& desc, std::uint64_t backend_id);
 
   // Registers (first frame) or continues a history texture; call at most once a frame per
-  // name (a second call with the same desc returns the same handles; another desc is
-  // kHistoryMismatch). A desc change recreates both textures. A history unregistered for
-  // kPoolIdleFrames frames is destroyed. A pass that writes `current` is never culled.
-  HistoryTexture history_texture(std::string_view name, const TextureDesc& desc);
+  // name (a second call with the same desc and usage returns the same handles; another is
+  // kHistoryMismatch). Both textures are created with `usage`, which must cover every use
+  // passes declare of either handle (else kHistoryUsage). A desc or usage change recreates
+  // both textures. A history unregistered for kPoolIdleFrames frames is destroyed. A pass that
+  // writes `current` is never culled.
+  HistoryTexture history_texture(std::string_view name, const TextureDesc& desc, TextureUsage usage);
 
   [[nodiscard]] Blackboard& blackboard();
   [[nodiscard]] const Blackboard& blackboard() const;
 
   // Validates every declaration (the first mistake made in setup, unknown run_after names,
   // cycles), culls passes whose outputs nobody reads, orders passes, computes every
-  // resource's first and last use, assigns aliased physical resources from the pool and
-  // creates missing ones. May be called again in the same frame (before execute) and gives
+  // resource's first and last use and usage set, assigns aliased physical resources from the
+  // pool and creates missing ones, and derives each pass's memory barriers (see PassBarriers:
+  // a use after an incoherent storage write gets the barrier bits of that use; imported and
+  // history resources are taken to start the frame with every earlier write visible, which
+  // the `after` barriers make true for the next frame). May be called again in the same frame (before execute) and gives
   // the same result. On an error nothing is executable and the pool is unchanged.
   Status compile();
 
@@ -101,8 +107,9 @@ class FrameGraph {
   // An exception from an execute lambda is re-thrown here after every started pass ended.
   void execute(const ExecuteDesc& desc = {});
 
-  // Graphviz of the compiled graph: passes as boxes (culled ones dashed and labelled), resource
-  // versions as ellipses, edges for reads and writes. Needs a successful compile().
+  // Graphviz of the compiled graph: passes as boxes (culled ones dashed and labelled, with
+  // their barriers), resource versions as ellipses, edges for reads and writes labelled with
+  // the usage. Needs a successful compile().
   [[nodiscard]] std::string to_dot() const;
 
   [[nodiscard]] std::uint64_t frame() const;

@@ -6,6 +6,7 @@
 
 #include "brume/graph/buffer_desc.hpp"
 #include "brume/graph/resource_handle.hpp"
+#include "brume/graph/resource_usage.hpp"
 #include "brume/graph/texture_desc.hpp"
 
 namespace brume::graph {
@@ -31,15 +32,19 @@ class PassBuilder {
   TextureHandle import_texture(std::string_view name, const TextureDesc& desc, std::uint64_t backend_id);
   BufferHandle import_buffer(std::string_view name, const BufferDesc& desc, std::uint64_t backend_id);
 
-  // Declares that the pass reads this version; returns the same handle.
-  TextureHandle read(TextureHandle h);
-  BufferHandle read(BufferHandle h);
+  // Declares that the pass reads this version, used as `usage` (reading usages only; one
+  // resource read with several usages takes their union, in one call or several); returns the
+  // same handle.
+  TextureHandle read(TextureHandle h, TextureUsage usage);
+  BufferHandle read(BufferHandle h, BufferUsage usage);
 
-  // Declares that the pass writes the resource; returns the new version, which later passes
-  // read. A write does not consume the old contents: a pass that blends into or loads a
-  // target also declares read() of the version it starts from.
-  [[nodiscard]] TextureHandle write(TextureHandle h);
-  [[nodiscard]] BufferHandle write(BufferHandle h);
+  // Declares that the pass writes the resource, used as `usage` (writing usages only); returns
+  // the new version, which later passes read. A write does not consume the old contents: a
+  // pass that blends into or loads a target also declares read() of the version it starts
+  // from. The exception is storage_read|storage_write (a read-modify-write image or buffer),
+  // which also reads the version it is given.
+  [[nodiscard]] TextureHandle write(TextureHandle h, TextureUsage usage);
+  [[nodiscard]] BufferHandle write(BufferHandle h, BufferUsage usage);
 
   // The pass does something outside the graph (readback, present, CPU-visible output): it is
   // never culled.

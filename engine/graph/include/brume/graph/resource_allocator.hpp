@@ -6,6 +6,7 @@
 
 #include "brume/base/error.hpp"
 #include "brume/graph/buffer_desc.hpp"
+#include "brume/graph/resource_usage.hpp"
 #include "brume/graph/texture_desc.hpp"
 
 namespace brume::graph {
@@ -18,9 +19,13 @@ class ResourceAllocator {
  public:
   virtual ~ResourceAllocator() = default;
 
-  // An error (unsupported format, out of memory) fails compile() with kAllocationFailed.
-  virtual Result<std::uint64_t> create_texture(const TextureDesc& desc, std::string_view debug_name) = 0;
-  virtual Result<std::uint64_t> create_buffer(const BufferDesc& desc, std::string_view debug_name) = 0;
+  // `usage` is everything the resource will be used as: for a transient the union of what the
+  // passes sharing it declare, for a history texture what it was registered with. An error
+  // (unsupported format, out of memory) fails compile() with kAllocationFailed.
+  virtual Result<std::uint64_t> create_texture(const TextureDesc& desc, TextureUsage usage,
+                                               std::string_view debug_name) = 0;
+  virtual Result<std::uint64_t> create_buffer(const BufferDesc& desc, BufferUsage usage,
+                                              std::string_view debug_name) = 0;
   virtual void destroy_texture(std::uint64_t id) = 0;
   virtual void destroy_buffer(std::uint64_t id) = 0;
 };

@@ -26,7 +26,12 @@ enum class TextureFormat : std::uint8_t {
   kDepth24Stencil8,
 };
 
-// Default values describe a valid 1x1 RGBA8 2-D texture.
+[[nodiscard]] constexpr bool is_depth_format(TextureFormat f) {
+  return f == TextureFormat::kDepth32F || f == TextureFormat::kDepth24Stencil8;
+}
+
+// Default values describe a valid 1x1 RGBA8 2-D texture. A transient is created with the union
+// of the TextureUsage its passes declare.
 struct TextureDesc {
   TextureDimension dimension = TextureDimension::k2D;
   std::uint32_t width = 1;   // texels

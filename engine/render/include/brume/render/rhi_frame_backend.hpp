@@ -2,7 +2,9 @@
 //
 // Graph resource ids are rhi handle bits (generation << 32 | index); passes turn them back with
 // texture_of()/buffer_of(). Each pass records into its own rhi::CommandList, bracketed by a timer
-// query when the device has them; lists are submitted in pass order on the device's thread.
+// query when the device has them and by the memory barriers the graph derived (before the
+// pass's first command, after its last); lists are submitted in pass order on the device's thread.
+// Transients are created with exactly the RHI usages their graph usages map to.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +30,13 @@ namespace brume::render {
 
 [[nodiscard]] Result<rhi::Format> to_rhi_format(graph::TextureFormat f);
 
+// Graph usages as RHI creation usages: sampled; storage_read/write -> storage; color/depth
+// target -> render_target. Copies need no RHI usage; a set of copies only maps to none, which
+// the allocator widens to the cheapest creatable one (sampled; storage for buffers).
+[[nodiscard]] rhi::TextureUsage to_rhi_usage(graph::TextureUsage u);
+[[nodiscard]] rhi::BufferUsage to_rhi_usage(graph::BufferUsage u);
+[[nodiscard]] rhi::BarrierFlags to_rhi_barriers(graph::BarrierFlags f);
+
 class RhiFrameBackend final : public graph::ResourceAllocator, public graph::CommandSink, public graph::GpuTimer {
  public:
   explicit RhiFrameBackend(rhi::Device& device);
@@ -37,16 +46,21 @@ class RhiFrameBackend final : public graph::ResourceAllocator, public graph::Com
   void begin_frame(std::uint64_t frame, std::uint32_t pass_count);
   // The first submit error of the frame (validation or driver), or success.
   [[nodiscard]] Status take_submit_status();
+  // Test hook: false records no barriers, so tests can show the device catches their absence.
+  void set_record_barriers(bool on) { record_barriers_ = on; }
 
   // ResourceAllocator
-  Result<std::uint64_t> create_texture(const graph::TextureDesc& desc, std::string_view debug_name) override;
-  Result<std::uint64_t> create_buffer(const graph::BufferDesc& desc, std::string_view debug_name) override;
+  Result<std::uint64_t> create_texture(const graph::TextureDesc& desc, graph::TextureUsage usage,
+                                       std::string_view debug_name) override;
+  Result<std::uint64_t> create_buffer(const graph::BufferDesc& desc, graph::BufferUsage usage,
+                                      std::string_view debug_name) override;
   void destroy_texture(std::uint64_t id) override;
   void destroy_buffer(std::uint64_t id) override;
 
   // CommandSink
-  graph::CommandListRef open(std::uint32_t position, std::string_view pass_name) override;
-  void submit(std::uint32_t position, graph::CommandListRef list) override;
+  graph::CommandListRef open(std::uint32_t position, std::string_view pass_name,
+                             const graph::PassBarriers& barriers) override;
+  void submit(std::uint32_t position, graph::CommandListRef list, const graph::PassBarriers& barriers) override;
 
   // GpuTimer
   void begin_pass(std::uint64_t, std::uint32_t) override {}
@@ -64,6 +78,7 @@ class RhiFrameBackend final : public graph::ResourceAllocator, public graph::Com
   std::vector<std::uint64_t> timer_frame_;                // which frame each slot holds
   std::uint64_t frame_ = 0;
   Status submit_status_;
+  bool record_barriers_ = true;
 };
 
 }  // namespace brume::render
