@@ -33,6 +33,7 @@ endif()
 
 add_subdirectory(third_party)
 add_subdirectory(engine)
+add_subdirectory(tools/figure_kit)
 add_subdirectory(modules)
 if(BRUME_BUILD_SANDBOX AND BRUME_WITH_GL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/CMakeLists.txt)
   add_subdirectory(sandbox)

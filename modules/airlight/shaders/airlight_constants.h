@@ -6,19 +6,25 @@
 #define BRUME_AIRLIGHT_MAX_ORDER 7
 // Lights evaluated in one deferred pass (uniform array size).
 #define BRUME_AIRLIGHT_MAX_LIGHTS 16
-// H table: axis a = u/(1+u) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
+// H table: axis a = sqrt(u/(1+u)) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
 #define BRUME_AIRLIGHT_H_SIZE_A 512
 #define BRUME_AIRLIGHT_H_SIZE_B 512
-// J tables: axis a = sqrt(T / T_max) (T = κt·d_sp), axis b = θ/(π/2), layer l ↔ Phong exponent
+// J tables: axis a = sqrt(T / T_max) (T = κt·d_sp), axis b = θ/π (θ ∈ [0, π]), layer l ↔ Phong exponent
 // n = 2^(l / LAYERS_PER_OCTAVE), so 17 layers at 2 per octave cover n = 1..256.
 #define BRUME_AIRLIGHT_J_SIZE_A 64
-#define BRUME_AIRLIGHT_J_SIZE_B 64
+// 96 rows over θ ∈ [0, π], by measured error (brume-airlight-table-error j SIZE_B, README "Tables"):
+// worst diffuse / Phong 1.0% / 1.75% at 64 rows, 0.51% / 1.08% at 96, 0.68% / 1.05% at 128.
+#define BRUME_AIRLIGHT_J_SIZE_B 96
 #define BRUME_AIRLIGHT_J_LAYERS 17
 // Half-octave layers: measured worst Phong error at arbitrary n 3.0% with 1 per octave, see README.
 #define BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE 2
 // Largest tabulated optical thickness T = κt d_sp (axis a = sqrt(T / T_max)).
 #define BRUME_AIRLIGHT_J_MAX_T 32.0
-// Closest approach to a point light (metres): regularises 1/h where a ray passes through a light.
+// Ray lengths (metres) at or beyond this are infinite on the float paths (CPU tabulated, GLSL): a float
+// cannot hold 1e300, and e^{−κt D} has underflowed there for any κt above 1e-28 /m.
+#define BRUME_AIRLIGHT_INF_LENGTH 1e30
+// Closest approach to a point light (metres): the frame paths' regularisation of 1/h where a ray
+// passes through a light (La is low by the factor h / h_min below it); the double reference has none.
 #define BRUME_AIRLIGHT_MIN_DISTANCE 0.001
 // Gauss–Legendre nodes of the well-conditioned fallback (light behind the viewer in dense fog).
 #define BRUME_AIRLIGHT_FALLBACK_NODES 16

@@ -59,7 +59,7 @@ vec4 airlight_bilerp(sampler2D tex, vec2 ab, ivec2 size) {
 float airlight_fallback(AirlightPhaseGpu ph, float h, float t, float r, float kt, float ray_len, float intensity) {
   float c1 = kt * h;
   float w0 = t > 0.0 ? h / (r + t) : (r - t) / h;
-  bool inf_ray = ray_len < 0.0;
+  bool inf_ray = ray_len < 0.0 || ray_len >= BRUME_AIRLIGHT_INF_LENGTH;
   float c1_dw = 1e30;
   // θd − θ0 from one atan2 (atan x1 − atan x0 = atan((x1 − x0)/(1 + x0 x1)), x1 − x0 = D/h exactly):
   // a short ray far from the light would lose it to cancellation otherwise.
@@ -98,7 +98,8 @@ float airlight_fallback(AirlightPhaseGpu ph, float h, float t, float r, float kt
   return max(0.0, pre * (mass / c1) * sum);
 }
 
-// La for one light (Eq. 5 / 14). ray_len < 0 means the ray runs to infinity.
+// La for one light (Eq. 5 / 14). ray_len < 0 (or >= BRUME_AIRLIGHT_INF_LENGTH, float inf included) means
+// the ray runs to infinity.
 float airlight_la(sampler2D h_lo, sampler2D h_hi, AirlightPhaseGpu ph, float dsv, float gamma, float kt,
                   float ray_len, float intensity) {
   if (!(kt > 0.0) || ray_len == 0.0 || !(intensity > 0.0)) return 0.0;
@@ -107,12 +108,12 @@ float airlight_la(sampler2D h_lo, sampler2D h_hi, AirlightPhaseGpu ph, float dsv
   float t = dsv * cos(gamma);
   float r = sqrt(h * h + t * t);
   float u = kt * h;
-  float a = u / (1.0 + u);
+  float a = sqrt(u / (1.0 + u));  // h_axis_a in h_table.hpp
   float num0 = t > 0.0 ? h * h : r - t;
   float den0 = t > 0.0 ? h * (r + t) : h;
   float b0 = atan((1.0 + u) * num0, den0) * (2.0 / kAlPi);
   float bd = 1.0;
-  if (ray_len > 0.0) {
+  if (ray_len > 0.0 && ray_len < BRUME_AIRLIGHT_INF_LENGTH) {
     float dt = ray_len - t;
     float d_end = sqrt(h * h + dt * dt);
     float numd = dt > 0.0 ? d_end + dt : h * h;
@@ -178,8 +179,10 @@ vec2 airlight_surface_la_terms(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu 
   float T = kt * d;
   ivec3 size = textureSize(j_lo, 0);
   float a = sqrt(min(T, BRUME_AIRLIGHT_J_MAX_T) / BRUME_AIRLIGHT_J_MAX_T);
-  vec2 cd = vec2(a, acos(clamp(cos_s, -1.0, 1.0)) * (2.0 / kAlPi));
-  vec2 cs = vec2(a, acos(clamp(cos_r, -1.0, 1.0)) * (2.0 / kAlPi));
+  // b = θ/π: the tables cover surfaces facing away from the light (θ > π/2) too.
+  float c_s = clamp(cos_s, -1.0, 1.0), c_r = clamp(cos_r, -1.0, 1.0);
+  vec2 cd = vec2(a, acos(c_s) * (1.0 / kAlPi));
+  vec2 cs = vec2(a, acos(c_r) * (1.0 / kAlPi));
   float ls = float(BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE) * log2(max(n, 1.0));
   // Layers hold (n + 1) J̃ (layer 0: n = 1, factor 2).
   float wd = 0.5;
@@ -192,10 +195,12 @@ vec2 airlight_surface_la_terms(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu 
     if (ph.w_hi != vec4(0.0))
       j += vec2(dot(ph.w_hi, airlight_trilerp(j_hi, cd, 0.0, size)), dot(ph.w_hi, airlight_trilerp(j_hi, cs, ls, size)));
   }
-  return intensity * kt / d * exp(-T) / (1.0 + T) * vec2(wd, ws) * j;
+  // Stored scale S(T, θ) = (1 + T)(1 + T (1 − cos θ)/2) (j_table_scale in j_table.hpp).
+  vec2 scale = (1.0 + T) * (1.0 + 0.5 * T * (1.0 - vec2(c_s, c_r)));
+  return intensity * kt / d * exp(-T) * vec2(wd, ws) * j / scale;
 }
 
-// Lp,a for one light (Eq. 16): kd J(T, θs, 1) + ks J(T, θs', n), J = J̃ e^{−T} / (1 + T).
+// Lp,a for one light (Eq. 16): kd J(T, θs, 1) + ks J(T, θs', n), J = J̃ e^{−T} / S(T, θ).
 float airlight_surface_la(sampler3D j_lo, sampler3D j_hi, AirlightPhaseGpu ph, float dsp, float cos_s, float cos_r,
                           float kd, float ks, float n, float kt, float intensity) {
   vec2 t = airlight_surface_la_terms(j_lo, j_hi, ph, dsp, cos_s, cos_r, n, kt, intensity);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "airlight_constants.h"
 #include "brume/math/adaptive_quadrature.hpp"
@@ -21,11 +22,14 @@ double phase_value(const AirlightPhase& phase, double cos_theta) {
   return math::hg_legendre_phase(phase.g, phase.order, cos_theta);
 }
 
-double regularised_h(const AirlightRay& ray) {
+double regularised_h(const AirlightRay& ray) {  // the frame paths' regularisation (see airlight_ray.hpp)
   return std::max(ray.dsv * std::sin(std::clamp(ray.gamma, 0.0, kPi)), BRUME_AIRLIGHT_MIN_DISTANCE);
 }
 
 namespace {
+
+// sin γ at or below which the light counts as on the view axis (sin(π) in double is 1.2e-16).
+constexpr double kOnAxisSine = 1e-15;
 
 // Above this decay C1·Δw across the ray the fallback maps the exponential away (else uniform in ξ).
 constexpr double kFallbackExpMapThreshold = BRUME_AIRLIGHT_FALLBACK_EXPMAP;
@@ -49,30 +53,102 @@ AngleForm angle_form(const AirlightRay& ray) {
 
 }  // namespace
 
-double airlight_exact(const AirlightRay& ray, const AirlightPhase& phase) {
-  if (ray.kt <= 0.0 || ray.length <= 0.0 || ray.intensity <= 0.0) return 0.0;
-  const AngleForm f = angle_form(ray);
-  const double c1 = ray.kt * f.h;
-  const double w0 = (f.dsv - f.t) / f.h;  // tan(γ/2), exact also when γ → π
-  auto integrand = [&](double tau) {
-    const double xi = 0.25 * kPi + 0.5 * tau;
-    const double w = std::tan(xi);
-    const double e = std::exp(-ray.kt * f.dsv - c1 * (w - w0));
-    return e * phase_value(phase, -std::sin(tau));
+namespace {
+
+// e^{x} E1(x) for x > 0: std::expint for moderate x, the asymptotic series where e^{−x} underflows.
+double exp_e1_scaled(double x) {
+  if (x < 600.0) return -std::expint(-x) * std::exp(x);
+  double term = 1.0 / x, sum = 0.0;
+  for (int k = 1; k <= 12; ++k) {
+    sum += term;
+    term *= -static_cast<double>(k) / x;
+  }
+  return sum;
+}
+
+// ∫_a^b e^{−c y} / y² dy · e^{c a} for 0 < a < b <= ∞, c >= 0: with E2(x) = e^{−x} − x E1(x),
+// ∫_a^b e^{−c y} / y² dy = E2(c a)/a − E2(c b)/b; scaled so that nothing overflows.
+double inverse_square_exp_integral_scaled(double a, double b, double c) {
+  auto e2_scaled = [](double x) { return x == 0.0 ? 1.0 : 1.0 - x * exp_e1_scaled(x); };  // e^{x} E2(x)
+  const double lo = e2_scaled(c * a) / a;
+  const double hi = std::isinf(b) ? 0.0 : std::exp(-c * (b - a)) * e2_scaled(c * b) / b;
+  return lo - hi;
+}
+
+// The view ray on the axis through the light (h = 0): the integrand is 1-D with a fixed scattering angle.
+AirlightExact axis_airlight(const AirlightRay& ray, const AirlightPhase& phase, bool light_ahead) {
+  const double kt = ray.kt, dsv = ray.dsv, d = ray.length;
+  AirlightExact r;
+  r.converged = true;
+  if (light_ahead) {
+    // θ = 0 at every point, d(x) = dsv − x: La = κt p(1) I0 e^{−κt dsv} ∫_0^D dx / (dsv − x)².
+    if (d >= dsv) {
+      r.value = std::numeric_limits<double>::infinity();  // the light lies on the segment
+      return r;
+    }
+    r.value = kt * phase_value(phase, 1.0) * ray.intensity * std::exp(-kt * dsv) * d / (dsv * (dsv - d));
+    return r;
+  }
+  // Light behind the viewer: θ = π, d(x) = dsv + x, La = κt p(−1) I0 e^{κt dsv} ∫_dsv^{dsv+D} e^{−2 κt y} / y² dy.
+  r.value = kt * phase_value(phase, -1.0) * ray.intensity * std::exp(-kt * dsv) *
+            inverse_square_exp_integral_scaled(dsv, dsv + d, 2.0 * kt);
+  return r;
+}
+
+}  // namespace
+
+AirlightExact airlight_exact_detail(const AirlightRay& ray, const AirlightPhase& phase, int max_intervals) {
+  AirlightExact res;
+  res.converged = true;
+  if (ray.kt <= 0.0 || ray.length <= 0.0 || ray.intensity <= 0.0) return res;
+  if (ray.dsv <= 0.0) {  // viewer at the light: the light is the ray's first point
+    res.value = std::numeric_limits<double>::infinity();
+    return res;
+  }
+  const double gamma = std::clamp(ray.gamma, 0.0, kPi);
+  const double h = ray.dsv * std::sin(gamma);
+  const double t = ray.dsv * std::cos(gamma);
+  // A light within a few ulps of the axis is on it (γ = π in double has sin γ = 1.2e-16): the
+  // closed forms differ from the h > 0 integral by O((h / dsv)²) there.
+  if (h <= kOnAxisSine * ray.dsv) return axis_airlight(ray, phase, t > 0.0);
+  // τ = θ0 + s over s ∈ [0, Δ], Δ = θd − θ0 from one atan2 (no cancellation near the axis), ξ = ξ0 + s/2,
+  // ξ0 = γ/2. Everything near ξ = π/2 is written with ψ = π − γ = atan2(h, −t) (exact also for γ → π,
+  // where π − γ itself would lose its digits): cos ξ = sin((ψ − s)/2), sin ξ0 = cos(ψ/2), and the
+  // exponent −κt dsv − κt h (tan ξ − tan ξ0) with h (tan ξ − tan ξ0) = 2 dsv sin ξ0 sin(s/2) / cos ξ.
+  const double psi = std::atan2(h, -t);
+  const double delta = std::isinf(ray.length) ? psi : std::atan2(h * ray.length, h * h - t * (ray.length - t));
+  if (!(delta > 0.0)) return res;
+  const double two_dsv_sin_xi0 = 2.0 * ray.dsv * std::cos(0.5 * psi);
+  auto fv = [&](double s, std::span<double, 1> out) {
+    const double cos_xi = std::sin(0.5 * (psi - s));
+    if (cos_xi <= 0.0) {  // ξ = π/2: the point at infinity
+      out[0] = 0.0;
+      return;
+    }
+    const double dw = two_dsv_sin_xi0 * std::sin(0.5 * s) / cos_xi;
+    out[0] = std::exp(-ray.kt * (ray.dsv + dw)) * phase_value(phase, -std::cos(psi - s));
   };
+  // Closest approach (τ = 0, s = ψ − π/2): the glow's peak.
+  const double s_peak = psi - kHalfPi;
   std::array<double, 3> br{};
   std::size_t nb = 0;
-  br[nb++] = f.theta0;
-  if (f.theta0 < 0.0 && f.theta_d > 0.0) br[nb++] = 0.0;  // closest approach: the glow's peak
-  br[nb++] = f.theta_d;
-  if (!(f.theta_d > f.theta0)) return 0.0;
+  br[nb++] = 0.0;
+  if (s_peak > 0.0 && s_peak < delta) br[nb++] = s_peak;
+  br[nb++] = delta;
   math::QuadratureOptions opt;
   opt.abs_tol = 0.0;
   opt.rel_tol = 1e-11;
-  opt.max_intervals = 2000;
-  auto fv = [&](double x, std::span<double, 1> out) { out[0] = integrand(x); };
+  opt.max_intervals = max_intervals;
   const auto r = math::integrate_adaptive_n<1>(fv, std::span<const double>(br.data(), nb), opt);
-  return ray.kt * ray.intensity / f.h * r.value[0];
+  res.value = ray.kt * ray.intensity / h * r.value[0];
+  res.converged = r.converged;
+  res.abs_error = ray.kt * ray.intensity / h * r.error;
+  return res;
+}
+
+double airlight_exact(const AirlightRay& ray, const AirlightPhase& phase) {
+  const AirlightExact r = airlight_exact_detail(ray, phase);
+  return r.converged ? r.value : std::numeric_limits<double>::quiet_NaN();
 }
 
 double airlight_fallback(const AirlightRay& ray, const AirlightPhase& phase) {

@@ -20,6 +20,9 @@ constexpr std::array<float, 8> kGlWeight = {0.18945061f,  0.182603415f, 0.169156
 
 static_assert(kGlNode.size() * 2 == BRUME_AIRLIGHT_FALLBACK_NODES, "fallback rule size differs from the constant");
 
+// Lengths a float cannot hold (or that are physically infinite) take the D = ∞ branch.
+bool is_infinite_length(double length) { return !(length < BRUME_AIRLIGHT_INF_LENGTH); }
+
 float phase_float(const AirlightPhase& ph, const PhaseWeights& pw, float mu) {
   if (pw.exact) {
     const float g = static_cast<float>(ph.g);
@@ -44,8 +47,8 @@ float fallback_float(const AirlightPhase& ph, const PhaseWeights& pw, float h, f
   const float r = std::sqrt(h * h + t * t);
   const float c1 = kt * h;
   const float w0 = t > 0.0f ? h / (r + t) : (r - t) / h;
-  const bool inf_ray = std::isinf(length);
-  const float ray_len = static_cast<float>(length);
+  const bool inf_ray = is_infinite_length(length);
+  const float ray_len = inf_ray ? 0.0f : static_cast<float>(length);
   float c1_dw = 1e30f;
   float dtheta = std::atan2(h, -t);
   if (!inf_ray) {
@@ -108,12 +111,12 @@ HLookup h_lookup(const AirlightRay& ray) {
   l.t = dsv * std::cos(gamma);
   const float r = std::sqrt(l.h * l.h + l.t * l.t);
   l.u = kt * l.h;
-  l.a = l.u / (1.0f + l.u);
+  l.a = std::sqrt(l.u / (1.0f + l.u));  // h_axis_a
   // tan ξ0 = tan(γ/2) = (r − t)/h, written without cancellation on either side of γ = π/2.
   const float num0 = l.t > 0.0f ? l.h * l.h : r - l.t;
   const float den0 = l.t > 0.0f ? l.h * (r + l.t) : l.h;
   l.b0 = std::atan2((1.0f + l.u) * num0, den0) * (2.0f / kPiF);
-  if (std::isinf(ray.length)) {
+  if (is_infinite_length(ray.length)) {
     l.bd = 1.0f;
   } else {
     // tan ξd = (d_end + (D − t))/h, d_end = distance from the ray's end to the light.

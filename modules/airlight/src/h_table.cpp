@@ -88,7 +88,7 @@ HTable build_h_table(int size_a, int size_b, bool exact, double g, const Paralle
         }
       return;
     }
-    const double u = a / (1.0 - a);
+    const double u = h_axis_u(a);
     const HIntegrand f{u, !exact, g};
     std::array<double, kCh> acc{};
     double xi_prev = 0.0;

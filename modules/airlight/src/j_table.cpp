@@ -133,7 +133,7 @@ JTable build_j_table(int size_a, int size_b, int layers, bool exact, double g, c
   std::vector<double> phi(sb * ng * nl, 0.0);
   run(static_cast<std::uint32_t>(size_b), [&](std::uint32_t jb, std::uint32_t je) {
     for (std::uint32_t j = jb; j < je; ++j) {
-      const double theta = kHalfPi * static_cast<double>(j) / (size_b - 1);
+      const double theta = kPi * static_cast<double>(j) / (size_b - 1);
       for (std::size_t i = 0; i < ng; ++i) {
         const double c0 = std::cos(theta) * std::cos(gn[i].gamma);
         const double c1 = std::sin(theta) * std::sin(gn[i].gamma);
@@ -157,7 +157,8 @@ JTable build_j_table(int size_a, int size_b, int layers, bool exact, double g, c
     }
   });
 
-  // Φ vanishes for γ' > π/2 + θ (the ring is below the horizon): sum only up to its support.
+  // Φ vanishes for γ' > π/2 + θ (the ring is below the horizon): sum only up to its support
+  // (for θ > π/2 it also vanishes below θ − π/2; those nodes add zeros).
   std::vector<std::size_t> support(sb, 0);
   for (std::size_t j = 0; j < sb; ++j)
     for (std::size_t n = 0; n < ng; ++n)
@@ -177,7 +178,8 @@ JTable build_j_table(int size_a, int size_b, int layers, bool exact, double g, c
           }
           for (std::size_t c = 0; c < nch; ++c)
             t.texels[((l * sb + j) * sa + i) * nch + c] =
-                static_cast<float>((1.0 + T) * (j_layer_exponent(static_cast<int>(l)) + 1.0) * sum[c]);
+                static_cast<float>(j_table_scale(T, std::cos(kPi * static_cast<double>(j) / (size_b - 1))) *
+                                   (j_layer_exponent(static_cast<int>(l)) + 1.0) * sum[c]);
         }
     }
   });

@@ -52,20 +52,25 @@ float surface_airlight_tabulated(const SurfaceSample& s, double kt, double inten
   const float d = static_cast<float>(clamped_dsp(s.dsp));
   const float T = static_cast<float>(kt) * d;
   const float a = std::sqrt(std::min(T, static_cast<float>(kJTableMaxT)) / static_cast<float>(kJTableMaxT));
-  constexpr float kInvHalfPi = static_cast<float>(2.0 / math::kPi);
+  constexpr float kInvPi = static_cast<float>(1.0 / math::kPi);
+  const float cs = std::clamp(static_cast<float>(s.cos_theta_s), -1.0f, 1.0f);
+  const float cr = std::clamp(static_cast<float>(s.cos_theta_r), -1.0f, 1.0f);
   std::array<float, kLegendreChannels> jd{}, js{};
-  sample_j_table(table, a, static_cast<float>(angle_of(s.cos_theta_s)) * kInvHalfPi, 0.0f, jd);
-  sample_j_table(table, a, static_cast<float>(angle_of(s.cos_theta_r)) * kInvHalfPi,
+  sample_j_table(table, a, std::acos(cs) * kInvPi, 0.0f, jd);
+  sample_j_table(table, a, std::acos(cr) * kInvPi,
                  static_cast<float>(BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE) * std::log2(std::max(1.0f, static_cast<float>(s.n))), js);
   // Layers hold (n + 1) J̃: J^n ~ 2π/(n+1) at T → 0, so the scaled value is nearly flat in log2 n.
   const float inv_n1 = 1.0f / (std::max(1.0f, static_cast<float>(s.n)) + 1.0f);
-  float sum = 0.0f;
+  float sum_d = 0.0f, sum_s = 0.0f;
   for (int c = 0; c < table.channels; ++c) {
     const auto uc = static_cast<std::size_t>(c);
-    sum += pw.w[uc] * (static_cast<float>(s.kd) * 0.5f * jd[uc] + static_cast<float>(s.ks) * inv_n1 * js[uc]);
+    sum_d += pw.w[uc] * jd[uc];
+    sum_s += pw.w[uc] * js[uc];
   }
-  // J = J̃ e^{−T} / (1 + T); beyond T_max the stored J̃(T_max) is used (README: limits).
-  return std::max(0.0f, static_cast<float>(intensity) * static_cast<float>(kt) / d * sum * std::exp(-T) / (1.0f + T));
+  // J = J̃ e^{−T} / S(T, θ); beyond T_max the stored J̃(T_max) is used (README: limits).
+  const float sum = static_cast<float>(s.kd) * 0.5f * sum_d / j_table_scale(T, cs) +
+                    static_cast<float>(s.ks) * inv_n1 * sum_s / j_table_scale(T, cr);
+  return std::max(0.0f, static_cast<float>(intensity) * static_cast<float>(kt) / d * sum * std::exp(-T));
 }
 
 }  // namespace brume::airlight

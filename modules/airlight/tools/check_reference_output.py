@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Runs brume-reference on a reference file and checks every La against the file's own La (ctest driver).
 
-Bound: |La - ref| <= max(rel * ref, 1e-9). Exits 1 naming each failing case, 2 if the tool failed.
+Bound: |La - ref| <= max(rel * |ref|, 1e-9) (so La = 0 is checked absolutely); a NaN or inf result fails.
+Exits 1 naming each failing case, 2 if the tool failed.
 """
 import argparse
 import json
@@ -33,9 +34,14 @@ if len(got) != len(ref):
 bad = 0
 worst = 0.0
 for i, (g, r) in enumerate(zip(got, ref)):
-    err = abs(g["La"] - r["La"])
-    worst = max(worst, err / r["La"])
-    if err > max(a.rel * r["La"], 1e-9):
+    want = float(r["La"])
+    value = float(g["La"])
+    err = abs(value - want)
+    # Relative error only where the reference is non-zero; at La = 0 the absolute floor decides.
+    if want != 0.0:
+        worst = max(worst, err / abs(want))
+    # `not <=` so that NaN and inf (a light on the ray) fail instead of passing silently.
+    if not err <= max(a.rel * abs(want), 1e-9):
         bad += 1
         print(f"case {i} {r}: got {g['La']}")
 print(f"{len(ref)} cases, {bad} outside rel {a.rel}, worst relative {worst:.3g}")

@@ -10,6 +10,7 @@
 
 using namespace brume::airlight;
 using brume::airlight::test::brute_force_airlight;
+using brume::airlight::test::brute_force_airlight_near;
 using brume::airlight::test::ray_of;
 
 TEST_CASE("airlight_exact matches every reference case (isotropic and exact HG) to 1e-8", "[null]") {
@@ -67,30 +68,137 @@ TEST_CASE("Light behind the viewer in dense fog: no cancellation, matches brute 
     }
 }
 
+TEST_CASE("The reference has no regularisation: rays a hair from the light match a high-precision quadrature", "[null]") {
+  // La grows like 1/h as the ray passes closer to the light; the reference must follow it for
+  // every h > 0 (the frame clamps h at 1 mm, which was 50% low at h = 5e-4 m and 99% at 1e-5 m).
+  // brute_force_airlight_near integrates in y = x − t at 1e-13 with graded breakpoints: 1e-8.
+  for (const double h : {1e-12, 1e-9, 1e-5, 5e-4, 1e-3, 1e-2})
+    for (const double dsv : {0.5, 5.0})
+      for (const bool behind : {false, true})  // closest approach ahead (t ≈ dsv) or the light behind the viewer
+        for (const double d : {std::numeric_limits<double>::infinity(), 8.0, 2.0})
+          for (const double g : {0.0, 0.8, -0.8}) {
+            AirlightRay r;
+            r.dsv = dsv;
+            r.gamma = std::asin(h / dsv);
+            if (behind) r.gamma = brume::math::kPi - r.gamma;
+            r.kt = 0.3;
+            r.length = d;
+            r.intensity = 2.0;
+            const AirlightPhase ph{PhaseMode::kExact, g, 0};
+            const double want = brute_force_airlight_near(r, ph);
+            const AirlightExact got = airlight_exact_detail(r, ph);
+            INFO("h " << h << " dsv " << dsv << " gamma " << r.gamma << " D " << d << " g " << g << " want " << want);
+            CHECK(got.converged);
+            CHECK(std::abs(got.value - want) <= 1e-8 * want);
+          }
+}
+
+TEST_CASE("On the axis through the light the reference is the 1-D closed form", "[null]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  // 1-D quadrature of the axis integrand (d(x) = dsv ∓ x, θ = 0 or π): an independent check of
+  // the closed forms the code uses, at 1e-12.
+  auto axis_quadrature = [](double dsv, double kt, double d, bool ahead, const AirlightPhase& ph) {
+    brume::math::QuadratureOptions o;
+    o.abs_tol = 0.0;
+    o.rel_tol = 1e-13;
+    o.max_intervals = 4000;
+    const double p = phase_value(ph, ahead ? 1.0 : -1.0);
+    auto f = [&](double x, std::span<double, 1> out) {
+      const double dist = ahead ? dsv - x : dsv + x;
+      out[0] = kt * p * std::exp(-kt * (x + dist)) / (dist * dist);
+    };
+    const double end = std::isinf(d) ? 80.0 / kt : d;
+    const std::array<double, 2> br = {0.0, end};
+    return brume::math::integrate_adaptive_n<1>(f, std::span<const double>(br), o).value[0];
+  };
+  for (const double g : {0.0, 0.7, -0.7})
+    for (const double kt : {0.01, 0.5, 3.0}) {
+      const AirlightPhase ph{PhaseMode::kExact, g, 0};
+      // γ = 0, the ray ends before the light (the frame path's h_min moved it off-axis: 1e-4 off).
+      for (const double d : {0.5, 3.0, 4.9}) {
+        const double want = axis_quadrature(5.0, kt, d, true, ph);
+        INFO("gamma 0, kt " << kt << " g " << g << " D " << d);
+        CHECK(std::abs(airlight_exact({5.0, 0.0, kt, d, 1.0}, ph) - want) <= 1e-10 * want);
+      }
+      // γ = π (and π in double, whose sine is 1.2e-16), finite and infinite rays.
+      for (const double d : {0.5, 3.0, inf}) {
+        const double want = axis_quadrature(5.0, kt, d, false, ph);
+        INFO("gamma pi, kt " << kt << " g " << g << " D " << d);
+        CHECK(std::abs(airlight_exact({5.0, brume::math::kPi, kt, d, 1.0}, ph) - want) <= 1e-10 * want);
+      }
+    }
+  // The off-axis integral tends to the closed form: at γ = 1e-9 (h = 5e-9 m) they agree to ~(h/(dsv−D))².
+  const AirlightPhase iso{PhaseMode::kExact, 0.0, 0};
+  const double on_axis = airlight_exact({5.0, 0.0, 0.2, 3.0, 1.0}, iso);
+  CHECK(std::abs(airlight_exact({5.0, 1e-9, 0.2, 3.0, 1.0}, iso) - on_axis) <= 1e-9 * on_axis);
+  // Dense fog behind the viewer: κt dsv = 500 (e^{2 κt dsv} far beyond double range) stays finite.
+  const double dense = airlight_exact({5.0, brume::math::kPi, 100.0, inf, 1.0}, iso);
+  CHECK(dense > 0.0);
+  CHECK(std::abs(dense - axis_quadrature(5.0, 100.0, inf, false, iso)) <= 1e-9 * dense);
+}
+
+TEST_CASE("A light on the ray segment is reported as +inf, never a finite number", "[null]") {
+  const AirlightPhase iso{PhaseMode::kExact, 0.0, 0};
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(std::isinf(airlight_exact({5.0, 0.0, 0.1, inf, 1.0}, iso)));   // light ahead, ray to infinity
+  CHECK(std::isinf(airlight_exact({5.0, 0.0, 0.1, 7.0, 1.0}, iso)));   // ray ends beyond the light
+  CHECK(std::isinf(airlight_exact({5.0, 0.0, 0.1, 5.0, 1.0}, iso)));   // ray ends at the light
+  CHECK(std::isinf(airlight_exact({0.0, 1.0, 0.1, inf, 1.0}, iso)));   // viewer at the light
+  // Beside the segment it is finite however close: 1/h growth, no regularisation.
+  const double near = airlight_exact({5.0, 1e-12, 0.1, inf, 1.0}, iso);
+  CHECK(std::isfinite(near));
+  CHECK(near > 1e9 * airlight_exact({5.0, 0.5, 0.1, inf, 1.0}, iso));
+}
+
+TEST_CASE("γ a hair outside [0, π] is clamped, not rejected", "[null]") {
+  const AirlightPhase ph{PhaseMode::kExact, 0.5, 0};
+  const double pi_up = std::nextafter(brume::math::kPi, 4.0);
+  CHECK(airlight_exact({3.0, pi_up, 0.2, 10.0, 1.0}, ph) == airlight_exact({3.0, brume::math::kPi, 0.2, 10.0, 1.0}, ph));
+  CHECK(airlight_exact({3.0, -0.0, 0.2, 2.0, 1.0}, ph) == airlight_exact({3.0, 0.0, 0.2, 2.0, 1.0}, ph));
+  CHECK(airlight_exact({3.0, -1e-300, 0.2, 2.0, 1.0}, ph) == airlight_exact({3.0, 0.0, 0.2, 2.0, 1.0}, ph));
+}
+
+TEST_CASE("The adaptive quadrature reports when it did not converge", "[null]") {
+  // One interval of Gauss–Kronrod cannot resolve a g = 0.95 glow 1 mm from the ray.
+  const AirlightPhase ph{PhaseMode::kExact, 0.95, 0};
+  const AirlightRay r{5.0, 2e-4, 0.3, std::numeric_limits<double>::infinity(), 1.0};
+  CHECK_FALSE(airlight_exact_detail(r, ph, 1).converged);
+  const AirlightExact full = airlight_exact_detail(r, ph);
+  CHECK(full.converged);
+  CHECK(full.abs_error <= 1e-10 * full.value);
+  CHECK(airlight_exact(r, ph) == full.value);
+}
+
+TEST_CASE("The double fallback equals the reference where the frame uses it", "[null]") {
+  // airlight_fallback is the double twin of the frame's fallback (light behind the viewer, light
+  // beyond the ray's end: no peak inside the ray), 16 Gauss–Legendre nodes in ξ or in the
+  // exponential map. Measured against airlight_exact over those geometries: < 1e-3; bound 2e-3
+  // (the frame's 0.5% budget includes it).
+  brume::math::Rng rng(99);
+  int n = 0;
+  for (int i = 0; i < 200; ++i) {
+    AirlightRay r;
+    r.dsv = std::exp(rng.uniform(std::log(0.5), std::log(30.0)));
+    r.kt = std::exp(rng.uniform(std::log(0.01), std::log(4.0)));
+    r.intensity = 1.0;
+    const bool behind = i % 2 == 0;
+    r.gamma = behind ? rng.uniform(brume::math::kHalfPi + 0.3, brume::math::kPi) : rng.uniform(0.05, 1.2);
+    // Behind: any length. Ahead: the ray ends well before the closest approach.
+    r.length = behind ? (rng.uniform() < 0.5 ? std::numeric_limits<double>::infinity() : rng.uniform(0.1, 30.0))
+                      : rng.uniform(0.05, 0.7) * r.dsv * std::cos(r.gamma);
+    const double g = rng.uniform(-0.9, 0.9);
+    const AirlightPhase ph{PhaseMode::kExact, g, 0};
+    const double want = airlight_exact(r, ph);
+    INFO("dsv " << r.dsv << " gamma " << r.gamma << " kt " << r.kt << " D " << r.length << " g " << g);
+    CHECK(std::abs(airlight_fallback(r, ph) - want) <= 2e-3 * want);
+    ++n;
+  }
+  CHECK(n == 200);
+}
+
 TEST_CASE("Degenerate geometry gives finite, sensible airlight", "[null]") {
   const AirlightPhase iso{PhaseMode::kExact, 0.0, 0};
   const double inf = std::numeric_limits<double>::infinity();
-  SECTION("light exactly on the view ray ahead (γ = 0, h = 0): finite, and the largest glow") {
-    // A ray through a point light diverges like 1/h; h is regularised to BRUME_AIRLIGHT_MIN_DISTANCE,
-    // so the value must be finite and exceed any ray passing 1 cm away.
-    const double on = airlight_exact({5.0, 0.0, 0.1, inf, 1.0}, iso);
-    const double near = airlight_exact({5.0, 0.002, 0.1, inf, 1.0}, iso);
-    CHECK(std::isfinite(on));
-    CHECK(on > near);
-  }
-  SECTION("light on the ray beyond the surface (γ = 0, D < dsv): equals the 1-D closed form") {
-    // On the axis d = dsv − x, θ = 0: La = κt p(0) I0 ∫_0^D e^{−κt dsv} / (dsv − x)² dx
-    //  = κt p(0) I0 e^{−κt dsv} (1/(dsv − D) − 1/dsv). h_min = 1 mm moves the light off-axis by 1e-3
-    // of D's distance scale: relative effect ~(h/(dsv−D))² ~ 1e-6; tolerance 1e-5.
-    const double dsv = 5.0, D = 3.0, kt = 0.1;
-    const double want = kt * brume::math::kInvFourPi * std::exp(-kt * dsv) * (1.0 / (dsv - D) - 1.0 / dsv);
-    CHECK(airlight_exact({dsv, 0.0, kt, D, 1.0}, iso) == Approx(want).epsilon(1e-5));
-  }
-  SECTION("viewer at the light (dsv = 0): finite and positive") {
-    const double la = airlight_exact({0.0, 0.0, 0.2, inf, 1.0}, iso);
-    CHECK(std::isfinite(la));
-    CHECK(la > 0.0);
-  }
   SECTION("no medium: κt = 0 gives exactly 0, and La/κt tends to the clear-air single-scatter integral") {
     CHECK(airlight_exact({3.0, 1.0, 0.0, inf, 1.0}, iso) == 0.0);
     // As κt → 0, La/κt → ∫_0^∞ p I0 / d² dx = p (π − γ)/h for isotropic p (closed form);

@@ -23,7 +23,7 @@ TEST_CASE("H-table texels equal G_c = (1+u) H_c computed independently at their 
   for (int i = 0; i < 32; i += 5)
     for (int j = 0; j < 33; j += 4) {
       const double a = i / 32.0, b = j / 32.0;
-      const double u = a / (1.0 - a);
+      const double u = a * a / (1.0 - a * a);  // a = sqrt(u / (1 + u))
       const double tan_xi = j == 32 ? std::numeric_limits<double>::infinity() : std::tan(kHalfPi * b) / (1.0 + u);
       std::array<double, kLegendreChannels> want{};
       h_function_exact(u, tan_xi, true, 0.0, want);
@@ -32,7 +32,8 @@ TEST_CASE("H-table texels equal G_c = (1+u) H_c computed independently at their 
 }
 
 TEST_CASE("The u → ∞ row of the H table is its closed form and the row just below converges to it", "[null]") {
-  // (1+u) H → 2 p(0) (1 − e^{−tan(πb/2)}); the row u = 511 differs from the limit by O(1/u) ~ 2e-3
+  // (1+u) H → 2 p(0) (1 − e^{−tan(πb/2)}); the row below (a = 510/511, u = a²/(1−a²) ≈ 255) differs from
+  // the limit by O(1/u) ~ 4e-3
   // relative, so it must lie within 1% of it — a check that the closed-form row joins the table.
   const HTable t = build_h_table(512, 64, true, 0.5);
   for (int j = 0; j < 64; j += 7) {
@@ -56,17 +57,18 @@ TEST_CASE("Table lookups return texels exactly on nodes and interpolate linearly
     CHECK(v[c] == Approx(0.25 * (t.at(5, 3, c) + t.at(6, 3, c) + t.at(5, 4, c) + t.at(6, 4, c))).epsilon(1e-6));
 }
 
-TEST_CASE("J-table texels equal (n+1)(1+T) e^T J computed pointwise", "[null]") {
+TEST_CASE("J-table texels equal (n+1) S(T, θ) e^T J computed pointwise, θ up to π", "[null]") {
   // The build batches the same quadrature (shared γ' nodes, repeated squaring for n = 2^l);
   // float storage: 1e-6 relative.
   const JTable t = build_j_table(9, 9, 4, true, 0.9);
   for (int i = 0; i < 9; i += 4)
     for (int j = 0; j < 9; j += 4)
       for (int l = 0; l < 4; ++l) {
-        const double T = j_axis_t(i / 8.0), theta = kHalfPi * j / 8.0;
+        const double T = j_axis_t(i / 8.0), theta = kPi * j / 8.0;  // b = θ/π: rows up to θ = π
         std::array<double, 1> want{};
         j_function_exact(T, theta, j_layer_exponent(l), true, 0.9, want);
-        CHECK(t.at(i, j, l, 0) == Approx((j_layer_exponent(l) + 1) * (1 + T) * std::exp(T) * want[0]).epsilon(1e-5).margin(1e-9));
+        const double scale = (1 + T) * (1 + T * (1 - std::cos(theta)) / 2);  // S(T, θ) of j_table.hpp
+        CHECK(t.at(i, j, l, 0) == Approx((j_layer_exponent(l) + 1) * scale * std::exp(T) * want[0]).epsilon(1e-5).margin(1e-9));
       }
 }
 

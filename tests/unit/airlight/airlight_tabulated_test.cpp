@@ -10,6 +10,7 @@
 #include "brume/test/reference_data.hpp"
 
 using namespace brume::airlight;
+using brume::airlight::test::frame_regularised;
 using brume::airlight::test::ray_of;
 
 namespace {
@@ -79,7 +80,8 @@ TEST_CASE("Tabulated airlight stays within 0.5% of airlight_exact over random ra
                                    : std::exp(rng.uniform(std::log(0.05), std::log(200.0)));
     const double g = std::array<double, 3>{0.0, 0.5, 0.9}[static_cast<std::size_t>(i % 3)];
     const AirlightPhase ph{PhaseMode::kExact, g, 0};
-    const double want = airlight_exact(r, ph);
+    // The frame regularises h < 1 mm (a documented cost, not table error): compare on that ray.
+    const double want = airlight_exact(frame_regularised(r), ph);
     const double got = airlight_tabulated(r, ph, exact_table(g));
     const double err = std::abs(got - want) / std::max(want, 1e-300);
     if (std::abs(got - want) > 1e-9 && err > worst) {
@@ -95,13 +97,13 @@ TEST_CASE("Tabulated airlight stays within 0.5% of airlight_exact over random ra
 
 TEST_CASE("No NaN or Inf from the tabulated path at the edges of the domain", "[null]") {
   // Sweeps every degenerate regime of the issue at once: γ ∈ {0, π} (h = 0), dsv = 0 (viewer at
-  // the light), D ∈ {0, tiny, inf}, κt ∈ {0, 1e-12, 50}; the output must be finite and >= 0.
+  // the light), D ∈ {0, tiny, huge, inf}, κt ∈ {0, 1e-12, 50}; the float output must be finite and >= 0.
   const double inf = std::numeric_limits<double>::infinity();
   int count = 0;
   for (double dsv : {0.0, 1e-9, 1e-3, 1.0, 1e3})
     for (double gamma : {0.0, 1e-7, 1.0, brume::math::kPi - 1e-7, brume::math::kPi})
       for (double kt : {0.0, 1e-12, 0.1, 50.0})
-        for (double D : {0.0, 1e-6, 1.0, 1e4, inf})
+        for (double D : {0.0, 1e-6, 1.0, 1e4, 1e300, inf})
           for (double g : {0.0, 0.9}) {
             const AirlightRay r{dsv, gamma, kt, D, 1.0};
             const float e = airlight_tabulated(r, AirlightPhase{PhaseMode::kExact, g, 0}, exact_table(g));
@@ -110,12 +112,16 @@ TEST_CASE("No NaN or Inf from the tabulated path at the edges of the domain", "[
             INFO("dsv " << dsv << " gamma " << gamma << " kt " << kt << " D " << D << " g " << g);
             CHECK(std::isfinite(e));
             CHECK(std::isfinite(l));
-            CHECK(std::isfinite(x));
+            // The reference is exact: +inf where the light lies on the segment (γ = 0 with D >= dsv, or
+            // dsv = 0), finite everywhere else; never NaN.
+            const bool on_segment = kt > 0.0 && D > 0.0 && (dsv == 0.0 || (gamma == 0.0 && D >= dsv));
+            CHECK(!std::isnan(x));
+            CHECK(std::isfinite(x) != on_segment);
             CHECK(e >= 0.0f);
             CHECK(l >= 0.0f);
             ++count;
           }
-  CHECK(count == 1000);
+  CHECK(count == 1200);
 }
 
 TEST_CASE("Legendre-mode tables reproduce the truncated-series airlight (g = 0.5, N = 7) over random rays", "[null]") {
@@ -133,11 +139,29 @@ TEST_CASE("Legendre-mode tables reproduce the truncated-series airlight (g = 0.5
     r.kt = std::exp(rng.uniform(std::log(1e-4), std::log(3.0)));
     r.length = rng.uniform() < 0.3 ? std::numeric_limits<double>::infinity()
                                    : std::exp(rng.uniform(std::log(0.05), std::log(200.0)));
-    const double want = std::max(0.0, airlight_exact(r, ph));
+    const double want = std::max(0.0, airlight_exact(frame_regularised(r), ph));
     const double got = airlight_tabulated(r, ph, legendre_table());
     if (std::abs(got - want) > 1e-9) worst = std::max(worst, std::abs(got - want) / want);
     INFO("dsv " << r.dsv << " gamma " << r.gamma << " kt " << r.kt << " D " << r.length << " want " << want);
     CHECK(std::abs(got - want) <= std::max(5e-3 * want, 1e-9));
   }
   WARN("worst relative error " << worst);
+}
+
+TEST_CASE("A ray length too large for a float is an infinite ray on the float path", "[null]") {
+  // D = 1e300 cannot be converted to float (it would overflow); every length at or beyond
+  // BRUME_AIRLIGHT_INF_LENGTH must give exactly the D = ∞ value, through the table and the fallback.
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double gamma : {0.3, 1.5, 2.9, 3.1})
+    for (const double kt : {0.05, 5.0}) {
+      const AirlightPhase ph{PhaseMode::kExact, 0.5, 0};
+      bool fb_inf = false, fb_huge = false;
+      const float want = airlight_tabulated({4.0, gamma, kt, inf, 1.0}, ph, exact_table(0.5), &fb_inf);
+      for (const double d : {1e300, 1e40, static_cast<double>(BRUME_AIRLIGHT_INF_LENGTH)}) {
+        INFO("gamma " << gamma << " kt " << kt << " D " << d);
+        CHECK(airlight_tabulated({4.0, gamma, kt, d, 1.0}, ph, exact_table(0.5), &fb_huge) == want);
+        CHECK(fb_huge == fb_inf);
+      }
+      CHECK(want > 0.0f);
+    }
 }

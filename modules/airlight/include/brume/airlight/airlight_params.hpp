@@ -7,6 +7,7 @@
 #include <array>
 #include <string_view>
 
+#include "airlight_constants.h"
 #include "brume/base/error.hpp"
 
 namespace brume::airlight {
@@ -26,21 +27,34 @@ struct AirlightPhase {
 
 // Sizes of the scene-independent tables (defaults: the measured choices in airlight_constants.h).
 struct AirlightTablesDesc {
-  int h_size_a = 512, h_size_b = 512;               // H: a = u/(1+u), b = (2/π) atan((1+u) tan ξ)
-  int j_size_a = 64, j_size_b = 64, j_layers = 17;  // J: a = sqrt(T/T_max), b = θ/(π/2), half-octaves in n
+  int h_size_a = 512, h_size_b = 512;               // H: a = sqrt(u/(1+u)), b = (2/π) atan((1+u) tan ξ)
+  int j_size_a = BRUME_AIRLIGHT_J_SIZE_A, j_size_b = BRUME_AIRLIGHT_J_SIZE_B,
+      j_layers = BRUME_AIRLIGHT_J_LAYERS;  // J: a = sqrt(T/T_max), b = θ/π, half-octaves in n
   bool legendre = true;                             // H_0..H_7 and J_0..J_7 (g changes per frame)
   bool exact = false;                               // HG tables for exact_g (a new g needs a rebuild)
   double exact_g = 0.0;
 };
 
-// Error codes of this module's validation (stable: tests assert them).
-enum AirlightErrorCode : int {
-  kErrBadExtinction = 5001,
-  kErrBadAsymmetry = 5002,
-  kErrBadAlbedo = 5003,
-  kErrBadIntensity = 5004,
-  kErrBadOrder = 5005,
-};
+// The module's error catalogue (stable: tests assert them; airlight's row of error_ranges.hpp is 5000-5099).
+#define BRUME_AIRLIGHT_ERRORS(X)                                                          \
+  X(bad_extinction, 5001, "an extinction coefficient is negative or not finite")         \
+  X(bad_asymmetry, 5002, "the phase asymmetry g is not inside (-1, 1)")                  \
+  X(bad_albedo, 5003, "the albedo is not inside [0, 1]")                                 \
+  X(bad_intensity, 5004, "a light intensity is negative or not finite")                  \
+  X(bad_order, 5005, "a Legendre order lies outside the tables' orders")                 \
+  X(invalid_desc, 5010, "an AirlightModuleDesc field is out of range")                   \
+  X(unknown_parameter, 5011, "a parameter name the airlight module does not have")       \
+  X(tool_usage, 5020, "an airlight tool's command line is malformed")                     \
+  X(tool_input, 5021, "an airlight tool's input file is missing, unreadable or invalid") \
+  X(gl_eval, 5022, "the GL evaluation program failed to build")
+BRUME_ERROR_CATALOGUE(AirlightErrc, airlight, BRUME_AIRLIGHT_ERRORS);
+
+// The validation codes as ints (Error::code), as the tests compare them.
+inline constexpr int kErrBadExtinction = static_cast<int>(AirlightErrc::bad_extinction);
+inline constexpr int kErrBadAsymmetry = static_cast<int>(AirlightErrc::bad_asymmetry);
+inline constexpr int kErrBadAlbedo = static_cast<int>(AirlightErrc::bad_albedo);
+inline constexpr int kErrBadIntensity = static_cast<int>(AirlightErrc::bad_intensity);
+inline constexpr int kErrBadOrder = static_cast<int>(AirlightErrc::bad_order);
 
 // κt per channel (1/m) finite and >= 0, g finite in (-1, 1), albedo finite in [0, 1].
 // `component` prefixes the message, e.g. "ParticipatingMedium".

@@ -26,7 +26,10 @@ struct AirlightRay {
 // The phase function the model uses at cos θ: exact HG, or the truncated series of order N.
 [[nodiscard]] double phase_value(const AirlightPhase& phase, double cos_theta);
 
-// h clamped to BRUME_AIRLIGHT_MIN_DISTANCE: a ray through a point light sees a finite glow.
+// The frame paths' regularisation (tables, shader, airlight_fallback): h clamped to
+// BRUME_AIRLIGHT_MIN_DISTANCE, so a ray through a point light sees a finite glow. It costs accuracy
+// only for h < h_min, where the frame shows La(h_min) instead of La(h) ~ 1/h: the peak part is low by
+// the factor h / h_min (50% at h = 0.5 mm). airlight_exact does not use it.
 [[nodiscard]] double regularised_h(const AirlightRay& ray);
 
 }  // namespace brume::airlight

@@ -4,13 +4,14 @@
 //   H_c(u, ξ) = ∫_0^ξ 2 e^{−u tan ξ'} p_c(cos 2ξ') dξ'   (= Hong's H(u, v), v = 2ξ − π/2)
 //   p_c = P_c / 4π for the Legendre table (channels 0..7); the exact table has p = HG(g) in channel 0
 //   and p = 1/4π in channel 1 (the cancellation test needs the isotropic G in both modes),
-//   a = u / (1 + u)                (all of u ∈ [0, ∞); row a = 1 is the closed-form limit)
+//   a = sqrt(u / (1 + u))          (all of u ∈ [0, ∞); row a = 1 is the closed-form limit; h_axis_a)
 //   b = (2/π) atan((1 + u) tan ξ)  (resolves ξ ~ 1/u, where H changes, at every u).
 // The factor (1 + u) keeps G of order 1/2π everywhere (H ~ 1/(2π u) for large u). Texel (i, j)
 // holds a = i/(A−1), b = j/(B−1): node-centred, so a lookup at texcoord (a(A−1)+½)/A is exact on nodes.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -47,6 +48,12 @@ struct HTable {
 // G_c at one (u, tan ξ) in double by adaptive quadrature (what a texel holds; also the tables' test oracle).
 // legendre: channels 0..7; exact: HG(g) into out[0], isotropic into out[1]. tan_xi may be +inf (ξ = π/2).
 void h_function_exact(double u, double tan_xi, bool legendre, double g, std::span<double> out);
+
+// Table axis for u = κt h: a = sqrt(u / (1 + u)), all of u ∈ [0, ∞) (a = 1 is the closed-form limit row).
+// The square root puts the first rows at u ~ 1e-5 instead of 2e-3: G changes like u ln u there, which
+// linear interpolation between rows 0 and 1 of a = u/(1+u) got wrong by up to 1.4% at g = −0.9.
+[[nodiscard]] inline double h_axis_a(double u) { return std::sqrt(u / (1.0 + u)); }
+[[nodiscard]] inline double h_axis_u(double a) { return a * a / (1.0 - a * a); }
 
 // Builds the Legendre table (8 channels) or, with exact = true, the HG(g) table. Rows in parallel.
 [[nodiscard]] HTable build_h_table(int size_a, int size_b, bool exact, double g, const ParallelFor& pf = {});

@@ -8,7 +8,9 @@
 // In light-centred coordinates the 1/sin γ' cancels the Jacobian:
 //   J_c = ∫_0^π Λ_c(T, γ') Φ_n(θ, γ') dγ',  Λ_c = e^{−T} ∫_{γ'/2}^{π/2} 2 e^{−T sin γ' (tan ξ − tan(γ'/2))} p_c(cos 2ξ) dξ,
 //   Φ_n = ∫_0^{2π} max(0, cos θ cos γ' + sin θ sin γ' cos φ)^n dφ.
-// Stored: (n + 1)(1 + T) e^{T} J, axis a = sqrt(T / T_max) (j_axis_a), b = θ/(π/2), layer l ↔ n = 2^(l/2)
+// Stored: (n + 1) S(T, θ) e^{T} J with S = (1 + T)(1 + T sin²(θ/2)), axis a = sqrt(T / T_max) (j_axis_a), b = θ/π over all θ ∈ [0, π] (a surface
+// facing away from the light, θs > π/2, or a Phong lobe pointing away from it, θs' > π/2, still receives
+// airlight: J falls off smoothly there instead of stopping), layer l ↔ n = 2^(l/2)
 // (lookups interpolate linearly in log2 n between layers; the (n + 1) makes that nearly flat).
 #pragma once
 
@@ -41,6 +43,15 @@ struct JTable {
 // Table axis for T: a = sqrt(min(T, T_max) / T_max) (J̃ changes fastest at small T).
 [[nodiscard]] double j_axis_a(double T);
 [[nodiscard]] double j_axis_t(double a);
+// The scale S(T, θ) = (1 + T)(1 + T (1 − cos θ)/2) of the stored values: e^{T} J falls like 1/T toward
+// the light (θ = 0) and like 1/T² away from it (θ = π, the airlight comes from farther), so S keeps
+// the stored function nearly flat in T at every θ (with (1 + T) alone the θ > π/2 rows measured 0.7%).
+[[nodiscard]] inline double j_table_scale(double T, double cos_theta) {
+  return (1.0 + T) * (1.0 + 0.5 * T * (1.0 - cos_theta));
+}
+[[nodiscard]] inline float j_table_scale(float T, float cos_theta) {
+  return (1.0f + T) * (1.0f + 0.5f * T * (1.0f - cos_theta));
+}
 // Phong exponent of layer l: 2^(l / BRUME_AIRLIGHT_J_LAYERS_PER_OCTAVE).
 [[nodiscard]] double j_layer_exponent(int layer);
 
@@ -52,7 +63,7 @@ void j_function_exact(double T, double theta, double n, bool exact, double g, st
                                    const ParallelFor& pf = {});
 
 // Trilinear lookup in float as GL_LINEAR on a node-centred 3-D texture does it: out[c] = J̃_c.
-// a, b in [0, 1]; layer_pos = 2 log2(n) clamped to [0, layers − 1].
+// a, b in [0, 1] (b = θ/π); layer_pos = 2 log2(n) clamped to [0, layers − 1].
 void sample_j_table(const JTable& t, float a, float b, float layer_pos, std::span<float> out);
 
 }  // namespace brume::airlight

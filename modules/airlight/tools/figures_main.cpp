@@ -1,4 +1,4 @@
-// brume-airlight-figures: renders the airlight paper's figures 8, 9, 11 and 12 with Brume into a folder.
+// brume-airlight-figures: renders the airlight paper's figures 8, 9, 11, 12 and Brume's back-lit/side-lit figure into a folder.
 //
 //   brume-airlight-figures docs/airlight
 //
@@ -15,6 +15,7 @@
 
 #include "brume/airlight/airlight_module.hpp"
 #include "brume/ecs/registry.hpp"
+#include "brume/figure_kit/canvas.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/extract.hpp"
 #include "brume/render/renderer.hpp"
@@ -24,7 +25,6 @@
 #include "brume/scene/camera_path_sampler.hpp"
 #include "brume/scene/mesh_ops.hpp"
 #include "brume/scene/pavilion.hpp"
-#include "canvas.hpp"
 
 using namespace brume;
 
@@ -164,7 +164,7 @@ void compose(const std::string& path, const std::string& title, const std::vecto
              const std::vector<std::string>& rows, const std::vector<std::vector<std::uint8_t>>& images) {
   const int margin = 8, left = rows.empty() ? margin : 120, top = 46, label_h = 16;
   const int nc = static_cast<int>(cols.size()), nr = std::max<int>(1, static_cast<int>(rows.size()));
-  sandbox::Canvas c(left + nc * (static_cast<int>(kW) + margin), top + nr * (static_cast<int>(kH) + label_h + margin),
+  figure_kit::Canvas c(left + nc * (static_cast<int>(kW) + margin), top + nr * (static_cast<int>(kH) + label_h + margin),
                     {16, 16, 18, 255});
   c.draw_text(margin, 10, title, {235, 235, 235, 255}, 2);
   for (int r = 0; r < nr; ++r) {
@@ -241,6 +241,34 @@ int main(int argc, char** argv) {
       cols.push_back(m.label + " (left diffuse, right specular)");
     }
     compose(out + "/fig09_sphere.png", "fig 9: diffuse (left) and specular (right) spheres", cols, {}, imgs);
+  }
+  {  // Back-lit and side-lit spheres: most of what the camera sees faces away from the light (θs > π/2),
+     // where only the airlight scattered onto the surface lights it, and the Phong lobe points away too.
+    const std::vector<MediumSetting> settings = {{"kt = 0.25/m, g = 0", 0.25f, 0.0f, scene::PhaseMode::exact},
+                                                 {"kt = 0.25/m, g = 0.6", 0.25f, 0.6f, scene::PhaseMode::exact},
+                                                 {"kt = 0.25/m, g = -0.6", 0.25f, -0.6f, scene::PhaseMode::exact}};
+    const View v{{0, 0.4, 6.0}, {0, 0, 0}, 40.0};
+    std::vector<std::vector<std::uint8_t>> imgs;
+    // Behind the spheres (slightly above the view axis), then level with them on the right.
+    for (const glm::vec3 light : {glm::vec3(0.0f, 0.6f, -3.0f), glm::vec3(4.0f, 0.3f, 0.0f)}) {
+      scene::SceneData s;
+      s.materials.push_back(material({0.8f, 0.8f, 0.8f}, 0.0f, 1.0f));   // diffuse only
+      s.materials.push_back(material({0.8f, 0.8f, 0.8f}, 1.0f, 0.35f));  // specular only
+      add_mesh_node(s, uv_sphere(1.0f, 64, 32), 0, {-1.3f, 0, 0});
+      add_mesh_node(s, uv_sphere(1.0f, 64, 32), 1, {1.3f, 0, 0});
+      add_light(s, light, glm::vec3(12.0f));
+      s.cameras.push_back(scene::Camera{});
+      scene::Node cn;
+      cn.name = "camera";
+      cn.camera = 0;
+      s.nodes.push_back(cn);
+      FigureRenderer fr(**device, jobs, s, 3.0f);
+      for (const auto& m : settings) imgs.push_back(fr.render(v, m));
+    }
+    std::vector<std::string> cols;
+    for (const auto& m : settings) cols.push_back(m.label + " (left diffuse, right specular)");
+    compose(out + "/fig13_backlit_sidelit.png", "spheres lit from behind (top) and from the side (bottom)", cols,
+            {"light behind", "light at right"}, imgs);
   }
   {  // Figures 11 and 12: the pavilion.
     const scene::CameraPath path = scene::pavilion_camera_path();

@@ -1,5 +1,5 @@
 // Canvas drawing and PNG output (stb_image_write, whose implementation Debian's libstb provides).
-#include "canvas.hpp"
+#include "brume/figure_kit/canvas.hpp"
 
 #include <stb_image_write.h>
 
@@ -7,7 +7,9 @@
 #include <array>
 #include <cctype>
 
-namespace brume::sandbox {
+#include "brume/figure_kit/figure_error.hpp"
+
+namespace brume::figure_kit {
 namespace {
 
 // 5×7 glyphs, one byte per row, bit 4 = leftmost column.
@@ -92,8 +94,8 @@ Status Canvas::write_png(const std::string& path) const {
 
 Status write_png_rgba8(const std::string& path, int width, int height, const std::uint8_t* rgba) {
   if (stbi_write_png(path.c_str(), width, height, 4, rgba, width * 4) == 0)
-    return make_error("{}: could not write PNG ({}x{})", path, width, height);
+    return make_error(FigureErrc::write_failed, "{}: could not write PNG ({}x{})", path, width, height);
   return {};
 }
 
-}  // namespace brume::sandbox
+}  // namespace brume::figure_kit
