@@ -281,6 +281,8 @@ void Rasterizer::draw(const DrawState& st, const GraphicsPipelineDesc& pipeline,
       // GL's viewport transform: x_w = x_ndc * (w/2) + (x + w/2), z_w = z_ndc / 2 + 1/2.
       const float xw = p[0] * inv_w * half_w + centre_x;
       const float yw = p[1] * inv_w * half_h + centre_y;
+      t.wx[i] = xw;
+      t.wy[i] = yw;
       t.x[i] = std::llrint(static_cast<double>(xw) * static_cast<double>(kSubpixel));
       t.y[i] = std::llrint(static_cast<double>(yw) * static_cast<double>(kSubpixel));
       t.z[i] = p[2] * inv_w * 0.5f + 0.5f;
@@ -299,8 +301,15 @@ void Rasterizer::draw(const DrawState& st, const GraphicsPipelineDesc& pipeline,
       std::swap(t.y[1], t.y[2]);
       std::swap(t.z[1], t.z[2]);
       std::swap(t.inv_w[1], t.inv_w[2]);
+      std::swap(t.wx[1], t.wx[2]);
+      std::swap(t.wy[1], t.wy[2]);
       t.area2 = -t.area2;
     }
+    const double wa = (static_cast<double>(t.wx[1]) - t.wx[0]) * (static_cast<double>(t.wy[2]) - t.wy[0]) -
+                      (static_cast<double>(t.wx[2]) - t.wx[0]) * (static_cast<double>(t.wy[1]) - t.wy[0]);
+    // Interpolation uses the unsnapped positions, as GL's attribute planes do; a triangle whose
+    // float area vanishes but whose snapped one does not falls back to the snapped weights.
+    t.inv_area = wa > 0.0 ? 1.0 / wa : 0.0;
     const std::int64_t mnx = std::min({t.x[0], t.x[1], t.x[2]}), mxx = std::max({t.x[0], t.x[1], t.x[2]});
     const std::int64_t mny = std::min({t.y[0], t.y[1], t.y[2]}), mxy = std::max({t.y[0], t.y[1], t.y[2]});
     // Pixel i's centre is at i*256 + 128.
@@ -385,15 +394,26 @@ void Rasterizer::draw(const DrawState& st, const GraphicsPipelineDesc& pipeline,
         step_y[e] = dx * kSubpixel;
         bias[e] = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : -1;
       }
-      const double inv_area = 1.0 / static_cast<double>(t.area2);
+      const double inv_area_snapped = 1.0 / static_cast<double>(t.area2);
+      const double x0w = t.wx[0], y0w = t.wy[0], x1w = t.wx[1], y1w = t.wy[1], x2w = t.wx[2], y2w = t.wy[2];
       const Float4* tv = triangle_varyings_.data() + t.varyings;
       for (std::int32_t y = y0; y <= y1; ++y) {
         std::array<std::int64_t, 3> e = row;
         for (std::int32_t x = x0; x <= x1; ++x, e[0] += step_x[0], e[1] += step_x[1], e[2] += step_x[2]) {
           if (e[0] + bias[0] < 0 || e[1] + bias[1] < 0 || e[2] + bias[2] < 0) continue;
-          const std::array<float, 3> l{static_cast<float>(static_cast<double>(e[0]) * inv_area),
-                                       static_cast<float>(static_cast<double>(e[1]) * inv_area),
-                                       static_cast<float>(static_cast<double>(e[2]) * inv_area)};
+          // Barycentric weights of the pixel centre in the unsnapped triangle (exact edge
+          // functions decided coverage; these only weigh attributes).
+          std::array<float, 3> l{};
+          if (t.inv_area > 0.0) {
+            const double cx = x + 0.5, cy = y + 0.5;
+            const double l1 = ((x0w - x2w) * (cy - y2w) - (y0w - y2w) * (cx - x2w)) * t.inv_area;
+            const double l2 = ((x1w - x0w) * (cy - y0w) - (y1w - y0w) * (cx - x0w)) * t.inv_area;
+            l = {static_cast<float>(1.0 - l1 - l2), static_cast<float>(l1), static_cast<float>(l2)};
+          } else {
+            l = {static_cast<float>(static_cast<double>(e[0]) * inv_area_snapped),
+                 static_cast<float>(static_cast<double>(e[1]) * inv_area_snapped),
+                 static_cast<float>(static_cast<double>(e[2]) * inv_area_snapped)};
+          }
           const auto ux = static_cast<std::uint32_t>(x), uy = static_cast<std::uint32_t>(y);
           // Interpolation as a0 + l1 (a1 - a0) + l2 (a2 - a0), like GL's plane equations: an
           // attribute equal at the three vertices comes out exactly.

@@ -69,6 +69,8 @@ class Rasterizer {
     std::int64_t area2 = 0;                // twice the signed area, > 0
     std::array<float, 3> z{};              // window depth
     std::array<float, 3> inv_w{};          // 1 / clip w
+    std::array<float, 3> wx{}, wy{};       // window position before snapping, pixels
+    double inv_area = 0.0;                 // 1 / twice the unsnapped area (0: degenerate in float)
     std::int32_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // covered pixel box (inclusive), in the viewport
     std::uint32_t varyings = 0;            // first of 3 * varying count entries of triangle_varyings_
     bool front_facing = true;
