@@ -1,6 +1,8 @@
 // Vertex-centred finite-volume assembly of a BoxProblem, and interpolation of its solution.
 #include "brume/clouds/box_problem.hpp"
 
+#include "brume/clouds/clouds_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,10 +20,10 @@ double at_node(const std::vector<double>& v, std::size_t p) { return v.size() ==
 
 Status validate_field(const std::vector<double>& v, std::size_t nodes, const char* name, bool positive) {
   if (v.size() != 1 && v.size() != nodes)
-    return make_error("{}: {} values for {} nodes (give one value or one per node)", name, v.size(), nodes);
+    return make_error(code(CloudsErrc::invalid_problem), "{}: {} values for {} nodes (give one value or one per node)", name, v.size(), nodes);
   for (std::size_t p = 0; p < v.size(); ++p) {
     const bool ok = std::isfinite(v[p]) && (positive ? v[p] > 0.0 : v[p] >= 0.0);
-    if (!ok) return make_error("{}: {} at node {} (must be finite and {})", name, v[p], p, positive ? "> 0" : ">= 0");
+    if (!ok) return make_error(code(CloudsErrc::invalid_problem), "{}: {} at node {} (must be finite and {})", name, v[p], p, positive ? "> 0" : ">= 0");
   }
   return {};
 }
@@ -30,28 +32,28 @@ Status validate_field(const std::vector<double>& v, std::size_t nodes, const cha
 
 Status validate(const BoxProblem& p) {
   for (std::size_t a = 0; a < 3; ++a)
-    if (p.cells[a] < 1) return make_error("size: {} cells along {} (need at least 1)", p.cells[a], "xyz"[a]);
+    if (p.cells[a] < 1) return make_error(code(CloudsErrc::invalid_problem), "size: {} cells along {} (need at least 1)", p.cells[a], "xyz"[a]);
   const auto n = p.nodes();
   const std::uint64_t nodes = std::uint64_t{n[0]} * n[1] * n[2];
-  if (nodes > kMaxNodes) return make_error("size: {} nodes, more than the {} this solver accepts", nodes, kMaxNodes);
-  if (!(std::isfinite(p.h) && p.h > 0.0)) return make_error("h: {} (must be finite and > 0)", p.h);
+  if (nodes > kMaxNodes) return make_error(code(CloudsErrc::invalid_problem), "size: {} nodes, more than the {} this solver accepts", nodes, kMaxNodes);
+  if (!(std::isfinite(p.h) && p.h > 0.0)) return make_error(code(CloudsErrc::invalid_problem), "h: {} (must be finite and > 0)", p.h);
   if (auto s = validate_field(p.diffusion, nodes, "D", true); !s) return s;
   if (auto s = validate_field(p.absorption, nodes, "sigma_a", false); !s) return s;
   if (!p.source_density.empty()) {
     if (p.source_density.size() != nodes)
-      return make_error("source_density: {} values for {} nodes", p.source_density.size(), nodes);
+      return make_error(code(CloudsErrc::invalid_problem), "source_density: {} values for {} nodes", p.source_density.size(), nodes);
     for (std::size_t i = 0; i < nodes; ++i)
-      if (!std::isfinite(p.source_density[i])) return make_error("source_density: not finite at node {}", i);
+      if (!std::isfinite(p.source_density[i])) return make_error(code(CloudsErrc::invalid_problem), "source_density: not finite at node {}", i);
   }
   bool has_sink_face = false;
   for (std::size_t f = 0; f < 6; ++f) {
     const FaceCondition& c = p.faces[f];
     if (c.type == FaceCondition::Type::dirichlet) {
-      if (!std::isfinite(c.value)) return make_error("boundary.{}.value: {} (must be finite)", kFaceNames[f], c.value);
+      if (!std::isfinite(c.value)) return make_error(code(CloudsErrc::invalid_problem), "boundary.{}.value: {} (must be finite)", kFaceNames[f], c.value);
       has_sink_face = true;
     } else if (c.type == FaceCondition::Type::robin) {
       if (!(std::isfinite(c.A) && c.A > 0.0))
-        return make_error("boundary.{}.A: {} (must be finite and > 0)", kFaceNames[f], c.A);
+        return make_error(code(CloudsErrc::invalid_problem), "boundary.{}.A: {} (must be finite and > 0)", kFaceNames[f], c.A);
       has_sink_face = true;
     }
   }
@@ -59,18 +61,18 @@ Status validate(const BoxProblem& p) {
     const PointSource& s = p.sources[i];
     for (std::size_t a = 0; a < 3; ++a)
       if (s.node[a] >= n[a])
-        return make_error("sources[{}].index: {} along {} is outside the nodes 0..{}", i, s.node[a], "xyz"[a], n[a] - 1);
-    if (!std::isfinite(s.strength)) return make_error("sources[{}].Q: {} (must be finite)", i, s.strength);
+        return make_error(code(CloudsErrc::invalid_problem), "sources[{}].index: {} along {} is outside the nodes 0..{}", i, s.node[a], "xyz"[a], n[a] - 1);
+    if (!std::isfinite(s.strength)) return make_error(code(CloudsErrc::invalid_problem), "sources[{}].Q: {} (must be finite)", i, s.strength);
     for (std::size_t f = 0; f < 6; ++f) {
       const std::size_t a = f / 2;
       const std::uint32_t face_index = (f % 2 == 0) ? 0u : p.cells[a];
       if (p.faces[f].type == FaceCondition::Type::dirichlet && s.node[a] == face_index)
-        return make_error("sources[{}].index: the node lies on the dirichlet face {}, whose value is fixed", i, kFaceNames[f]);
+        return make_error(code(CloudsErrc::invalid_problem), "sources[{}].index: the node lies on the dirichlet face {}, whose value is fixed", i, kFaceNames[f]);
     }
   }
   const bool absorbs = std::any_of(p.absorption.begin(), p.absorption.end(), [](double x) { return x > 0.0; });
   if (!absorbs && !has_sink_face)
-    return make_error("boundary: sigma_a is 0 everywhere and no face is dirichlet or robin: the solution is not unique");
+    return make_error(code(CloudsErrc::invalid_problem), "boundary: sigma_a is 0 everywhere and no face is dirichlet or robin: the solution is not unique");
   return {};
 }
 

@@ -1,6 +1,8 @@
 // Cell-centred assembly of the cloud's diffusion equation with Marshak ghost values at empty voxels.
 #include "brume/clouds/cloud_diffusion.hpp"
 
+#include "brume/clouds/clouds_error.hpp"
+
 #include <cmath>
 
 namespace brume::clouds {
@@ -12,26 +14,26 @@ bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 
 Status validate(const CloudDiffusionInput& in) {
   for (std::size_t a = 0; a < 3; ++a) {
-    if (in.size[a] < 1) return make_error("size: {} voxels along {} (need at least 1)", in.size[a], "xyz"[a]);
+    if (in.size[a] < 1) return make_error(code(CloudsErrc::invalid_cloud_input), "size: {} voxels along {} (need at least 1)", in.size[a], "xyz"[a]);
     if (!(std::isfinite(in.spacing[a]) && in.spacing[a] > 0.0))
-      return make_error("spacing: {} along {} (must be finite and > 0)", in.spacing[a], "xyz"[a]);
+      return make_error(code(CloudsErrc::invalid_cloud_input), "spacing: {} along {} (must be finite and > 0)", in.spacing[a], "xyz"[a]);
   }
   const std::size_t n = static_cast<std::size_t>(in.size[0]) * in.size[1] * in.size[2];
-  if (in.extinction.size() != n) return make_error("extinction: {} values for {} voxels", in.extinction.size(), n);
-  if (in.q0.size() != n) return make_error("q0: {} values for {} voxels", in.q0.size(), n);
-  if (!in.q1.empty() && in.q1.size() != n) return make_error("q1: {} values for {} voxels", in.q1.size(), n);
+  if (in.extinction.size() != n) return make_error(code(CloudsErrc::invalid_cloud_input), "extinction: {} values for {} voxels", in.extinction.size(), n);
+  if (in.q0.size() != n) return make_error(code(CloudsErrc::invalid_cloud_input), "q0: {} values for {} voxels", in.q0.size(), n);
+  if (!in.q1.empty() && in.q1.size() != n) return make_error(code(CloudsErrc::invalid_cloud_input), "q1: {} values for {} voxels", in.q1.size(), n);
   for (std::size_t p = 0; p < n; ++p) {
     if (!(std::isfinite(in.extinction[p]) && in.extinction[p] >= 0.0f))
-      return make_error("extinction: {} at voxel {} (must be finite and >= 0)", in.extinction[p], p);
-    if (!std::isfinite(in.q0[p])) return make_error("q0: not finite at voxel {}", p);
-    if (!in.q1.empty() && !finite3(in.q1[p])) return make_error("q1: not finite at voxel {}", p);
+      return make_error(code(CloudsErrc::invalid_cloud_input), "extinction: {} at voxel {} (must be finite and >= 0)", in.extinction[p], p);
+    if (!std::isfinite(in.q0[p])) return make_error(code(CloudsErrc::invalid_cloud_input), "q0: not finite at voxel {}", p);
+    if (!in.q1.empty() && !finite3(in.q1[p])) return make_error(code(CloudsErrc::invalid_cloud_input), "q1: not finite at voxel {}", p);
   }
-  if (!(in.albedo >= 0.0 && in.albedo <= 1.0)) return make_error("albedo: {} (must be in [0, 1])", in.albedo);
-  if (!(in.g > -1.0 && in.g < 1.0)) return make_error("g: {} (must be in (-1, 1))", in.g);
+  if (!(in.albedo >= 0.0 && in.albedo <= 1.0)) return make_error(code(CloudsErrc::invalid_cloud_input), "albedo: {} (must be in [0, 1])", in.albedo);
+  if (!(in.g > -1.0 && in.g < 1.0)) return make_error(code(CloudsErrc::invalid_cloud_input), "g: {} (must be in (-1, 1))", in.g);
   if (!(std::isfinite(in.marshak_A) && in.marshak_A > 0.0))
-    return make_error("marshak_A: {} (must be finite and > 0)", in.marshak_A);
+    return make_error(code(CloudsErrc::invalid_cloud_input), "marshak_A: {} (must be finite and > 0)", in.marshak_A);
   if (!(std::isfinite(in.empty_extinction) && in.empty_extinction >= 0.0))
-    return make_error("empty_extinction: {} (must be finite and >= 0)", in.empty_extinction);
+    return make_error(code(CloudsErrc::invalid_cloud_input), "empty_extinction: {} (must be finite and >= 0)", in.empty_extinction);
   return {};
 }
 

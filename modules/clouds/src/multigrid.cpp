@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brume/clouds/clouds_error.hpp"
 #include "brume/clouds/red_black_gauss_seidel.hpp"
 #include "slice_loop.hpp"
 
@@ -82,7 +83,17 @@ DiffusionSystem coarsen(const DiffusionSystem& fine, const Size3& f) {
           if (l == 0.0) continue;
           // A link between two children of the same coarse node is internal to it.
           if (at[a] / f[a] == (at[a] + 1) / f[a]) continue;
-          c.link[a][q] += l / static_cast<double>(f[a]);
+          if (f[a] == 1) {
+            c.link[a][q] += l;
+            continue;
+          }
+          // From the centre of one coarse node to the next: half the first's internal link, the
+          // crossing link, half the second's internal link, in series (where an internal link
+          // is missing, the crossing one stands in for it). In a uniform medium this is l / 2.
+          const std::size_t stride = a == 0 ? 1 : a == 1 ? fine.size[0] : static_cast<std::size_t>(fine.size[0]) * fine.size[1];
+          const double before = (at[a] % 2 == 1 && fine.link[a][p - stride] > 0.0) ? fine.link[a][p - stride] : l;
+          const double after = (at[a] + 2 < fine.size[a] && fine.link[a][p + stride] > 0.0) ? fine.link[a][p + stride] : l;
+          c.link[a][q] += 1.0 / (0.5 / before + 1.0 / l + 0.5 / after);
         }
       }
   finalize_system(c);
@@ -188,12 +199,48 @@ void restrict_residual(const DiffusionSystem& fs, const std::vector<double>& inv
   });
 }
 
+// (e . r) / (e . A e), both sums slice by slice in a fixed order; 1 when e is 0.
+double energy_step(const DiffusionSystem& s, const std::vector<double>& e, const std::vector<double>& r,
+                   std::vector<double>& Ae, jobs::JobSystem* jobs) {
+  const auto [nx, ny, nz] = s.size;
+  const std::size_t sy = nx, sz = static_cast<std::size_t>(nx) * ny;
+  std::vector<double> num(nz, 0.0), den(nz, 0.0);
+  detail::for_each_slice(jobs, nz, s.node_count(), [&](std::uint32_t k) {
+    double a = 0.0, b = 0.0;
+    for (std::uint32_t j = 0; j < ny; ++j) {
+      std::size_t p = s.index(0, j, k);
+      for (std::uint32_t i = 0; i < nx; ++i, ++p) {
+        if (!s.active[p]) continue;
+        double off = 0.0;
+        if (i > 0) off += s.link[0][p - 1] * e[p - 1];
+        if (i + 1 < nx) off += s.link[0][p] * e[p + 1];
+        if (j > 0) off += s.link[1][p - sy] * e[p - sy];
+        if (j + 1 < ny) off += s.link[1][p] * e[p + sy];
+        if (k > 0) off += s.link[2][p - sz] * e[p - sz];
+        if (k + 1 < nz) off += s.link[2][p] * e[p + sz];
+        Ae[p] = s.diag[p] * e[p] - off;
+        a += e[p] * r[p];
+        b += e[p] * Ae[p];
+      }
+    }
+    num[k] = a;
+    den[k] = b;
+  });
+  double a = 0.0, b = 0.0;
+  for (std::uint32_t k = 0; k < nz; ++k) {
+    a += num[k];
+    b += den[k];
+  }
+  return b > 0.0 ? a / b : 1.0;
+}
+
 }  // namespace
 
 Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridSettings& settings) {
   Multigrid mg;
   mg.settings_ = settings;
-  mg.levels_.push_back(Level{fine, {1, 1, 1}, {}, {}, {}, {}});
+  mg.levels_.emplace_back();
+  mg.levels_.back().sys = fine;
   for (;;) {
     Level& cur = mg.levels_.back();
     if (active_count(cur.sys) <= settings.coarsest_max_unknowns) break;
@@ -202,9 +249,12 @@ Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridS
     cur.factor = f;
     DiffusionSystem coarse = coarsen(cur.sys, f);
     cur.inv_weight = inverse_weights(cur.sys, coarse, f);
-    mg.levels_.push_back(Level{std::move(coarse), {1, 1, 1}, {}, {}, {}, {}});
+    mg.levels_.emplace_back();
+    mg.levels_.back().sys = std::move(coarse);
   }
   for (Level& l : mg.levels_) {
+    l.e.assign(l.sys.node_count(), 0.0);
+    l.Ae.assign(l.sys.node_count(), 0.0);
     l.b.assign(l.sys.node_count(), 0.0);
     l.x.assign(l.sys.node_count(), 0.0);
     l.r.assign(l.sys.node_count(), 0.0);
@@ -220,7 +270,7 @@ Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridS
     }
   const std::size_t m = mg.coarse_unknowns_.size();
   if (m > 4096)
-    return make_error("multigrid: {} unknowns left on the coarsest level (no axis can be coarsened); at most 4096 are solved directly", m);
+    return make_error(code(CloudsErrc::coarsest_level_too_large), "multigrid: {} unknowns left on the coarsest level (no axis can be coarsened); at most 4096 are solved directly", m);
   std::vector<double>& L = mg.cholesky_;
   L.assign(m * m, 0.0);
   const std::size_t stride[3] = {1, cs.size[0], static_cast<std::size_t>(cs.size[0]) * cs.size[1]};
@@ -242,7 +292,7 @@ Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridS
     // its diagonal; 1e-12 separates the two for any grid this level can hold.
     if (!(d > 1e-12 * a))
       return make_error(
-          "multigrid: the matrix is singular: some connected part of the domain has no absorption (sigma_a = 0), "
+          code(CloudsErrc::singular_system), "multigrid: the matrix is singular: some connected part of the domain has no absorption (sigma_a = 0), "
           "no Dirichlet and no Robin boundary, so its solution is not unique");
     const double ljj = std::sqrt(d);
     L[j * m + j] = ljj;
@@ -307,7 +357,15 @@ void Multigrid::cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs) 
       cycle(level + 1, CycleType::v, jobs);
       break;
   }
-  prolongate_add(l.sys, l.inv_weight, l.factor, c.sys, c.x, l.x, jobs);
+  // The interpolated correction e, scaled by the step that minimises the error's energy norm
+  // along it, alpha = (e . r) / (e . A e): with the geometric transfers the coarse equation is
+  // only an approximation of the fine one where D jumps by orders of magnitude (thin cloud
+  // edges), and the plain correction can then overshoot; the scaled one never increases the
+  // energy norm of the error.
+  std::fill(l.e.begin(), l.e.end(), 0.0);
+  prolongate_add(l.sys, l.inv_weight, l.factor, c.sys, c.x, l.e, jobs);
+  const double alpha = energy_step(l.sys, l.e, l.r, l.Ae, jobs);
+  for (std::size_t p = 0; p < l.x.size(); ++p) l.x[p] += alpha * l.e[p];
   for (std::uint32_t s = 0; s < settings_.post_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, jobs);
 }
 

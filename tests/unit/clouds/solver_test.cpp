@@ -5,6 +5,7 @@
 #include <cstring>
 #include <random>
 
+#include "brume/clouds/clouds_error.hpp"
 #include "brume/clouds/multigrid.hpp"
 #include "brume/clouds/red_black_gauss_seidel.hpp"
 #include "brume/jobs/job_system.hpp"
@@ -161,6 +162,7 @@ TEST_CASE("A system without absorption or a sink boundary is rejected, by valida
   auto mg = Multigrid::build(assemble_box_problem(p), {.coarsest_max_unknowns = 512});
   REQUIRE_FALSE(mg.ok());
   CHECK_THAT(mg.error().message, Catch::Contains("singular"));
+  CHECK(mg.error().code == code(CloudsErrc::singular_system));
 }
 
 TEST_CASE("Gauss-Seidel stops at max_iterations and says it did not converge", "[null]") {

@@ -7,12 +7,17 @@
 // until it is isotropic (semi-coarsening), which keeps point smoothing effective.
 //
 // Coarse coefficients: a coarse node is active when any of its children is; its sink is the sum of
-// theirs (absorption and boundary coupling are extensive); a coarse link is the sum of the fine
-// links crossing the coarse face divided by the coarsening factor along the link (the path is
-// that many times longer) — the finite-volume rediscretisation of the fine medium.
+// theirs (absorption and boundary coupling are extensive). A coarse link along a halved axis sums,
+// over the fine links crossing the coarse face, the series conductance from one coarse centre to
+// the next (half the first node's internal link, the crossing link, half the second's), which is
+// the uniform medium's l / 2 and follows a jump of D instead of averaging across it; along an
+// axis that is not halved the crossing links add in parallel.
 // Transfers: prolongation is cell-centred trilinear (weights 3/4, 1/4 per coarsened axis), using
 // only active coarse nodes and renormalised; restriction is its transpose. Their orders (2 + 2)
-// exceed the PDE's (2), which piecewise-constant transfer would not.
+// exceed the PDE's (2), which piecewise-constant transfer would not. The interpolated correction
+// is scaled by the step minimising the error's energy norm along it: where D jumps by orders of
+// magnitude the coarse equation is only an approximation of the fine one, and the plain
+// correction can overshoot (measured: divergence on the cloudscape's thin fringe without it).
 #pragma once
 
 #include <array>
@@ -56,7 +61,7 @@ class Multigrid {
     DiffusionSystem sys;
     std::array<std::uint32_t, 3> factor{1, 1, 1};  // coarsening to the next level
     std::vector<double> inv_weight;                // 1 / sum of the active coarse weights, per node
-    std::vector<double> b, x, r;                   // work vectors
+    std::vector<double> b, x, r, e, Ae;            // work vectors
   };
   void cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs);
   void coarse_solve();

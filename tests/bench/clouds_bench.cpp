@@ -1,0 +1,148 @@
+// Benchmarks of the clouds' diffusion solve on the cloudscape scene's 100 x 80 x 60 density grid
+// (40 x 20 x 40 m voxels, kappa = 0.05/m at density 1, albedo 0.99, g 0.85), 2 threads.
+//
+// The source is the first-scattered light of a sun straight overhead (irradiance 1, Beer's law
+// down each column): Q0 = kappa a E / (4 pi), Q1 = g Q0 (0, -1, 0). The reduced-incident-radiance
+// step of the pipeline (96 direction bins) replaces it later; the matrix, which is what the
+// solvers' speed depends on, is already the cloud's.
+//
+// Voxels thinner than optical depth 0.1 across their smallest edge (kappa < 0.005/m, density
+// < 0.1: the fBm's soft fringes) are clear air for the diffusion solve: the diffusion
+// approximation needs many scatterings per voxel, and the pipeline's final gather treats such
+// low-density segments by the Poisson-weighted phase convolutions instead (Max et al.'s
+// threshold T). Without the threshold D = 1 / (3 sigma_tr) spans six decades across the fringe;
+// .../all_voxels measures that case.
+//
+// clouds/diffusion/multigrid/100x80x60: hierarchy setup + V(2,2) cycles to a 1e-6 relative
+// residual, per iteration. Counters: cycles, the mean and last convergence factor per cycle.
+// clouds/diffusion/gauss_seidel/100x80x60: red-black sweeps, capped at kGaussSeidelCap; the sweep
+// count to 1e-6 is extrapolated from the convergence rate per sweep over the last quarter of the
+// run (rate_change: its relative change against the quarter before, small when asymptotic).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "brume/clouds/cloud_diffusion.hpp"
+#include "brume/clouds/multigrid.hpp"
+#include "brume/clouds/red_black_gauss_seidel.hpp"
+#include "brume/jobs/job_system.hpp"
+#include "brume/scene/cloudscape.hpp"
+
+namespace {
+
+using namespace brume::clouds;
+
+constexpr double kTolerance = 1e-6;
+constexpr std::uint32_t kGaussSeidelCap = 3000;
+constexpr double kThinVoxelExtinction = 0.1 / 20.0;  // optical depth 0.1 across a 20 m edge
+
+DiffusionSystem make_cloudscape_system(double empty_extinction) {
+  const brume::scene::DensityGrid grid = brume::scene::cloud_density_grid(1);
+  CloudDiffusionInput in;
+  in.size = {grid.size[0], grid.size[1], grid.size[2]};
+  for (std::size_t a = 0; a < 3; ++a) in.spacing[a] = brume::scene::kCloudCellM[a];
+  in.albedo = 0.99;
+  in.g = 0.85;
+  in.empty_extinction = empty_extinction;
+  const std::size_t n = grid.values.size();
+  in.extinction.resize(n);
+  in.q0.assign(n, 0.0f);
+  in.q1.assign(n, glm::vec3(0.0f));
+  const double kappa_max = 0.05;
+  for (std::size_t p = 0; p < n; ++p) in.extinction[p] = static_cast<float>(kappa_max * grid.values[p]);
+  for (std::uint32_t z = 0; z < grid.size[2]; ++z)
+    for (std::uint32_t x = 0; x < grid.size[0]; ++x) {
+      double tau = 0.0;  // optical depth from the top of the grid to the voxel's top face
+      for (std::uint32_t y = grid.size[1]; y-- > 0;) {
+        const std::size_t p = grid.index(x, y, z);
+        const double kappa = in.extinction[p];
+        const double E = std::exp(-(tau + 0.5 * kappa * in.spacing[1]));
+        const double q0 = kappa * in.albedo * E / (4.0 * std::numbers::pi);
+        in.q0[p] = static_cast<float>(q0);
+        in.q1[p] = glm::vec3(0.0f, static_cast<float>(-in.g * q0), 0.0f);
+        tau += kappa * in.spacing[1];
+      }
+    }
+  return assemble_cloud_diffusion(in);
+}
+
+const DiffusionSystem& cloudscape_system() {
+  static const DiffusionSystem system = make_cloudscape_system(kThinVoxelExtinction);
+  return system;
+}
+const DiffusionSystem& cloudscape_system_all_voxels() {
+  static const DiffusionSystem system = make_cloudscape_system(0.0);
+  return system;
+}
+
+void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint32_t max_cycles) {
+  brume::jobs::JobSystem js({.worker_threads = 1});
+  SolveReport report;
+  std::size_t levels = 0;
+  for (auto _ : state) {
+    auto mg = Multigrid::build(s);
+    if (!mg) {
+      state.SkipWithError(mg.error().message.c_str());
+      return;
+    }
+    levels = mg->level_count();
+    report = mg->solve({.tolerance = kTolerance, .max_iterations = max_cycles}, &js);
+    benchmark::DoNotOptimize(report.phi.data());
+  }
+  const auto& h = report.residual_history;
+  state.counters["cycles"] = report.iterations;
+  state.counters["levels"] = static_cast<double>(levels);
+  state.counters["residual"] = report.residual();
+  state.counters["factor_mean"] = std::pow(h.back() / h.front(), 1.0 / report.iterations);
+  state.counters["factor_last"] = h.size() >= 2 ? h[h.size() - 1] / h[h.size() - 2] : 0.0;
+  state.counters["unknowns"] = static_cast<double>(std::count(s.active.begin(), s.active.end(), std::uint8_t{1}));
+  if (!report.converged) state.SkipWithError("multigrid did not reach 1e-6");
+}
+
+void clouds_diffusion_multigrid(benchmark::State& state) { run_multigrid(state, cloudscape_system(), 100); }
+BENCHMARK(clouds_diffusion_multigrid)->Name("clouds/diffusion/multigrid/100x80x60")->Unit(benchmark::kMillisecond);
+
+void clouds_diffusion_multigrid_all_voxels(benchmark::State& state) {
+  run_multigrid(state, cloudscape_system_all_voxels(), 400);
+}
+BENCHMARK(clouds_diffusion_multigrid_all_voxels)
+    ->Name("clouds/diffusion/multigrid/100x80x60/all_voxels")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+void clouds_diffusion_gauss_seidel(benchmark::State& state) {
+  const DiffusionSystem& s = cloudscape_system();
+  brume::jobs::JobSystem js({.worker_threads = 1});
+  SolveReport report;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    report = solve_gauss_seidel(s, {.tolerance = kTolerance, .max_iterations = kGaussSeidelCap, .check_every = 100}, &js);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(report.phi.data());
+  }
+  // History: one entry every 100 sweeps. Rates per sweep over the last two quarters.
+  const auto& h = report.residual_history;
+  const std::size_t n = h.size() - 1, q = n / 4;
+  const double sweeps_per_entry = 100.0;
+  const double rate_last = std::pow(h[n] / h[n - q], 1.0 / (sweeps_per_entry * static_cast<double>(q)));
+  const double rate_before = std::pow(h[n - q] / h[n - 2 * q], 1.0 / (sweeps_per_entry * static_cast<double>(q)));
+  const double remaining = report.converged ? 0.0 : std::log(kTolerance / h[n]) / std::log(rate_last);
+  const double sweeps_to_tol = report.iterations + remaining;
+  state.counters["sweeps_run"] = report.iterations;
+  state.counters["residual_reached"] = h[n];
+  state.counters["rate_per_sweep"] = rate_last;
+  state.counters["rate_change"] = std::abs(rate_last - rate_before) / (1.0 - rate_last);
+  state.counters["sweeps_to_1e-6"] = sweeps_to_tol;
+  state.counters["seconds_to_1e-6"] = seconds * sweeps_to_tol / report.iterations;
+}
+BENCHMARK(clouds_diffusion_gauss_seidel)
+    ->Name("clouds/diffusion/gauss_seidel/100x80x60")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
