@@ -5,18 +5,21 @@ brume_add_library(brume_scene
     src/scene_data.cpp
     src/scene_summary.cpp
     src/mesh_ops.cpp
-    src/geometry.cpp
-    src/pavilion.cpp
-    src/marching_tetrahedra.cpp
-    src/slime.cpp
-    src/cloudscape.cpp
-    src/atrium.cpp
-    src/cathedral.cpp
-    src/translucent_scene.cpp
     src/camera_path.cpp
     src/camera_path_sampler.cpp
     src/camera_path_player.cpp
     src/camera_path_json.cpp
+    # The procedural scenes and what only they use (parametric meshes, the seeded generator,
+    # marching tetrahedra), apart from the component types above.
+    src/builders/procedural_scenes.cpp
+    src/builders/geometry.cpp
+    src/builders/marching_tetrahedra.cpp
+    src/builders/pavilion.cpp
+    src/builders/atrium.cpp
+    src/builders/cathedral.cpp
+    src/builders/translucent_scene.cpp
+    src/builders/slime.cpp
+    src/builders/cloudscape.cpp
   DEPS brume_base glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

@@ -2,39 +2,32 @@
 // default camera path that is C1 in position and turns smoothly.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <functional>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "brume/scene/atrium.hpp"
 #include "brume/scene/camera_path_sampler.hpp"
-#include "brume/scene/cathedral.hpp"
-#include "brume/scene/cloudscape.hpp"
-#include "brume/scene/pavilion.hpp"
+#include "brume/scene/procedural_scenes.hpp"
 #include "brume/scene/scene_summary.hpp"
-#include "brume/scene/slime.hpp"
-#include "brume/scene/translucent_scene.hpp"
 
 using namespace brume::scene;
 
-namespace {
-
-struct Builder {
-  const char* name;
-  std::function<SceneData(std::uint64_t)> build;
-  std::function<CameraPath()> path;
-};
-
-const Builder kBuilders[] = {
-    {"pavilion", build_pavilion, pavilion_camera_path},    {"atrium", build_atrium, atrium_camera_path},
-    {"cathedral", build_cathedral, cathedral_camera_path}, {"translucent", build_translucent, translucent_camera_path},
-    {"slime", build_slime, slime_camera_path},             {"cloudscape", build_cloudscape, cloudscape_camera_path},
-};
-
-}  // namespace
+TEST_CASE("the procedural catalogue lists the README's six scenes, each found by its name", "[null][scene]") {
+  // engine/scene/README.md and `brume-sandbox --help` name these, pavilion first (the default).
+  const std::string_view documented[] = {"pavilion", "atrium", "cathedral", "translucent", "slime", "cloudscape"};
+  const auto scenes = procedural_scenes();
+  REQUIRE(scenes.size() == std::size(documented));
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    INFO(documented[i]);
+    CHECK(scenes[i].name == documented[i]);
+    CHECK(find_procedural_scene(documented[i]) == &scenes[i]);
+  }
+  CHECK(find_procedural_scene("") == nullptr);
+  CHECK(find_procedural_scene("Pavilion") == nullptr);
+  CHECK(find_procedural_scene("pavilion ") == nullptr);
+}
 
 TEST_CASE("every builder gives a valid, deterministic scene", "[null][scene]") {
-  for (const Builder& b : kBuilders) {
+  for (const ProceduralScene& b : procedural_scenes()) {
     INFO(b.name);
     const SceneData a = b.build(3), again = b.build(3), other = b.build(4);
     const auto v = validate(a);
@@ -64,9 +57,9 @@ TEST_CASE("every builder gives a valid, deterministic scene", "[null][scene]") {
 }
 
 TEST_CASE("every default camera path is C1 in position and turns smoothly", "[null][scene]") {
-  for (const Builder& b : kBuilders) {
+  for (const ProceduralScene& b : procedural_scenes()) {
     INFO(b.name);
-    const CameraPath path = b.path();
+    const CameraPath path = b.camera_path();
     REQUIRE(validate(path).ok());
     CHECK(non_c1_keyframes(path).empty());
     const CameraPathSampler s(path);
