@@ -5,6 +5,13 @@ brume_add_library(brume_assets
     src/glb_container.cpp
     src/accessor_reader.cpp
     src/gltf_loader.cpp
+    src/gltf_load_meshes.cpp
+    src/gltf_load_draco.cpp
+    src/gltf_load_materials.cpp
+    src/gltf_load_translucent.cpp
+    src/gltf_load_lights.cpp
+    src/gltf_load_media.cpp
+    src/gltf_load_nodes.cpp
     src/gltf_writer.cpp
   DEPS brume_base brume_scene
   PRIVATE_DEPS brume_tinygltf nlohmann_json::nlohmann_json)

@@ -1,7 +1,10 @@
 // glTF 2.0 writer: builds the JSON with nlohmann and packs one GLB; optional Draco compression.
 //
 // Every value is written explicitly (also glTF defaults), so loading gives back the same floats:
-// a float widened to double prints as the shortest text that parses back to that double.
+// a float widened to double prints as the shortest text that parses back to that double. Two
+// exceptions keep the file valid for other tools (the Khronos validator): a top-level array with no
+// element is left out (the schema gives every array minItems 1), and alphaCutoff is written only for
+// MASK materials (it means nothing in the other modes; a reader takes 0.5 there).
 #include "brume/assets/gltf_writer.hpp"
 
 #include <stb_image_write.h>
@@ -152,7 +155,7 @@ json write_material(const Material& m) {
   if (m.emissive_texture >= 0) j["emissiveTexture"] = {{"index", m.emissive_texture}};
   j["emissiveFactor"] = vec(m.emissive_factor);
   j["alphaMode"] = m.alpha_mode == AlphaMode::opaque ? "OPAQUE" : m.alpha_mode == AlphaMode::mask ? "MASK" : "BLEND";
-  j["alphaCutoff"] = double(m.alpha_cutoff);
+  if (m.alpha_mode == AlphaMode::mask) j["alphaCutoff"] = double(m.alpha_cutoff);
   j["doubleSided"] = m.double_sided;
   if (m.translucent) {
     const TranslucentMaterial& t = *m.translucent;
@@ -246,7 +249,7 @@ Result<std::vector<std::uint8_t>> write_glb(const SceneData& s, const GlbWriteOp
   if (!s.name.empty()) r["asset"]["extras"] = {{"name", s.name}};
   r["accessors"] = json::array();
   r["bufferViews"] = json::array();
-  std::vector<std::string> used = {"KHR_lights_punctual", "BRUME_media"};
+  std::vector<std::string> used = {"BRUME_media"};
 
   r["meshes"] = json::array();
   for (std::size_t mi = 0; mi < s.meshes.size(); ++mi) {
@@ -307,9 +310,12 @@ Result<std::vector<std::uint8_t>> write_glb(const SceneData& s, const GlbWriteOp
     r["cameras"].push_back({{"type", "perspective"}, {"perspective", p}});
   }
 
-  json lights = json::array();
-  for (const Light& l : s.lights) lights.push_back(write_light(l));
-  r["extensions"]["KHR_lights_punctual"] = {{"lights", lights}};
+  if (!s.lights.empty()) {
+    json lights = json::array();
+    for (const Light& l : s.lights) lights.push_back(write_light(l));
+    r["extensions"]["KHR_lights_punctual"] = {{"lights", lights}};
+    used.emplace_back("KHR_lights_punctual");
+  }
   if (std::any_of(s.lights.begin(), s.lights.end(), [](const Light& l) { return std::holds_alternative<DirectionalLight>(l.value); }))
     used.emplace_back("BRUME_light");
   r["extensions"]["BRUME_media"] = write_media(b, s);
@@ -330,12 +336,15 @@ Result<std::vector<std::uint8_t>> write_glb(const SceneData& s, const GlbWriteOp
     if (n.parent == kNone) roots.push_back(i);
     else r["nodes"][static_cast<std::size_t>(n.parent)]["children"].push_back(i);
   }
-  r["scenes"] = json::array({{{"nodes", roots}}});
+  json scene = json::object();
+  if (!roots.empty()) scene["nodes"] = roots;
+  r["scenes"] = json::array({scene});
   r["scene"] = 0;
   r["extensionsUsed"] = used;
   if (!b.bin.empty()) r["buffers"] = json::array({{{"byteLength", b.bin.size()}}});
-  else r.erase("bufferViews");
-  if (r["accessors"].empty()) r.erase("accessors");
+  for (const char* key : {"accessors", "bufferViews", "meshes", "materials", "images", "textures", "cameras", "nodes"}) {
+    if (r[key].empty()) r.erase(key);
+  }
   return join_glb(r.dump(), b.bin);
 }
 

@@ -15,8 +15,10 @@ std::filesystem::path reference_dir() {
   return source_dir() / "tests" / "data" / "reference";
 }
 
+std::filesystem::path reference_path(const std::string& name) { return reference_dir() / name; }
+
 nlohmann::json load_reference(const std::string& name) {
-  const auto path = reference_dir() / name;
+  const auto path = reference_path(name);
   std::ifstream in(path);
   if (!in) FAIL("reference file missing: " << path.string()
                                     << " (tests/data/reference, or the directory BRUME_REFERENCE_DIR names)");

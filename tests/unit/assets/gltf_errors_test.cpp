@@ -1,4 +1,4 @@
-// Every loader error path of issue 4: truncated or corrupt files, missing buffers, out-of-range
+// Every loader error path: truncated or corrupt files, missing buffers, out-of-range
 // accessors and indices, NaN positions, unknown required extensions, bad Brume extension values.
 // Each returns an Error naming the file and the element, and no scene.
 #include <catch2/catch.hpp>

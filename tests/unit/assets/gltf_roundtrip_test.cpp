@@ -2,130 +2,21 @@
 // comes back bit for bit (floats travel as shortest round-trip decimal text or raw buffer bytes).
 #include <catch2/catch.hpp>
 #include <filesystem>
-#include <glm/gtc/quaternion.hpp>
+#include <algorithm>
 
 #include "brume/assets/gltf_loader.hpp"
 #include "brume/assets/gltf_writer.hpp"
-#include "brume/scene/atrium.hpp"
-#include "brume/scene/cathedral.hpp"
-#include "brume/scene/cloudscape.hpp"
 #include "brume/scene/pavilion.hpp"
-#include "brume/scene/slime.hpp"
-#include "brume/scene/translucent_scene.hpp"
+#include "brume/scene/procedural_scenes.hpp"
+#include "feature_scene.hpp"
 #include "glb_fixture.hpp"
 #include "scene_compare.hpp"
 
 using namespace brume;
 using namespace brume::scene;
 
-namespace {
-
-// Every feature the writer knows, with values that are not round in binary (0.1, 1/3, ...).
-SceneData feature_scene() {
-  SceneData s;
-  s.name = "features";
-  Primitive p;
-  p.positions = {{0.1f, 0.2f, 0.3f}, {1.0f / 3.0f, 0.0f, -2.5f}, {0.0f, 7.125f, 1e-7f}};
-  p.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
-  p.tangents = {{1, 0, 0, 1}, {0, 0, 1, -1}, {0, 1, 0, 1}};
-  p.uvs = {{0.1f, 0.9f}, {0.7f, 0.3f}, {1.0f / 7.0f, 0.5f}};
-  p.indices = {0, 1, 2};
-  p.material = 1;
-  s.meshes.push_back({"tri", {p}});
-  Material plain;
-  plain.name = "plain";
-  plain.base_color_factor = {0.8f, 0.1f, 0.3f, 0.9f};
-  plain.metallic_factor = 0.25f;
-  plain.roughness_factor = 0.6f;
-  plain.emissive_factor = {0.1f, 0.2f, 0.3f};
-  plain.base_color_texture = 0;
-  plain.normal_texture = 1;
-  plain.alpha_mode = AlphaMode::mask;
-  plain.alpha_cutoff = 0.33f;
-  plain.double_sided = true;
-  Material jade;
-  jade.name = "jade";
-  TranslucentMaterial t;
-  t.transmission = 0.4f;
-  t.ior = 1.61f;
-  t.thickness_m = 0.05f;
-  t.attenuation_distance_m = 0.02f;
-  t.attenuation_color = {0.3f, 0.8f, 0.5f};
-  t.sigma_a_per_m = {1.1f, 0.2f, 0.7f};
-  t.sigma_s_reduced_per_m = {30.0f, 45.5f, 60.25f};
-  t.g = 0.3f;
-  t.density_grid = 0;
-  jade.translucent = t;
-  s.materials = {plain, jade};
-  ImageData im;
-  im.name = "checker";
-  im.width = 2;
-  im.height = 2;
-  im.rgba8 = {255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 255, 10, 20, 30, 40};
-  s.images.push_back(im);
-  s.textures = {TextureRef{0, true}, TextureRef{0, false}};
-  s.lights.push_back({"pt", PointLight{{0.3f, 1.7f, 0.01f}, 12.5f}});
-  s.lights.push_back({"spot", SpotLight{{5.0f, 4.0f, 3.0f}, 0.0f, 0.1f, 0.6f}});
-  s.lights.push_back({"sun", DirectionalLight{{800.0f, 750.0f, 700.0f}, 0.00465f}});
-  s.lights.push_back({"off", PointLight{{0.0f, 0.0f, 0.0f}, 0.0f}});
-  s.cameras.push_back(Camera{0.9f, 0.1f, 250.0f, 1.7777778f});
-  ParticipatingMedium fog;
-  fog.extinction_per_m = {0.04f, 0.05f, 0.06f};
-  fog.albedo = {0.9f, 0.8f, 0.7f};
-  fog.g = -0.3f;
-  fog.phase_mode = PhaseMode::exact;
-  fog.legendre_order = 7;
-  fog.bounded = true;
-  fog.bounds_min_m = {-1, -2, -3};
-  fog.bounds_max_m = {4, 5.5f, 6};
-  s.media = {fog, ParticipatingMedium{}};
-  LpvVolume lpv;
-  lpv.resolution[0] = 16;
-  lpv.resolution[2] = 48;
-  lpv.propagation_iterations = 12;
-  s.lpv_volumes.push_back(lpv);
-  DensityGrid g;
-  g.name = "puff";
-  g.size[0] = 3;
-  g.size[1] = 2;
-  g.size[2] = 2;
-  g.values = {0.0f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1.0f, 1.0f / 3.0f};
-  s.grids.push_back(g);
-  CloudVolume c;
-  c.bounds_min_m = {0, 1000, 0};
-  c.bounds_max_m = {500, 1400, 300};
-  c.density_grid = 0;
-  c.extinction_per_m = 0.07f;
-  s.cloud_volumes.push_back(c);
-  s.sky = Sky{{0.05f, 0.08f, 0.2f}, {0.15f, 0.16f, 0.18f}};
-  Node root;
-  root.name = "root";
-  root.local.translation_m = {1.5f, -0.1f, 2.0f};
-  root.local.rotation = glm::normalize(glm::quat(0.9f, 0.1f, 0.3f, -0.2f));
-  root.local.scale = {2.0f, 0.5f, 1.25f};
-  root.mesh = 0;
-  Node cam;
-  cam.name = "cam";
-  cam.parent = 0;
-  cam.camera = 0;
-  Node lamp;
-  lamp.name = "lamp";
-  lamp.parent = 1;
-  lamp.light = 1;
-  Node sun;
-  sun.name = "sun";
-  sun.light = 2;
-  Node pt;
-  pt.parent = 0;
-  pt.light = 0;
-  s.nodes = {root, cam, lamp, sun, pt};
-  return s;
-}
-
-}  // namespace
-
 TEST_CASE("feature scene survives export and reload exactly", "[null][assets]") {
-  const SceneData s = feature_scene();
+  const SceneData s = test::feature_scene();
   REQUIRE(validate(s).ok());
   const auto glb = assets::write_glb(s);
   REQUIRE(glb.ok());
@@ -149,7 +40,7 @@ TEST_CASE("pavilion survives export to a .glb file and reload exactly", "[null][
 }
 
 TEST_CASE("exported files declare what they use and are valid GLB", "[null][assets]") {
-  const auto glb = assets::write_glb(feature_scene());
+  const auto glb = assets::write_glb(test::feature_scene());
   REQUIRE(glb.ok());
   const auto doc = test::glb_json(*glb);
   CHECK(doc["asset"]["version"] == "2.0");
@@ -164,16 +55,58 @@ TEST_CASE("exported files declare what they use and are valid GLB", "[null][asse
 }
 
 TEST_CASE("every procedural scene exports to .glb and reloads exactly", "[null][assets]") {
-  for (const auto& [name, scene] : {std::pair{"atrium", build_atrium(2)}, std::pair{"cathedral", build_cathedral(2)},
-                                    std::pair{"translucent", build_translucent(2)}, std::pair{"slime", build_slime(2)},
-                                    std::pair{"cloudscape", build_cloudscape(2)}}) {
-    INFO(name);
+  for (const ProceduralScene& p : procedural_scenes()) {
+    INFO(p.name);
+    const SceneData scene = p.build(2);
     const auto glb = assets::write_glb(scene);
     REQUIRE(glb.ok());
-    const auto back = assets::load_gltf_from_memory(*glb, name, {});
+    const auto back = assets::load_gltf_from_memory(*glb, p.name, {});
     INFO((back.ok() ? std::string() : back.error().message));
     REQUIRE(back.ok());
     test::check_same_scene(scene, *back);
+  }
+}
+
+TEST_CASE("an empty scene exports (no empty arrays, no buffer) and reloads as empty", "[null][assets]") {
+  SceneData empty;
+  empty.name = "empty";
+  const auto glb = assets::write_glb(empty);
+  REQUIRE(glb.ok());
+  const auto doc = test::glb_json(*glb);
+  for (const char* key : {"meshes", "materials", "images", "textures", "cameras", "nodes", "accessors", "bufferViews",
+                          "buffers"})
+    CHECK_FALSE(doc.contains(key));
+  CHECK_FALSE(doc["scenes"][0].contains("nodes"));
+  const auto back = assets::load_gltf_from_memory(*glb, "empty.glb", {});
+  INFO((back.ok() ? std::string() : back.error().message));
+  REQUIRE(back.ok());
+  test::check_same_scene(empty, *back);
+}
+
+// The schema gives every glTF array minItems 1, and alphaCutoff is defined for MASK only: the two
+// rules the Khronos validator reported on this writer's files. Checked here on the JSON itself, for
+// every scene the project writes, so a regression shows without the validator installed.
+TEST_CASE("written JSON has no empty array and alphaCutoff only on MASK materials", "[null][assets]") {
+  std::vector<std::pair<std::string, SceneData>> scenes = {{"features", test::feature_scene()}};
+  for (const ProceduralScene& p : procedural_scenes()) scenes.emplace_back(p.name, p.build(1));
+  for (const auto& [name, scene] : scenes) {
+    for (const bool draco : {false, true}) {
+      INFO(name << (draco ? " (Draco)" : ""));
+      const auto glb = assets::write_glb(scene, {.draco = draco});
+      REQUIRE(glb.ok());
+      const auto doc = test::glb_json(*glb);
+      for (const auto& [key, value] : doc.items()) {
+        INFO(key);
+        if (value.is_array()) CHECK_FALSE(value.empty());
+      }
+      if (doc.contains("extensions") && doc["extensions"].contains("KHR_lights_punctual"))
+        CHECK_FALSE(doc["extensions"]["KHR_lights_punctual"]["lights"].empty());
+      if (doc["scenes"][0].contains("nodes")) CHECK_FALSE(doc["scenes"][0]["nodes"].empty());
+      for (const auto& m : doc.value("materials", nlohmann::json::array())) {
+        INFO(m["name"]);
+        CHECK(m.contains("alphaCutoff") == (m["alphaMode"] == "MASK"));
+      }
+    }
   }
 }
 

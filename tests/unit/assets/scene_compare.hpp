@@ -54,7 +54,8 @@ inline void check_same_scene(const scene::SceneData& a, const scene::SceneData& 
     CHECK(x.occlusion_texture == y.occlusion_texture);
     CHECK(x.emissive_texture == y.emissive_texture);
     CHECK(x.alpha_mode == y.alpha_mode);
-    CHECK(x.alpha_cutoff == y.alpha_cutoff);
+    // glTF gives alphaCutoff a meaning only in MASK mode, and the writer stores it only there.
+    if (x.alpha_mode == scene::AlphaMode::mask) CHECK(x.alpha_cutoff == y.alpha_cutoff);
     CHECK(x.double_sided == y.double_sided);
     REQUIRE(x.translucent.has_value() == y.translucent.has_value());
     if (x.translucent) check_same_translucent(*x.translucent, *y.translucent);
