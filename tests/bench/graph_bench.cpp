@@ -33,15 +33,18 @@ struct Outputs {
 
 constexpr int kPasses = 100;
 
-// 100 passes, each creating and writing 3 textures (300 transients, 4 descs). Pass i reads the
-// first output of the last kept pass and the second output of the one before; every 10th
-// pass is a debug view nobody reads (culled); the last pass writes the imported backbuffer.
+// 100 passes, each creating and writing 3 textures (300 transients, 4 descs and usages). Pass i
+// reads the first output of the last kept pass and the second output of the one before; every
+// 10th pass is a debug view nobody reads (culled); the last pass writes the imported backbuffer.
 void build_frame(FrameGraph& g, const std::vector<std::string>& names) {
   std::array<TextureDesc, 4> descs{};
   descs[0].width = 1920, descs[0].height = 1080, descs[0].format = TextureFormat::kRGBA16F;
   descs[1].width = 960, descs[1].height = 540, descs[1].format = TextureFormat::kRGBA16F;
   descs[2].width = 1920, descs[2].height = 1080, descs[2].format = TextureFormat::kDepth32F;
   descs[3].dimension = TextureDimension::k3D, descs[3].width = 160, descs[3].height = 90, descs[3].depth = 64;
+  // Targets for the 2-D descs; the volume is filled by a compute pass (its readers get barriers).
+  constexpr std::array<TextureUsage, 4> usages = {TextureUsage::color_target, TextureUsage::color_target,
+                                                  TextureUsage::depth_target, TextureUsage::storage_write};
   const TextureHandle back = g.import_texture("core-backbuffer", descs[0], 1u << 30);
   std::vector<const Outputs*> kept;
   for (int i = 0; i < kPasses; ++i) {
@@ -54,7 +57,7 @@ void build_frame(FrameGraph& g, const std::vector<std::string>& names) {
           for (int k = 0; k < 3; ++k) {
             const std::size_t r = static_cast<std::size_t>(i * 3 + k);
             d.t[static_cast<std::size_t>(k)] =
-                b.write(b.create_texture(names[kPasses + r], descs[r % 4]), TextureUsage::color_target);
+                b.write(b.create_texture(names[kPasses + r], descs[r % 4]), usages[r % 4]);
           }
           if (i == kPasses - 1) (void)b.write(back, TextureUsage::color_target);
         },

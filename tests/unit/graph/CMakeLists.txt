@@ -12,3 +12,8 @@ brume_add_test_suite(brume_graph_tests
     usage_test.cpp
     validation_test.cpp
   DEPS brume_graph brume_jobs)
+
+# The derived barriers against the null device's missing-barrier check, through the render layer's RhiFrameBackend.
+brume_add_test_suite(brume_graph_null_device_tests
+  SOURCES graph_null_device_test.cpp
+  DEPS brume_render brume_rhi_null)
