@@ -75,17 +75,36 @@ std::array<float, 3> pixel_radiance_tabulated(const PixelInput& px, const Medium
   const bool exact = m.phase.mode == PhaseMode::kExact;
   const HTable& h = exact ? tables.h_exact : tables.h_legendre;
   const JTable& j = exact ? tables.j_exact : tables.j_legendre;
+  // Everything that does not depend on the channel is computed once per light (as the shader does):
+  // the ray's and the surface's table coordinates, the Phong power; per channel only κt and I0 enter.
+  const PhaseWeights pw = phase_weights(m.phase);
+  std::array<float, 3> kt{}, albedo{};
+  for (std::size_t ch = 0; ch < 3; ++ch) {
+    kt[ch] = static_cast<float>(m.kt[ch]);
+    albedo[ch] = static_cast<float>(m.albedo[ch]);
+  }
   std::array<float, 3> la{}, lp{};
   for (const auto& light : lights) {
     const LightGeometry base = geometry(px, light);
+    const RayGeometryF ray = ray_geometry(base.ray);
+    SurfaceGeometryF surf;
+    float diffuse_cos = 0.0f, phong_pow = 0.0f, inv_d2 = 0.0f;
+    if (px.hit) {
+      surf = surface_geometry(base.surf);
+      diffuse_cos = std::max(0.0f, surf.cos_s);
+      phong_pow = std::pow(std::max(0.0f, surf.cos_r), static_cast<float>(base.surf.n));
+      inv_d2 = 1.0f / (surf.d * surf.d);
+    }
     for (std::size_t ch = 0; ch < 3; ++ch) {
-      const double kt = m.kt[ch];
-      const LightGeometry g = with_channel(base, px, light, kt, ch);
-      const auto albedo = static_cast<float>(m.albedo[ch]);
-      la[ch] += albedo * airlight_tabulated(g.ray, m.phase, h);
-      if (px.hit)
-        lp[ch] += static_cast<float>(surface_direct(g.surf, kt, g.ray.intensity)) +
-                  albedo * surface_airlight_tabulated(g.surf, kt, g.ray.intensity, m.phase, j);
+      const auto intensity = static_cast<float>(light.intensity[ch]);
+      la[ch] += albedo[ch] * airlight_tabulated(ray, kt[ch], intensity, m.phase, pw, h);
+      if (px.hit) {
+        const auto kd = static_cast<float>(px.kd[ch]), ks = static_cast<float>(px.ks[ch]);
+        // Lp,d (Eq. 10) and Lp,a (Eq. 16), as surface_direct / surface_airlight_tabulated.
+        const float direct = intensity * std::exp(-kt[ch] * surf.d) * inv_d2 * (kd * diffuse_cos + ks * phong_pow);
+        const auto terms = surface_airlight_terms(surf, kt[ch], intensity, pw, j);
+        lp[ch] += direct + albedo[ch] * std::max(0.0f, kd * terms[0] + ks * terms[1]);
+      }
     }
   }
   std::array<float, 3> out{};

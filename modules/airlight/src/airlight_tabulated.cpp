@@ -102,57 +102,71 @@ PhaseWeights phase_weights(const AirlightPhase& phase) {
   return pw;
 }
 
-HLookup h_lookup(const AirlightRay& ray) {
-  HLookup l;
+RayGeometryF ray_geometry(const AirlightRay& ray) {
+  RayGeometryF g;
   const float gamma = std::clamp(static_cast<float>(ray.gamma), 0.0f, kPiF);
   const float dsv = static_cast<float>(ray.dsv);
-  const float kt = static_cast<float>(ray.kt);
-  l.h = std::max(dsv * std::sin(gamma), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
-  l.t = dsv * std::cos(gamma);
-  const float r = std::sqrt(l.h * l.h + l.t * l.t);
+  g.h = std::max(dsv * std::sin(gamma), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
+  g.t = dsv * std::cos(gamma);
+  const float r = std::sqrt(g.h * g.h + g.t * g.t);
+  // tan ξ0 = tan(γ/2) = (r − t)/h, written without cancellation on either side of γ = π/2.
+  g.num0 = g.t > 0.0f ? g.h * g.h : r - g.t;
+  g.den0 = g.t > 0.0f ? g.h * (r + g.t) : g.h;
+  g.length = ray.length;
+  g.infinite = is_infinite_length(ray.length);
+  if (!g.infinite) {
+    // tan ξd = (d_end + (D − t))/h, d_end = distance from the ray's end to the light.
+    const float dt = static_cast<float>(ray.length) - g.t;
+    const float d_end = std::sqrt(g.h * g.h + dt * dt);
+    g.numd = dt > 0.0f ? d_end + dt : g.h * g.h;
+    g.dend = dt > 0.0f ? g.h : g.h * (d_end - dt);
+  }
+  return g;
+}
+
+HLookup h_lookup(const RayGeometryF& g, float kt) {
+  HLookup l;
+  l.h = g.h;
+  l.t = g.t;
   l.u = kt * l.h;
   l.a = std::sqrt(l.u / (1.0f + l.u));  // h_axis_a
-  // tan ξ0 = tan(γ/2) = (r − t)/h, written without cancellation on either side of γ = π/2.
-  const float num0 = l.t > 0.0f ? l.h * l.h : r - l.t;
-  const float den0 = l.t > 0.0f ? l.h * (r + l.t) : l.h;
-  l.b0 = std::atan2((1.0f + l.u) * num0, den0) * (2.0f / kPiF);
-  if (is_infinite_length(ray.length)) {
-    l.bd = 1.0f;
-  } else {
-    // tan ξd = (d_end + (D − t))/h, d_end = distance from the ray's end to the light.
-    const float dt = static_cast<float>(ray.length) - l.t;
-    const float d_end = std::sqrt(l.h * l.h + dt * dt);
-    const float numd = dt > 0.0f ? d_end + dt : l.h * l.h;
-    const float dend = dt > 0.0f ? l.h : l.h * (d_end - dt);
-    l.bd = std::atan2((1.0f + l.u) * numd, dend) * (2.0f / kPiF);
-  }
+  l.b0 = std::atan2((1.0f + l.u) * g.num0, g.den0) * (2.0f / kPiF);
+  l.bd = g.infinite ? 1.0f : std::atan2((1.0f + l.u) * g.numd, g.dend) * (2.0f / kPiF);
   return l;
 }
+
+HLookup h_lookup(const AirlightRay& ray) { return h_lookup(ray_geometry(ray), static_cast<float>(ray.kt)); }
 
 float airlight_tabulated(const AirlightRay& ray, const AirlightPhase& phase, const HTable& table,
                          bool* used_fallback) {
   if (used_fallback) *used_fallback = false;
   if (!(ray.kt > 0.0) || !(ray.length > 0.0) || !(ray.intensity > 0.0)) return 0.0f;
-  BRUME_ASSERT((phase.mode == PhaseMode::kExact) == (table.channels == 2), "table does not match the phase mode");
-  const PhaseWeights pw = phase_weights(phase);
-  const HLookup l = h_lookup(ray);
+  return airlight_tabulated(ray_geometry(ray), static_cast<float>(ray.kt), static_cast<float>(ray.intensity), phase,
+                            phase_weights(phase), table, used_fallback);
+}
+
+float airlight_tabulated(const RayGeometryF& g, float kt, float intensity, const AirlightPhase& phase,
+                         const PhaseWeights& pw, const HTable& table, bool* used_fallback) {
+  if (used_fallback) *used_fallback = false;
+  if (!(kt > 0.0f) || !(g.length > 0.0) || !(intensity > 0.0f)) return 0.0f;
+  BRUME_ASSERT(pw.exact == (table.channels == 2), "table does not match the phase mode");
+  const HLookup l = h_lookup(g, kt);
   std::array<float, kLegendreChannels> g0{}, gd{};
   sample_h_table(table, l.a, l.b0, g0);
   sample_h_table(table, l.a, l.bd, gd);
-  const float kt = static_cast<float>(ray.kt);
   const float exponent = -kt * l.t;
   const std::size_t iso = pw.exact ? 1 : 0;
   const float ratio = (gd[iso] - g0[iso]) / std::max(gd[iso], 1e-30f);
   if (ratio < static_cast<float>(BRUME_AIRLIGHT_CANCEL_RATIO) || exponent > kMaxExponent) {
     if (used_fallback) *used_fallback = true;
-    return fallback_float(phase, pw, l.h, l.t, kt, ray.length, static_cast<float>(ray.intensity));
+    return fallback_float(phase, pw, l.h, l.t, kt, g.length, intensity);
   }
   float sum = 0.0f;
   for (int c = 0; c < (pw.exact ? 1 : table.channels); ++c) {
     const auto uc = static_cast<std::size_t>(c);
     sum += pw.w[uc] * (gd[uc] - g0[uc]);
   }
-  const float c0 = kt * static_cast<float>(ray.intensity) * std::exp(exponent) / l.h;
+  const float c0 = kt * intensity * std::exp(exponent) / l.h;
   return std::max(0.0f, c0 / (1.0f + l.u) * sum);
 }
 

@@ -165,3 +165,40 @@ TEST_CASE("A ray length too large for a float is an infinite ray on the float pa
       CHECK(want > 0.0f);
     }
 }
+
+TEST_CASE("Exact-HG tables over random rays for g across (-1, 1), negative included", "[null]") {
+  // Sampler (the README's error map, brume-airlight-table-error h): dsv log-uniform in [0.05, 50] m,
+  // γ uniform in [0, π], κt log-uniform in [1e-3, 2] /m, D = ∞ with probability 1/3 else
+  // log-uniform in [0.01, 100] m; every third ray has κt·h forced below 0.05, where G changes like
+  // u ln u and the back-scatter peak of g < 0 sits at the ray's far end. Reference: airlight_exact on
+  // the frame's regularised ray. The 0.5% goal holds by measurement for g in [−0.6, 0.9] (worst
+  // 0.15%, 0.28% over the tool's 3000 rays); toward |g| = 0.95 the peak narrows below the 512² grid and the 16-node fallback:
+  // measured worst 0.65% (g = −0.9), 1.38% (−0.95), 0.94% (0.95); those are bounded at 1.5x the
+  // measurement so that a regression fails (the u/(1+u) axis this replaced gave 1.41% at −0.9).
+  const std::array<std::pair<double, double>, 9> cases = {{{-0.95, 2.1e-2}, {-0.9, 1.0e-2}, {-0.6, 5e-3}, {-0.3, 5e-3},
+                                                           {0.0, 5e-3}, {0.3, 5e-3}, {0.6, 5e-3}, {0.9, 5e-3},
+                                                           {0.95, 1.45e-2}}};
+  for (const auto& [g, bound] : cases) {
+    const HTable table = build_h_table(BRUME_AIRLIGHT_H_SIZE_A, BRUME_AIRLIGHT_H_SIZE_B, true, g);
+    const AirlightPhase ph{PhaseMode::kExact, g, 0};
+    brume::math::Rng rng(11);
+    double worst = 0.0;
+    for (int i = 0; i < 1500; ++i) {
+      AirlightRay r;
+      r.dsv = std::exp(rng.uniform(std::log(0.05), std::log(50.0)));
+      r.gamma = rng.uniform(0.0, brume::math::kPi);
+      r.kt = std::exp(rng.uniform(std::log(1e-3), std::log(2.0)));
+      if (i % 3 == 2) r.kt = std::min(r.kt, 0.05 * rng.uniform() / std::max(r.dsv * std::sin(r.gamma), 1e-3));
+      r.length = rng.uniform() < 1.0 / 3.0 ? std::numeric_limits<double>::infinity()
+                                           : std::exp(rng.uniform(std::log(0.01), std::log(100.0)));
+      const double want = airlight_exact(frame_regularised(r), ph);
+      if (!(want > 1e-30)) continue;
+      const double got = airlight_tabulated(r, ph, table);
+      worst = std::max(worst, std::abs(got - want) / want);
+      INFO("g " << g << " dsv " << r.dsv << " gamma " << r.gamma << " kt " << r.kt << " D " << r.length);
+      CHECK(std::abs(got - want) <= bound * want);
+    }
+    INFO("g " << g);
+    WARN("g " << g << ": worst relative error " << worst);
+  }
+}

@@ -21,16 +21,31 @@ struct PhaseWeights {
 };
 [[nodiscard]] PhaseWeights phase_weights(const AirlightPhase& phase);
 
+// The channel-independent float geometry of one ray and one light: computed once per light and
+// shared by a pixel's RGB channels (only κt and I0 differ between them).
+struct RayGeometryF {
+  float h = 0, t = 0;
+  float num0 = 0, den0 = 0;  // tan ξ0 = num0 / den0
+  bool infinite = true;      // D = ∞ (or >= BRUME_AIRLIGHT_INF_LENGTH)
+  float numd = 0, dend = 0;  // tan ξd = numd / dend (finite rays)
+  double length = 0.0;       // D as given (the fallback's branch)
+};
+[[nodiscard]] RayGeometryF ray_geometry(const AirlightRay& ray);
+
 // Table coordinates of one ray (shared by the CPU path, the shader and the tests).
 struct HLookup {
   float a = 0, b0 = 0, bd = 0;  // u axis; ξ axis at the eye (θ0) and at the ray's end (θd)
   float h = 0, t = 0, u = 0;
 };
+[[nodiscard]] HLookup h_lookup(const RayGeometryF& g, float kt);
 [[nodiscard]] HLookup h_lookup(const AirlightRay& ray);
 
 // `table` is the Legendre table in legendre mode and the exact table (built for phase.g) in exact mode.
 // `used_fallback`, when given, reports which evaluation ran.
 [[nodiscard]] float airlight_tabulated(const AirlightRay& ray, const AirlightPhase& phase, const HTable& table,
                                        bool* used_fallback = nullptr);
+// The same for one channel of a precomputed geometry (`pw` = phase_weights(phase)): the same arithmetic.
+[[nodiscard]] float airlight_tabulated(const RayGeometryF& g, float kt, float intensity, const AirlightPhase& phase,
+                                       const PhaseWeights& pw, const HTable& table, bool* used_fallback = nullptr);
 
 }  // namespace brume::airlight

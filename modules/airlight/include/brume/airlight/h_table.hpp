@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "airlight_constants.h"
+#include "brume/jobs/parallel_for.hpp"
 
 namespace brume::jobs {
 class JobSystem;
@@ -25,9 +26,8 @@ class JobSystem;
 
 namespace brume::airlight {
 
-// parallel_for(count, grain, fn(begin, end)) — JobSystem::parallel_for's contract; serial when empty.
-using ParallelFor =
-    std::function<void(std::uint32_t, std::uint32_t, const std::function<void(std::uint32_t, std::uint32_t)>&)>;
+// The engine's parallel_for value (engine/jobs): JobSystem::parallel_for's chunking; serial when empty.
+using ParallelFor = jobs::ParallelFor;
 
 inline constexpr int kLegendreChannels = BRUME_AIRLIGHT_MAX_ORDER + 1;
 

@@ -6,7 +6,10 @@
 // direction of the hemisphere (unoccluded, to infinity) through that BRDF.
 #pragma once
 
+#include <array>
+
 #include "brume/airlight/airlight_params.hpp"
+#include "brume/airlight/airlight_tabulated.hpp"
 #include "brume/airlight/j_table.hpp"
 
 namespace brume::airlight {
@@ -30,5 +33,20 @@ struct SurfaceSample {
 // The same from the J tables in float as the shader does it (`table` matches the phase mode).
 [[nodiscard]] float surface_airlight_tabulated(const SurfaceSample& s, double kt, double intensity,
                                                const AirlightPhase& phase, const JTable& table);
+
+// The channel-independent float part of a surface lookup (table rows, layer, scales' cosines):
+// computed once per light and shared by a pixel's channels.
+struct SurfaceGeometryF {
+  float d = 1.0f;              // d_sp, clamped like surface_direct
+  float cos_s = 1.0f, cos_r = 1.0f;  // clamped to [−1, 1]
+  float b_s = 0.0f, b_r = 0.0f;      // θ / π of the diffuse and Phong lookups
+  float layer = 0.0f;          // 2 log2(n)
+  float inv_n1 = 0.5f;         // 1 / (n + 1)
+};
+[[nodiscard]] SurfaceGeometryF surface_geometry(const SurfaceSample& s);
+// Lp,a per unit kd and per unit ks for one channel (`pw` = phase_weights(phase)), before the clamp:
+// Lp,a = max(0, kd·x + ks·y), as airlight_surface_la_terms in the shader.
+[[nodiscard]] std::array<float, 2> surface_airlight_terms(const SurfaceGeometryF& g, float kt, float intensity,
+                                                          const PhaseWeights& pw, const JTable& table);
 
 }  // namespace brume::airlight
