@@ -3,8 +3,9 @@
 // The trace is one text line per created/destroyed resource, transfer and submitted command, with
 // handles renamed by creation order ("buf0", "tex3", ...) and inline data replaced by its FNV-1a
 // hash, so equal inputs give equal traces whatever the allocation history or thread count.
-// Raster draws are recorded and validated, not rasterized. Dispatches run the shader's CPU kernel
-// over the grid with JobSystem::parallel_for (or inline when no job system is given).
+// Raster draws are recorded and validated; those whose shader carries CPU stages (cpu_raster.hpp)
+// are also rasterised into the framebuffer. Dispatches run the shader's CPU kernel over the grid
+// with JobSystem::parallel_for (or inline when no job system is given).
 #pragma once
 
 #include <cstdint>
