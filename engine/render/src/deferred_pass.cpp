@@ -9,6 +9,7 @@
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/render/texture_upload.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 namespace {
@@ -27,8 +28,8 @@ struct DeferredPassData {
 }  // namespace
 
 Result<DeferredPass> DeferredPass::create(rhi::Device& device, const DeferredPassDesc& desc) {
-  if (desc.name.empty()) return make_error("DeferredPassDesc.name: empty");
-  if (desc.output_name.empty()) return make_error("DeferredPassDesc.output_name: empty (pass '{}')", desc.name);
+  if (desc.name.empty()) return make_error(RenderErrc::invalid_desc, "DeferredPassDesc.name: empty");
+  if (desc.output_name.empty()) return make_error(RenderErrc::invalid_desc, "DeferredPassDesc.output_name: empty (pass '{}')", desc.name);
   auto p = create_fullscreen_pipeline(device, desc.name, desc.fragment, desc.cpu_fragment);
   if (!p) return p.error().with_context(fmt::format("deferred pass '{}'", desc.name));
   DeferredPass pass;
@@ -70,20 +71,20 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
                                                          const ModuleContext& ctx,
                                                          std::span<const DeferredInput> inputs,
                                                          std::span<const std::byte> block) const {
-  if (!valid()) return make_error("deferred pass: add() on a pass that was never created");
+  if (!valid()) return make_error(RenderErrc::invalid_desc, "deferred pass: add() on a pass that was never created");
   if (inputs.size() > kMaxDeferredInputs)
-    return make_error("deferred pass '{}': {} inputs, the texture slots after the G-buffer hold {}", name_,
+    return make_error(RenderErrc::invalid_desc, "deferred pass '{}': {} inputs, the texture slots after the G-buffer hold {}", name_,
                       inputs.size(), kMaxDeferredInputs);
   std::vector<graph::TextureDesc> input_descs;
   for (const DeferredInput& in : inputs) {
     const auto info = ctx.device.texture_info(in.texture);
-    if (!info) return make_error("deferred pass '{}': input '{}' is not a live texture", name_, in.name);
+    if (!info) return make_error(RenderErrc::missing_input, "deferred pass '{}': input '{}' is not a live texture", name_, in.name);
     auto d = graph_desc_of(*info);
     if (!d) return d.error().with_context(fmt::format("deferred pass '{}' input '{}'", name_, in.name));
     input_descs.push_back(*d);
   }
   const SceneGBuffer* gb = graph.blackboard().find<SceneGBuffer>();
-  if (gb == nullptr) return make_error("{} needs the core G-buffer (scene-gbuffer) on the blackboard", name_);
+  if (gb == nullptr) return make_error(RenderErrc::missing_input, "{} needs the core G-buffer (scene-gbuffer) on the blackboard", name_);
 
   std::vector<rhi::SamplerHandle> samplers;
   for (const DeferredInput& in : inputs) samplers.push_back(in.sampler);

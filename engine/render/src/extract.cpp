@@ -13,6 +13,7 @@
 #include "brume/scene/participating_medium.hpp"
 #include "brume/scene/point_light.hpp"
 #include "brume/scene/transform.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 
@@ -46,11 +47,11 @@ Status update_world_transforms(ecs::Registry& registry) {
     std::uint32_t depth = 0;
     ecs::Entity cur = e;
     for (ecs::Entity p = parent_of(cur); p.valid(); p = parent_of(cur)) {
-      if (!registry.valid(p)) return make_error("entity {}: SceneNode.parent names a destroyed entity", e.index);
+      if (!registry.valid(p)) return make_error(RenderErrc::invalid_scene, "entity {}: SceneNode.parent names a destroyed entity", e.index);
       if (!registry.has<scene::Transform>(p))
-        return make_error("entity {}: SceneNode.parent {} has no Transform", e.index, p.index);
+        return make_error(RenderErrc::invalid_scene, "entity {}: SceneNode.parent {} has no Transform", e.index, p.index);
       cur = p;
-      if (++depth > limit) return make_error("entity {}: Parent chain forms a cycle", e.index);
+      if (++depth > limit) return make_error(RenderErrc::invalid_scene, "entity {}: Parent chain forms a cycle", e.index);
     }
     by_depth.emplace_back(depth, e);
   }
@@ -68,12 +69,12 @@ Status extract_frame(const ecs::Registry& registry, const ExtractDesc& desc, Fra
   out.frame = desc.frame;
   out.time_s = desc.time_s;
   if (desc.width == 0 || desc.height == 0)
-    return make_error("extract_frame: viewport {}x{} is empty", desc.width, desc.height);
+    return make_error(RenderErrc::invalid_desc, "extract_frame: viewport {}x{} is empty", desc.width, desc.height);
 
   const auto* cam = registry.try_get<scene::Camera>(desc.camera);
   const auto* cam_world = registry.try_get<WorldTransform>(desc.camera);
   if (cam == nullptr || cam_world == nullptr)
-    return make_error("extract_frame: camera entity {} needs Camera and WorldTransform components",
+    return make_error(RenderErrc::invalid_scene, "extract_frame: camera entity {} needs Camera and WorldTransform components",
                       desc.camera.index);
   if (Status s = scene::validate(*cam); !s) return s.error().with_context(fmt::format("entity {}: Camera", desc.camera.index));
   CameraView& c = out.camera;

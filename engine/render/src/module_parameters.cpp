@@ -7,6 +7,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "brume/render/render_error.hpp"
+
 namespace brume::render {
 namespace {
 
@@ -20,7 +22,7 @@ std::string join_choices(const std::vector<std::string>& choices) {
 }
 
 Error bad_value(const ParameterInfo& info, std::string_view value) {
-  return make_error("{}: '{}' is not {}", info.name, value, describe_parameter_range(info));
+  return make_error(RenderErrc::invalid_parameter, "{}: '{}' is not {}", info.name, value, describe_parameter_range(info));
 }
 
 }  // namespace

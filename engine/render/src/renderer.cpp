@@ -12,6 +12,7 @@
 #include "brume/render/render_shaders.hpp"
 #include "brume/render/uniform_blocks.hpp"
 #include "core_cpu_kernels.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 namespace {
@@ -74,9 +75,9 @@ Renderer::~Renderer() {
 Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene,
                                                    const RendererDesc& desc) {
   if (desc.width == 0 || desc.height == 0 || desc.width > 16384 || desc.height > 16384)
-    return make_error("RendererDesc: size {}x{} out of range [1, 16384]", desc.width, desc.height);
+    return make_error(RenderErrc::invalid_desc, "RendererDesc: size {}x{} out of range [1, 16384]", desc.width, desc.height);
   if (!(desc.exposure > 0.0f) || !std::isfinite(desc.exposure))
-    return make_error("RendererDesc.exposure: must be finite and > 0, got {}", desc.exposure);
+    return make_error(RenderErrc::invalid_desc, "RendererDesc.exposure: must be finite and > 0, got {}", desc.exposure);
   auto r = std::unique_ptr<Renderer>(new Renderer(device, jobs, scene, desc));
   BRUME_TRY(r->init_core());
   return r;
@@ -144,7 +145,7 @@ Status Renderer::init_core() {
 Status Renderer::add_module(std::unique_ptr<RenderModule> module) {
   for (const auto& m : modules_)
     if (m.module->name() == module->name())
-      return make_error("Renderer::add_module: a module named '{}' is already added", module->name());
+      return make_error(RenderErrc::duplicate_module, "Renderer::add_module: a module named '{}' is already added", module->name());
   ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, {}, {}, linear_clamp_, nearest_clamp_};
   if (Status s = module->init(ctx); !s) return s.error().with_context(fmt::format("module '{}'", module->name()));
   modules_.push_back({std::move(module), true});
@@ -287,7 +288,7 @@ void Renderer::add_tonemap_pass() {
 
 Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   if (view.camera.width != desc_.width || view.camera.height != desc_.height)
-    return make_error("Renderer::render: FrameView is {}x{} but the renderer is {}x{}", view.camera.width,
+    return make_error(RenderErrc::frame_view_mismatch, "Renderer::render: FrameView is {}x{} but the renderer is {}x{}", view.camera.width,
                       view.camera.height, desc_.width, desc_.height);
   graph_->reset();
   framebuffers_->new_frame();

@@ -1,6 +1,7 @@
 // Filled textures and float tables over the RHI, and the RHI -> graph texture description.
 #include "brume/base/assert.hpp"
 #include "brume/render/texture_upload.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 
@@ -31,19 +32,19 @@ std::vector<float> slice_channels(std::span<const float> texels, int channels, i
 Result<rhi::TextureHandle> create_float_table(rhi::Device& device, const FloatTableDesc& d,
                                               std::span<const float> texels) {
   if (d.type != rhi::TextureType::tex2d && d.type != rhi::TextureType::tex3d)
-    return make_error("float table '{}': only 2-D and 3-D tables are supported", d.name);
+    return make_error(RenderErrc::invalid_desc, "float table '{}': only 2-D and 3-D tables are supported", d.name);
   if (d.type == rhi::TextureType::tex2d && d.depth != 1)
-    return make_error("float table '{}': a 2-D table has depth 1, got {}", d.name, d.depth);
+    return make_error(RenderErrc::invalid_desc, "float table '{}': a 2-D table has depth 1, got {}", d.name, d.depth);
   if (d.width == 0 || d.height == 0 || d.depth == 0)
-    return make_error("float table '{}': size {}x{}x{} has a zero extent", d.name, d.width, d.height, d.depth);
+    return make_error(RenderErrc::invalid_desc, "float table '{}': size {}x{}x{} has a zero extent", d.name, d.width, d.height, d.depth);
   if (d.channels < 1 || d.first_channel < 0 || d.first_channel >= d.channels)
-    return make_error("float table '{}': first channel {} outside the table's {} channels", d.name, d.first_channel,
+    return make_error(RenderErrc::invalid_desc, "float table '{}': first channel {} outside the table's {} channels", d.name, d.first_channel,
                       d.channels);
   if (d.components != 1 && d.components != 2 && d.components != 4)
-    return make_error("float table '{}': components must be 1, 2 or 4, got {}", d.name, d.components);
+    return make_error(RenderErrc::invalid_desc, "float table '{}': components must be 1, 2 or 4, got {}", d.name, d.components);
   const std::size_t expected = std::size_t{d.width} * d.height * d.depth * static_cast<std::size_t>(d.channels);
   if (texels.size() != expected)
-    return make_error("float table '{}': {} floats given, {}x{}x{} texels of {} channels need {}", d.name,
+    return make_error(RenderErrc::invalid_desc, "float table '{}': {} floats given, {}x{}x{} texels of {} channels need {}", d.name,
                       texels.size(), d.width, d.height, d.depth, d.channels, expected);
   const rhi::Format format = d.components == 1   ? rhi::Format::r32f
                              : d.components == 2 ? rhi::Format::rg32f
@@ -77,7 +78,7 @@ Result<graph::TextureFormat> graph_format_of(rhi::Format f) {
     case rhi::Format::depth32f: return G::kDepth32F;
     case rhi::Format::undefined: break;
   }
-  return make_error("RHI format {} has no frame-graph equivalent", rhi::to_string(f));
+  return make_error(RenderErrc::unsupported_format, "RHI format {} has no frame-graph equivalent", rhi::to_string(f));
 }
 
 Result<graph::TextureDesc> graph_desc_of(const rhi::TextureInfo& info) {
@@ -95,7 +96,7 @@ Result<graph::TextureDesc> graph_desc_of(const rhi::TextureInfo& info) {
       d.layers = info.depth_or_layers;
       break;
     case rhi::TextureType::cube:
-      return make_error("texture '{}': cube maps have no frame-graph dimension", info.name);
+      return make_error(RenderErrc::unsupported_format, "texture '{}': cube maps have no frame-graph dimension", info.name);
   }
   d.width = info.width;
   d.height = info.height;

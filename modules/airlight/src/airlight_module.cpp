@@ -13,6 +13,7 @@
 #include "brume/render/deferred_pass.hpp"
 #include "brume/render/texture_upload.hpp"
 #include "brume/scene/participating_medium.hpp"
+#include "brume/airlight/airlight_params.hpp"
 
 namespace brume::airlight {
 namespace {
@@ -82,10 +83,10 @@ AirlightModule::~AirlightModule() = default;
 
 Status AirlightModule::init(render::ModuleContext& ctx) {
   if (desc_.h_size_a < 2 || desc_.h_size_b < 2 || desc_.j_size_a < 2 || desc_.j_size_b < 2 || desc_.j_layers < 1)
-    return make_error("AirlightModuleDesc: table sizes must be >= 2 (layers >= 1), got H {}x{}, J {}x{}x{}",
+    return make_error(AirlightErrc::invalid_desc, "AirlightModuleDesc: table sizes must be >= 2 (layers >= 1), got H {}x{}, J {}x{}x{}",
                       desc_.h_size_a, desc_.h_size_b, desc_.j_size_a, desc_.j_size_b, desc_.j_layers);
   if (desc_.raymarch_samples < kMinRaymarchSamples || desc_.raymarch_samples > kMaxRaymarchSamples)
-    return make_error("AirlightModuleDesc.raymarch_samples: {} is outside [{}, {}]", desc_.raymarch_samples,
+    return make_error(AirlightErrc::invalid_desc, "AirlightModuleDesc.raymarch_samples: {} is outside [{}, {}]", desc_.raymarch_samples,
                       kMinRaymarchSamples, kMaxRaymarchSamples);
   gpu_ = std::make_unique<Gpu>();
   gpu_->device = &ctx.device;
@@ -172,7 +173,7 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
   const bool exact = m.phase_mode == scene::PhaseMode::exact;
   // A valid component may ask for more terms than the tables hold.
   if (!exact && m.legendre_order > BRUME_AIRLIGHT_MAX_ORDER)
-    return make_error("ParticipatingMedium.legendre_order = {}: the airlight tables hold orders 0..{}",
+    return make_error(AirlightErrc::bad_order, "ParticipatingMedium.legendre_order = {}: the airlight tables hold orders 0..{}",
                       m.legendre_order, BRUME_AIRLIGHT_MAX_ORDER);
   if (exact) BRUME_TRY(ensure_exact_tables(ctx, m.g));
   if (gpu_->pass_method != desc_.method) BRUME_TRY(create_pass(ctx));
@@ -232,7 +233,7 @@ Status AirlightModule::set_parameter(std::string_view name, std::string_view val
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error("{}: no such airlight parameter (known: {}, {}, {})", name, kMethod, kSamples, kDebugView);
+    return make_error(AirlightErrc::unknown_parameter, "{}: no such airlight parameter (known: {}, {}, {})", name, kMethod, kSamples, kDebugView);
   if (name == kMethod) {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);

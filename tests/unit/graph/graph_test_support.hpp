@@ -6,6 +6,7 @@
 #include <string>
 
 #include "brume/graph/frame_graph.hpp"
+#include "brume/graph/graph_error.hpp"
 
 namespace brume::graph::test {
 
@@ -23,7 +24,7 @@ class RecordingAllocator final : public ResourceAllocator {
   };
 
   Result<std::uint64_t> create_texture(const TextureDesc& desc, TextureUsage usage, std::string_view name) override {
-    if (fail_next) return make_error("recording allocator: told to fail ('{}')", name);
+    if (fail_next) return make_error(graph::GraphErrc::kAllocationFailed, "recording allocator: told to fail ('{}')", name);
     Created c;
     c.kind = ResourceKind::kTexture;
     c.texture = desc;
@@ -32,7 +33,7 @@ class RecordingAllocator final : public ResourceAllocator {
     return add(c);
   }
   Result<std::uint64_t> create_buffer(const BufferDesc& desc, BufferUsage usage, std::string_view name) override {
-    if (fail_next) return make_error("recording allocator: told to fail ('{}')", name);
+    if (fail_next) return make_error(graph::GraphErrc::kAllocationFailed, "recording allocator: told to fail ('{}')", name);
     Created c;
     c.kind = ResourceKind::kBuffer;
     c.buffer = desc;

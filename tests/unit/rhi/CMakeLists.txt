@@ -1,7 +1,8 @@
-# Context-free RHI tests: the validation catalogue, trace determinism, round trips and CPU kernels on the null device.
+# Context-free RHI tests: the validation catalogue, barriers, executors, the error-catalogue mechanism, trace
+# determinism, round trips and CPU kernels on the null device.
 brume_add_test_suite(brume_rhi_null_tests
-  SOURCES validation_test.cpp barrier_test.cpp command_executor_test.cpp trace_test.cpp roundtrip_test.cpp
-          kernel_test.cpp format_test.cpp
+  SOURCES validation_test.cpp barrier_test.cpp command_executor_test.cpp error_catalogue_test.cpp trace_test.cpp
+          roundtrip_test.cpp kernel_test.cpp format_test.cpp
   DEPS brume_rhi_null brume_jobs)
 # An executor missing one command's handler must not compile (the message is visit_command's
 # static_assert); the same file with the handler must. Only the front end runs (seconds).

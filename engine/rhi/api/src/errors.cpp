@@ -1,4 +1,4 @@
-// Names and descriptions of the RHI error catalogue, expanded from the X-macro.
+// Names and descriptions of the RHI error catalogue, read from the catalogue's entries.
 #include "brume/rhi/errors.hpp"
 
 #include <array>
@@ -13,28 +13,8 @@ constexpr std::array kAllCodes = {
 };
 }  // namespace
 
-std::string_view to_string(ErrorCode code) {
-  switch (code) {
-#define BRUME_RHI_X(name, value, description) \
-  case ErrorCode::name:                       \
-    return #name;
-    BRUME_RHI_ERRORS(BRUME_RHI_X)
-#undef BRUME_RHI_X
-  }
-  return "unknown";
-}
-
-std::string_view description(ErrorCode code) {
-  switch (code) {
-#define BRUME_RHI_X(name, value, text) \
-  case ErrorCode::name:                \
-    return text;
-    BRUME_RHI_ERRORS(BRUME_RHI_X)
-#undef BRUME_RHI_X
-  }
-  return "unknown RHI error code";
-}
-
+std::string_view to_string(ErrorCode code) { return error_name(code); }
+std::string_view description(ErrorCode code) { return error_description(code); }
 std::span<const ErrorCode> all_error_codes() { return kAllCodes; }
 
 }  // namespace brume::rhi

@@ -9,6 +9,7 @@
 #include "brume/base/log.hpp"
 #include "brume/rhi/gl/debug_output.hpp"
 #include "brume/rhi/gl/headless_context.hpp"
+#include "brume/rhi/errors.hpp"
 
 namespace brume::gl {
 namespace {
@@ -82,17 +83,17 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessC
   std::string platform;
   std::string why;
   EGLDisplay display = open_display(platform, why);
-  if (display == EGL_NO_DISPLAY) return make_error("EGL headless display: {}", why);
+  if (display == EGL_NO_DISPLAY) return make_error(rhi::ErrorCode::gl_context, "EGL headless display: {}", why);
 
   const char* display_ext = eglQueryString(display, EGL_EXTENSIONS);
   if (!has_extension(display_ext, "EGL_KHR_no_config_context") &&
       !has_extension(display_ext, "EGL_KHR_surfaceless_context")) {
     eglTerminate(display);
-    return make_error("EGL display ({}) lacks EGL_KHR_surfaceless_context", platform);
+    return make_error(rhi::ErrorCode::gl_context, "EGL display ({}) lacks EGL_KHR_surfaceless_context", platform);
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
     eglTerminate(display);
-    return make_error("eglBindAPI(EGL_OPENGL_API) failed: {}", egl_error_name(eglGetError()));
+    return make_error(rhi::ErrorCode::gl_context, "eglBindAPI(EGL_OPENGL_API) failed: {}", egl_error_name(eglGetError()));
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!has_extension(display_ext, "EGL_KHR_no_config_context")) {
@@ -100,7 +101,7 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessC
     EGLint n = 0;
     if (!eglChooseConfig(display, config_attribs, &config, 1, &n) || n == 0) {
       eglTerminate(display);
-      return make_error("eglChooseConfig found no OpenGL config on the {} display", platform);
+      return make_error(rhi::ErrorCode::gl_context, "eglChooseConfig found no OpenGL config on the {} display", platform);
     }
   }
   const EGLint context_attribs[] = {
@@ -113,7 +114,7 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessC
   if (context == EGL_NO_CONTEXT) {
     const EGLint e = eglGetError();
     eglTerminate(display);
-    return make_error("eglCreateContext for OpenGL {}.{} core failed on the {} display: {}{}",
+    return make_error(rhi::ErrorCode::gl_context, "eglCreateContext for OpenGL {}.{} core failed on the {} display: {}{}",
                       desc.major, desc.minor, platform, egl_error_name(e),
                       e == EGL_BAD_MATCH ? " (the driver does not offer this GL version)" : "");
   }
@@ -121,14 +122,14 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessC
     const EGLint e = eglGetError();
     eglDestroyContext(display, context);
     eglTerminate(display);
-    return make_error("eglMakeCurrent failed: {}", egl_error_name(e));
+    return make_error(rhi::ErrorCode::gl_context, "eglMakeCurrent failed: {}", egl_error_name(e));
   }
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress));
   if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < desc.major * 10 + desc.minor) {
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display, context);
     eglTerminate(display);
-    return make_error("glad could not load OpenGL {}.{} core entry points (got {}.{})", desc.major,
+    return make_error(rhi::ErrorCode::gl_context, "glad could not load OpenGL {}.{} core entry points (got {}.{})", desc.major,
                       desc.minor, GLAD_VERSION_MAJOR(version), GLAD_VERSION_MINOR(version));
   }
   auto ctx = std::unique_ptr<HeadlessContext>(new HeadlessContext());

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "brume/rhi/gl/debug_output.hpp"
+#include "brume/rhi/errors.hpp"
 
 namespace brume::gl {
 
@@ -18,7 +19,7 @@ void on_glfw_error(int code, const char* text) { g_glfw_error = fmt::format("GLF
 
 Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(const GlfwWindowDesc& desc) {
   glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) return make_error("GlfwWindow: glfwInit failed: {}", g_glfw_error);
+  if (!glfwInit()) return make_error(rhi::ErrorCode::gl_context, "GlfwWindow: glfwInit failed: {}", g_glfw_error);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -28,7 +29,7 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(const GlfwWindowDesc& des
                                    nullptr, nullptr);
   if (w == nullptr) {
     glfwTerminate();
-    return make_error("GlfwWindow '{}' {}x{}: no OpenGL 4.5 core window: {}", desc.title, desc.width, desc.height,
+    return make_error(rhi::ErrorCode::gl_context, "GlfwWindow '{}' {}x{}: no OpenGL 4.5 core window: {}", desc.title, desc.width, desc.height,
                       g_glfw_error);
   }
   glfwMakeContextCurrent(w);
@@ -36,7 +37,7 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(const GlfwWindowDesc& des
   if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
     glfwDestroyWindow(w);
     glfwTerminate();
-    return make_error("GlfwWindow: glad could not load OpenGL 4.5 core entry points");
+    return make_error(rhi::ErrorCode::gl_context, "GlfwWindow: glad could not load OpenGL 4.5 core entry points");
   }
   glfwSwapInterval(desc.vsync ? 1 : 0);
   if (desc.debug) install_debug_output();

@@ -2,8 +2,9 @@
 //
 // An Error's message names what was wrong where (file, field, value), e.g.
 //   "scene.glb: meshes[2].primitives[0].attributes.POSITION: accessor 7 reads past buffer 0".
-// `code` is a stable number from the failing subsystem's catalogue (RHI validation codes, ...),
-// so tests can assert the exact failure, not a substring.
+// `code` is a stable number from the failing library's catalogue (error_catalogue.hpp; the ranges
+// of all libraries are in error_ranges.hpp), so tests can assert the exact failure, not a
+// substring. make_error always takes a code: no error is returned with code 0.
 #pragma once
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include <variant>
 
 #include "brume/base/assert.hpp"
+#include "brume/base/error_catalogue.hpp"
 
 namespace brume {
 
@@ -24,13 +26,15 @@ struct Error {
   [[nodiscard]] Error with_context(std::string_view where) const;
 };
 
+template <CatalogueCode E, class... Args>
+[[nodiscard]] Error make_error(E code, fmt::format_string<Args...> f, Args&&... args) {
+  return Error{static_cast<int>(code), fmt::format(f, std::forward<Args>(args)...)};
+}
+// A code already converted to int (e.g. a catalogue's code() helper): it must lie in a library's range.
 template <class... Args>
 [[nodiscard]] Error make_error(int code, fmt::format_string<Args...> f, Args&&... args) {
+  BRUME_ASSERT(error_range_of(code) != nullptr, "make_error: the code lies in no range of error_ranges.hpp");
   return Error{code, fmt::format(f, std::forward<Args>(args)...)};
-}
-template <class... Args>
-[[nodiscard]] Error make_error(fmt::format_string<Args...> f, Args&&... args) {
-  return Error{0, fmt::format(f, std::forward<Args>(args)...)};
 }
 
 // A value or an Error. Accessing the wrong alternative is a programming error (asserts).

@@ -24,14 +24,14 @@ struct Reads {};
 template <class... Ts>
 struct Writes {};
 
-// Error codes of Scheduler::add_system (Error::code).
-enum class SchedulerError : int {
-  kEmptyName = 1,          // SystemDesc.name is empty
-  kDuplicateName = 2,      // another system has this name
-  kMissingFunction = 3,    // SystemDesc.run is empty
-  kReadAndWrite = 4,       // a type is in both reads and writes (declare it in writes only)
-  kDuplicateType = 5,      // a type is listed twice in reads or twice in writes
-};
+// Error codes of Scheduler::add_system (Error::code; the ecs row of error_ranges.hpp is 600-699).
+#define BRUME_ECS_ERRORS(X)                                                                        \
+  X(kEmptyName, 601, "SystemDesc.name is empty")                                                  \
+  X(kDuplicateName, 602, "another system has this name")                                          \
+  X(kMissingFunction, 603, "SystemDesc.run is empty")                                             \
+  X(kReadAndWrite, 604, "a type is in both reads and writes (declare it in writes only)")         \
+  X(kDuplicateType, 605, "a type is listed twice in reads or twice in writes")
+BRUME_ERROR_CATALOGUE(SchedulerError, ecs, BRUME_ECS_ERRORS);
 
 struct SystemDesc {
   std::string name;

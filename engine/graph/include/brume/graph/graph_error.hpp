@@ -3,6 +3,8 @@
 
 #include <string_view>
 
+#include "brume/base/error_catalogue.hpp"
+
 namespace brume::graph {
 
 // X(name, value, meaning). Values are stable: never renumber, only append.
@@ -25,11 +27,8 @@ namespace brume::graph {
   X(kUsageFormat, 716, "a texture usage its format cannot have (e.g. storage on a depth format)")  \
   X(kHistoryUsage, 717, "a pass uses a history texture beyond the usage it was registered with")
 
-enum class GraphErrc : int {
-#define BRUME_GRAPH_ERROR_ENUM(name, value, meaning) name = value,
-  BRUME_GRAPH_ERRORS(BRUME_GRAPH_ERROR_ENUM)
-#undef BRUME_GRAPH_ERROR_ENUM
-};
+// The graph's row of brume/base/error_ranges.hpp is 700-799.
+BRUME_ERROR_CATALOGUE(GraphErrc, graph, BRUME_GRAPH_ERRORS);
 
 // The code as stored in brume::Error::code.
 [[nodiscard]] constexpr int code(GraphErrc e) { return static_cast<int>(e); }

@@ -1,7 +1,8 @@
 // The RHI error catalogue: every validation and backend failure has a stable code and a fixed description.
 //
-// The list is an X-macro so the enum, the names and the descriptions cannot drift apart. Codes are
-// stable numbers (3000 + n, the RHI's range of brume::Error::code); append new ones, never renumber.
+// The list is an X-macro expanded by BRUME_ERROR_CATALOGUE (brume/base/error_catalogue.hpp), so the
+// enum, the names and the descriptions cannot drift apart. Codes are stable numbers in the RHI's
+// row of brume/base/error_ranges.hpp (3000-3099); append new ones, never renumber.
 // An Error produced by the RHI carries the code and a message of the form
 //   "<where>: <detail> [rhi.<name>]"
 // where <where> names the desc field or the command list and command index.
@@ -13,6 +14,7 @@
 #include <string_view>
 
 #include "brume/base/error.hpp"
+#include "brume/base/error_catalogue.hpp"
 
 // X(name, code, description)
 #define BRUME_RHI_ERRORS(X)                                                                          \
@@ -69,11 +71,7 @@
 
 namespace brume::rhi {
 
-enum class ErrorCode : int {
-#define BRUME_RHI_X(name, code, description) name = code,
-  BRUME_RHI_ERRORS(BRUME_RHI_X)
-#undef BRUME_RHI_X
-};
+BRUME_ERROR_CATALOGUE(ErrorCode, rhi, BRUME_RHI_ERRORS);
 
 // "stale_handle", ... ; "unknown" for a code outside the catalogue.
 [[nodiscard]] std::string_view to_string(ErrorCode code);
