@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -39,6 +40,12 @@ using namespace brume::clouds;
 constexpr double kTolerance = 1e-6;
 constexpr std::uint32_t kGaussSeidelCap = 3000;
 constexpr double kThinVoxelExtinction = 0.1 / 20.0;  // optical depth 0.1 across a 20 m edge
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
 DiffusionSystem make_cloudscape_system(double empty_extinction) {
   const brume::scene::DensityGrid grid = brume::scene::cloud_density_grid(1);
@@ -79,20 +86,37 @@ const DiffusionSystem& cloudscape_system_all_voxels() {
   return system;
 }
 
-void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint32_t max_cycles) {
-  brume::jobs::JobSystem js({.worker_threads = 1});
+// workers = 0: no job system at all, everything on the calling thread (its CPU time is the work).
+void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint32_t max_cycles, std::uint32_t workers) {
+  brume::jobs::JobSystem js({.worker_threads = workers});
+  brume::jobs::JobSystem* jobs = workers > 0 ? &js : nullptr;
   SolveReport report;
   std::size_t levels = 0;
+  double setup_ms = 0.0, solve_ms = 0.0, setup_cpu_ms = 0.0, solve_cpu_ms = 0.0;
   for (auto _ : state) {
+    const double c0 = thread_cpu_ms();
+    const auto t0 = std::chrono::steady_clock::now();
     auto mg = Multigrid::build(s);
     if (!mg) {
       state.SkipWithError(mg.error().message.c_str());
       return;
     }
+    const double c1 = thread_cpu_ms();
+    const auto t1 = std::chrono::steady_clock::now();
     levels = mg->level_count();
-    report = mg->solve({.tolerance = kTolerance, .max_iterations = max_cycles}, &js);
+    report = mg->solve({.tolerance = kTolerance, .max_iterations = max_cycles}, jobs);
     benchmark::DoNotOptimize(report.phi.data());
+    setup_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    solve_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    setup_cpu_ms += c1 - c0;
+    solve_cpu_ms += thread_cpu_ms() - c1;
   }
+  // Wall time of the hierarchy build and of the cycles, and the calling thread's CPU time of each
+  // (with workers = 0 the whole work).
+  state.counters["setup_ms"] = benchmark::Counter(setup_ms, benchmark::Counter::kAvgIterations);
+  state.counters["solve_ms"] = benchmark::Counter(solve_ms, benchmark::Counter::kAvgIterations);
+  state.counters["setup_cpu_ms"] = benchmark::Counter(setup_cpu_ms, benchmark::Counter::kAvgIterations);
+  state.counters["solve_cpu_ms"] = benchmark::Counter(solve_cpu_ms, benchmark::Counter::kAvgIterations);
   const auto& h = report.residual_history;
   state.counters["cycles"] = report.iterations;
   state.counters["levels"] = static_cast<double>(levels);
@@ -103,26 +127,34 @@ void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint3
   if (!report.converged) state.SkipWithError("multigrid did not reach 1e-6");
 }
 
-void clouds_diffusion_multigrid(benchmark::State& state) { run_multigrid(state, cloudscape_system(), 100); }
+void clouds_diffusion_multigrid(benchmark::State& state) { run_multigrid(state, cloudscape_system(), 100, 1); }
 BENCHMARK(clouds_diffusion_multigrid)->Name("clouds/diffusion/multigrid/100x80x60")->Unit(benchmark::kMillisecond);
+void clouds_diffusion_multigrid_serial(benchmark::State& state) { run_multigrid(state, cloudscape_system(), 100, 0); }
+BENCHMARK(clouds_diffusion_multigrid_serial)
+    ->Name("clouds/diffusion/multigrid/100x80x60/serial")
+    ->Unit(benchmark::kMillisecond);
 
 void clouds_diffusion_multigrid_all_voxels(benchmark::State& state) {
-  run_multigrid(state, cloudscape_system_all_voxels(), 400);
+  run_multigrid(state, cloudscape_system_all_voxels(), 400, 1);
 }
 BENCHMARK(clouds_diffusion_multigrid_all_voxels)
     ->Name("clouds/diffusion/multigrid/100x80x60/all_voxels")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
-void clouds_diffusion_gauss_seidel(benchmark::State& state) {
+void run_gauss_seidel(benchmark::State& state, std::uint32_t workers) {
   const DiffusionSystem& s = cloudscape_system();
-  brume::jobs::JobSystem js({.worker_threads = 1});
+  brume::jobs::JobSystem js({.worker_threads = workers});
+  brume::jobs::JobSystem* jobs = workers > 0 ? &js : nullptr;
   SolveReport report;
   double seconds = 0.0;
+  double cpu_ms = 0.0;
   for (auto _ : state) {
+    const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
-    report = solve_gauss_seidel(s, {.tolerance = kTolerance, .max_iterations = kGaussSeidelCap, .check_every = 100}, &js);
+    report = solve_gauss_seidel(s, {.tolerance = kTolerance, .max_iterations = kGaussSeidelCap, .check_every = 100}, jobs);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu_ms = thread_cpu_ms() - c0;
     benchmark::DoNotOptimize(report.phi.data());
   }
   // History: one entry every 100 sweeps. Rates per sweep over the last two quarters.
@@ -139,9 +171,30 @@ void clouds_diffusion_gauss_seidel(benchmark::State& state) {
   state.counters["rate_change"] = std::abs(rate_last - rate_before) / (1.0 - rate_last);
   state.counters["sweeps_to_1e-6"] = sweeps_to_tol;
   state.counters["seconds_to_1e-6"] = seconds * sweeps_to_tol / report.iterations;
+  state.counters["cpu_ms_to_1e-6"] = cpu_ms * sweeps_to_tol / report.iterations;
+  // What a 1e-6 residual means for each solver: the max error against a 1e-11 multigrid solution,
+  // relative to its max (untimed).
+  auto mg = Multigrid::build(s);
+  if (!mg) return;
+  const SolveReport tight = mg->solve({.tolerance = 1e-11, .max_iterations = 200}, jobs);
+  const SolveReport mg6 = mg->solve({.tolerance = kTolerance, .max_iterations = 100}, jobs);
+  double peak = 0.0, err_gs = 0.0, err_mg = 0.0;
+  for (std::size_t p = 0; p < tight.phi.size(); ++p) {
+    peak = std::max(peak, std::abs(tight.phi[p]));
+    err_gs = std::max(err_gs, std::abs(report.phi[p] - tight.phi[p]));
+    err_mg = std::max(err_mg, std::abs(mg6.phi[p] - tight.phi[p]));
+  }
+  state.counters["gs_error_at_1e-6"] = err_gs / peak;
+  state.counters["mg_error_at_1e-6"] = err_mg / peak;
 }
+void clouds_diffusion_gauss_seidel(benchmark::State& state) { run_gauss_seidel(state, 1); }
 BENCHMARK(clouds_diffusion_gauss_seidel)
     ->Name("clouds/diffusion/gauss_seidel/100x80x60")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+void clouds_diffusion_gauss_seidel_serial(benchmark::State& state) { run_gauss_seidel(state, 0); }
+BENCHMARK(clouds_diffusion_gauss_seidel_serial)
+    ->Name("clouds/diffusion/gauss_seidel/100x80x60/serial")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -374,12 +374,18 @@ SolveReport Multigrid::solve(const SolveSettings& settings, jobs::JobSystem* job
   top.b = top.sys.rhs;
   std::fill(top.x.begin(), top.x.end(), 0.0);
   SolveReport report;
-  double res = relative_residual(top.sys, top.x, jobs);
+  const double bn = active_norm(top.sys, top.b, jobs);
+  auto relative = [&] {
+    compute_residual(top.sys, top.x, top.r, jobs);
+    const double rn = active_norm(top.sys, top.r, jobs);
+    return bn > 0.0 ? rn / bn : rn;
+  };
+  double res = relative();
   report.residual_history.push_back(res);
   while (res > settings.tolerance && report.iterations < settings.max_iterations) {
     cycle(0, settings_.cycle, jobs);
     ++report.iterations;
-    res = relative_residual(top.sys, top.x, jobs);
+    res = relative();
     report.residual_history.push_back(res);
   }
   report.converged = res <= settings.tolerance;

@@ -36,7 +36,7 @@ struct MultigridSettings {
   CycleType cycle = CycleType::v;
   std::uint32_t pre_smooth = 2;   // red-black sweeps before the coarse correction
   std::uint32_t post_smooth = 2;  // and after
-  std::uint32_t coarsest_max_unknowns = 512;  // coarsen until at most this many (dense solve there)
+  std::uint32_t coarsest_max_unknowns = 128;  // coarsen until at most this many (dense solve there)
 };
 
 class Multigrid {
