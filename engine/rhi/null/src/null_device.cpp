@@ -229,6 +229,8 @@ class NullDeviceImpl final : public NullDevice {
   Status backend_submit(const CommandList& list) override;
 
  private:
+  struct Executor;
+
   // Moves a tightly packed region between host data and a texture mip.
   void copy_region(TextureHandle h, const TextureRegion& r, std::span<const std::byte> in, bool to_texture,
                    std::span<std::byte> out) {
@@ -304,6 +306,147 @@ class NullDeviceImpl final : public NullDevice {
   null_raster::Rasterizer rasterizer_{desc_.jobs};
 };
 
+// Executes one validated list: one handler per command (visit_command refuses a missing one).
+struct NullDeviceImpl::Executor {
+  NullDeviceImpl& dev;
+  const CommandList& list;
+  const PipelineInfo* pipeline = nullptr;
+  KernelBindings bind{};
+  null_raster::DrawState raster{};
+
+  void operator()(const cmd::BeginRenderPass& x) {
+    const RenderPassDesc& d = list.render_pass(x);
+    dev.set_pass_targets(raster, d);
+    if (!d.framebuffer.valid()) {
+      dev.line("  begin_render_pass default vp=({},{},{}x{})", d.viewport.x, d.viewport.y, d.viewport.width,
+               d.viewport.height);
+      return;
+    }
+    std::string loads;
+    const FramebufferInfo& fb = *dev.framebuffer_info(d.framebuffer);
+    for (std::uint32_t k = 0; k < fb.color_count; ++k) {
+      const ColorLoad& l = d.colors[k];
+      fmt::format_to(std::back_inserter(loads), " c{}={}", k, static_cast<int>(l.op));
+      if (l.op == LoadOp::clear) {
+        fmt::format_to(std::back_inserter(loads), "({},{},{},{})", l.clear[0], l.clear[1], l.clear[2], l.clear[3]);
+        dev.clear_attachment(fb.desc.colors[k], l.clear);
+      }
+    }
+    if (fb.desc.depth.texture.valid()) {
+      fmt::format_to(std::back_inserter(loads), " d={}", static_cast<int>(d.depth_op));
+      if (d.depth_op == LoadOp::clear) {
+        fmt::format_to(std::back_inserter(loads), "({})", d.clear_depth);
+        dev.clear_attachment(fb.desc.depth, {d.clear_depth, 0.0f, 0.0f, 0.0f});
+      }
+    }
+    dev.line("  begin_render_pass fb{} vp=({},{},{}x{}){}", dev.framebuffer_names_.of(d.framebuffer.index),
+             d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height, loads);
+  }
+  void operator()(const cmd::EndRenderPass&) { dev.line("  end_render_pass"); }
+  void operator()(const cmd::BindPipeline& x) {
+    pipeline = dev.pipeline_info(x.pipeline);
+    dev.fast_line("  bind_pipeline pip", dev.pipeline_names_.of(x.pipeline.index));
+  }
+  void operator()(const cmd::BindVertexBuffer& x) {
+    raster.vertex_buffers[x.slot] = std::span<const std::byte>(dev.buffers_[x.buffer.index]).subspan(x.offset);
+    dev.fast_line("  bind_vertex_buffer ", x.slot, " buf", dev.buffer_names_.of(x.buffer.index), " +", x.offset);
+  }
+  void operator()(const cmd::BindIndexBuffer& x) {
+    raster.index_buffer = std::span<const std::byte>(dev.buffers_[x.buffer.index]).subspan(x.offset);
+    raster.index_type = x.type;
+    dev.fast_line("  bind_index_buffer buf", dev.buffer_names_.of(x.buffer.index), ' ',
+                  x.type == IndexType::uint16 ? 16 : 32, " +", x.offset);
+  }
+  void operator()(const cmd::BindUniformBuffer& x) {
+    auto& data = dev.buffers_[x.buffer.index];
+    const std::size_t size = x.size != 0 ? x.size : data.size() - x.offset;
+    bind.uniform_buffers[x.slot] = std::span<const std::byte>(data).subspan(x.offset, size);
+    dev.line("  bind_uniform_buffer {} buf{} +{} {}B", x.slot, dev.buffer_names_.of(x.buffer.index), x.offset, size);
+  }
+  void operator()(const cmd::BindStorageBuffer& x) {
+    auto& data = dev.buffers_[x.buffer.index];
+    const std::size_t size = x.size != 0 ? x.size : data.size() - x.offset;
+    bind.storage_buffers[x.slot] = std::span<std::byte>(data).subspan(x.offset, size);
+    dev.line("  bind_storage_buffer {} buf{} +{} {}B", x.slot, dev.buffer_names_.of(x.buffer.index), x.offset, size);
+  }
+  void operator()(const cmd::BindTexture& x) {
+    bind.textures[x.slot] = dev.image_of(x.texture, 0);
+    bind.samplers[x.slot] = dev.sampler_desc(x.sampler);
+    dev.line("  bind_texture {} tex{} smp{}", x.slot, dev.texture_names_.of(x.texture.index),
+             dev.sampler_names_.of(x.sampler.index));
+  }
+  void operator()(const cmd::BindImage& x) {
+    bind.images[x.slot] = dev.image_of(x.texture, x.mip);
+    dev.line("  bind_image {} tex{} m{} {}", x.slot, dev.texture_names_.of(x.texture.index), x.mip,
+             static_cast<int>(x.access));
+  }
+  void operator()(const cmd::PushUniforms& x) {
+    bind.uniform_buffers[x.slot] = list.bytes(x.data);
+    dev.line("  push_uniforms {} {}B #{:016x}", x.slot, x.data.size, fnv1a64(bytes_view(list.bytes(x.data))));
+  }
+  void operator()(const cmd::SetViewport& x) {
+    raster.viewport = x.viewport;
+    dev.line("  set_viewport {},{} {}x{}", x.viewport.x, x.viewport.y, x.viewport.width, x.viewport.height);
+  }
+  void operator()(const cmd::Draw& x) {
+    ++dev.draws_;
+    dev.fast_line("  draw ", x.vertex_count, ' ', x.instance_count, ' ', x.first_vertex, ' ', x.first_instance);
+    dev.rasterizer_.draw(raster, pipeline->graphics, dev.shader_info(pipeline->shader)->cpu_raster, bind,
+                         {x.vertex_count, x.instance_count, x.first_vertex, 0, x.first_instance, false});
+  }
+  void operator()(const cmd::DrawIndexed& x) {
+    ++dev.draws_;
+    dev.fast_line("  draw_indexed ", x.index_count, ' ', x.instance_count, ' ', x.first_index, ' ', x.base_vertex, ' ',
+                  x.first_instance);
+    dev.rasterizer_.draw(raster, pipeline->graphics, dev.shader_info(pipeline->shader)->cpu_raster, bind,
+                         {x.index_count, x.instance_count, x.first_index, x.base_vertex, x.first_instance, true});
+  }
+  void operator()(const cmd::Dispatch& x) {
+    ++dev.dispatches_;
+    dev.line("  dispatch {}x{}x{}", x.groups.x, x.groups.y, x.groups.z);
+    const ShaderInfo& sh = *dev.shader_info(pipeline->shader);
+    KernelGrid grid;
+    grid.group_count = x.groups;
+    grid.local_size = sh.local_size;
+    grid.global_size = {x.groups.x * sh.local_size.x, x.groups.y * sh.local_size.y, x.groups.z * sh.local_size.z};
+    grid.invocation_count = grid.global_size.x * grid.global_size.y * grid.global_size.z;
+    const KernelContext ctx{bind, grid};
+    const CpuKernel& kernel = sh.cpu_kernel;
+    if (dev.desc_.jobs != nullptr)
+      dev.desc_.jobs->parallel_for(grid.invocation_count, std::max(1u, dev.desc_.kernel_grain),
+                                   [&](std::uint32_t b, std::uint32_t e) { kernel(ctx, b, e); });
+    else
+      kernel(ctx, 0, grid.invocation_count);
+  }
+  void operator()(const cmd::Barrier& x) { dev.line("  barrier {}", static_cast<std::uint32_t>(x.flags)); }
+  void operator()(const cmd::UpdateBuffer& x) {
+    std::memcpy(dev.buffers_[x.buffer.index].data() + x.offset, list.bytes(x.data).data(), x.data.size);
+    dev.line("  update_buffer buf{} +{} {}B #{:016x}", dev.buffer_names_.of(x.buffer.index), x.offset, x.data.size,
+             fnv1a64(bytes_view(list.bytes(x.data))));
+  }
+  void operator()(const cmd::CopyBuffer& x) {
+    std::memmove(dev.buffers_[x.dst.index].data() + x.dst_offset, dev.buffers_[x.src.index].data() + x.src_offset,
+                 x.size);
+    dev.line("  copy_buffer buf{}+{} buf{}+{} {}B", dev.buffer_names_.of(x.src.index), x.src_offset,
+             dev.buffer_names_.of(x.dst.index), x.dst_offset, x.size);
+  }
+  void operator()(const cmd::CopyTexture& x) {
+    const TextureRegion r = dev.resolve_region(x.src, x.src_region);
+    std::vector<std::byte> tmp(region_bytes(dev.texture_info(x.src)->format, r));
+    dev.copy_region(x.src, r, {}, false, tmp);
+    const TextureRegion dr{x.dst_mip, x.dst_x, x.dst_y, x.dst_z, r.width, r.height, r.depth};
+    dev.copy_region(x.dst, dr, tmp, true, {});
+    dev.line("  copy_texture tex{} m{} ({},{},{}) {}x{}x{} -> tex{} m{} ({},{},{})",
+             dev.texture_names_.of(x.src.index), r.mip, r.x, r.y, r.z, r.width, r.height, r.depth,
+             dev.texture_names_.of(x.dst.index), x.dst_mip, x.dst_x, x.dst_y, x.dst_z);
+  }
+  void operator()(const cmd::PushDebugGroup& x) { dev.line("  push_debug_group '{}'", list.text(x.name)); }
+  void operator()(const cmd::PopDebugGroup&) { dev.line("  pop_debug_group"); }
+  void operator()(const cmd::DebugLabel& x) { dev.line("  debug_label '{}'", list.text(x.name)); }
+  void operator()(const cmd::BeginTimer& x) { dev.line("  begin_timer tmr{}", dev.timer_names_.of(x.timer.index)); }
+  void operator()(const cmd::EndTimer& x) { dev.line("  end_timer tmr{}", dev.timer_names_.of(x.timer.index)); }
+};
+
 Status NullDeviceImpl::backend_submit(const CommandList& list) {
   // Pre-pass: every dispatch must have a CPU kernel, checked before anything executes.
   {
@@ -318,141 +461,8 @@ Status NullDeviceImpl::backend_submit(const CommandList& list) {
   }
 
   line("submit '{}' {} commands", list.name(), list.size());
-  const PipelineInfo* pipeline = nullptr;
-  KernelBindings bind;
-  null_raster::DrawState raster{};
-  for (const Command& c : list.commands()) {
-    std::visit(
-        [&](const auto& x) {
-          using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, cmd::BeginRenderPass>) {
-            const RenderPassDesc& d = list.render_pass(x);
-            set_pass_targets(raster, d);
-            std::string loads;
-            if (d.framebuffer.valid()) {
-              const FramebufferInfo& fb = *framebuffer_info(d.framebuffer);
-              for (std::uint32_t k = 0; k < fb.color_count; ++k) {
-                const ColorLoad& l = d.colors[k];
-                fmt::format_to(std::back_inserter(loads), " c{}={}", k, static_cast<int>(l.op));
-                if (l.op == LoadOp::clear) {
-                  fmt::format_to(std::back_inserter(loads), "({},{},{},{})", l.clear[0], l.clear[1], l.clear[2],
-                                 l.clear[3]);
-                  clear_attachment(fb.desc.colors[k], l.clear);
-                }
-              }
-              if (fb.desc.depth.texture.valid()) {
-                fmt::format_to(std::back_inserter(loads), " d={}", static_cast<int>(d.depth_op));
-                if (d.depth_op == LoadOp::clear) {
-                  fmt::format_to(std::back_inserter(loads), "({})", d.clear_depth);
-                  clear_attachment(fb.desc.depth, {d.clear_depth, 0.0f, 0.0f, 0.0f});
-                }
-              }
-              line("  begin_render_pass fb{} vp=({},{},{}x{}){}", framebuffer_names_.of(d.framebuffer.index),
-                   d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height, loads);
-            } else {
-              line("  begin_render_pass default vp=({},{},{}x{})", d.viewport.x, d.viewport.y, d.viewport.width,
-                   d.viewport.height);
-            }
-          } else if constexpr (std::is_same_v<T, cmd::EndRenderPass>) {
-            line("  end_render_pass");
-          } else if constexpr (std::is_same_v<T, cmd::BindPipeline>) {
-            pipeline = pipeline_info(x.pipeline);
-            fast_line("  bind_pipeline pip", pipeline_names_.of(x.pipeline.index));
-          } else if constexpr (std::is_same_v<T, cmd::BindVertexBuffer>) {
-            raster.vertex_buffers[x.slot] = std::span<const std::byte>(buffers_[x.buffer.index]).subspan(x.offset);
-            fast_line("  bind_vertex_buffer ", x.slot, " buf", buffer_names_.of(x.buffer.index), " +", x.offset);
-          } else if constexpr (std::is_same_v<T, cmd::BindIndexBuffer>) {
-            raster.index_buffer = std::span<const std::byte>(buffers_[x.buffer.index]).subspan(x.offset);
-            raster.index_type = x.type;
-            fast_line("  bind_index_buffer buf", buffer_names_.of(x.buffer.index), ' ',
-                      x.type == IndexType::uint16 ? 16 : 32, " +", x.offset);
-          } else if constexpr (std::is_same_v<T, cmd::BindUniformBuffer>) {
-            auto& data = buffers_[x.buffer.index];
-            const std::size_t size = x.size != 0 ? x.size : data.size() - x.offset;
-            bind.uniform_buffers[x.slot] = std::span<const std::byte>(data).subspan(x.offset, size);
-            line("  bind_uniform_buffer {} buf{} +{} {}B", x.slot, buffer_names_.of(x.buffer.index), x.offset, size);
-          } else if constexpr (std::is_same_v<T, cmd::BindStorageBuffer>) {
-            auto& data = buffers_[x.buffer.index];
-            const std::size_t size = x.size != 0 ? x.size : data.size() - x.offset;
-            bind.storage_buffers[x.slot] = std::span<std::byte>(data).subspan(x.offset, size);
-            line("  bind_storage_buffer {} buf{} +{} {}B", x.slot, buffer_names_.of(x.buffer.index), x.offset, size);
-          } else if constexpr (std::is_same_v<T, cmd::BindTexture>) {
-            bind.textures[x.slot] = image_of(x.texture, 0);
-            bind.samplers[x.slot] = sampler_desc(x.sampler);
-            line("  bind_texture {} tex{} smp{}", x.slot, texture_names_.of(x.texture.index),
-                 sampler_names_.of(x.sampler.index));
-          } else if constexpr (std::is_same_v<T, cmd::BindImage>) {
-            bind.images[x.slot] = image_of(x.texture, x.mip);
-            line("  bind_image {} tex{} m{} {}", x.slot, texture_names_.of(x.texture.index), x.mip,
-                 static_cast<int>(x.access));
-          } else if constexpr (std::is_same_v<T, cmd::PushUniforms>) {
-            bind.uniform_buffers[x.slot] = list.bytes(x.data);
-            line("  push_uniforms {} {}B #{:016x}", x.slot, x.data.size, fnv1a64(bytes_view(list.bytes(x.data))));
-          } else if constexpr (std::is_same_v<T, cmd::SetViewport>) {
-            raster.viewport = x.viewport;
-            line("  set_viewport {},{} {}x{}", x.viewport.x, x.viewport.y, x.viewport.width, x.viewport.height);
-          } else if constexpr (std::is_same_v<T, cmd::Draw>) {
-            ++draws_;
-            fast_line("  draw ", x.vertex_count, ' ', x.instance_count, ' ', x.first_vertex, ' ', x.first_instance);
-            rasterizer_.draw(raster, pipeline->graphics, shader_info(pipeline->shader)->cpu_raster, bind,
-                             {x.vertex_count, x.instance_count, x.first_vertex, 0, x.first_instance, false});
-          } else if constexpr (std::is_same_v<T, cmd::DrawIndexed>) {
-            ++draws_;
-            fast_line("  draw_indexed ", x.index_count, ' ', x.instance_count, ' ', x.first_index, ' ', x.base_vertex,
-                      ' ', x.first_instance);
-            rasterizer_.draw(raster, pipeline->graphics, shader_info(pipeline->shader)->cpu_raster, bind,
-                             {x.index_count, x.instance_count, x.first_index, x.base_vertex, x.first_instance, true});
-          } else if constexpr (std::is_same_v<T, cmd::Dispatch>) {
-            ++dispatches_;
-            line("  dispatch {}x{}x{}", x.groups.x, x.groups.y, x.groups.z);
-            const ShaderInfo& sh = *shader_info(pipeline->shader);
-            KernelGrid grid;
-            grid.group_count = x.groups;
-            grid.local_size = sh.local_size;
-            grid.global_size = {x.groups.x * sh.local_size.x, x.groups.y * sh.local_size.y,
-                                x.groups.z * sh.local_size.z};
-            grid.invocation_count = grid.global_size.x * grid.global_size.y * grid.global_size.z;
-            const KernelContext ctx{bind, grid};
-            const CpuKernel& kernel = sh.cpu_kernel;
-            if (desc_.jobs != nullptr)
-              desc_.jobs->parallel_for(grid.invocation_count, std::max(1u, desc_.kernel_grain),
-                                       [&](std::uint32_t b, std::uint32_t e) { kernel(ctx, b, e); });
-            else
-              kernel(ctx, 0, grid.invocation_count);
-          } else if constexpr (std::is_same_v<T, cmd::Barrier>) {
-            line("  barrier {}", static_cast<std::uint32_t>(x.flags));
-          } else if constexpr (std::is_same_v<T, cmd::UpdateBuffer>) {
-            std::memcpy(buffers_[x.buffer.index].data() + x.offset, list.bytes(x.data).data(), x.data.size);
-            line("  update_buffer buf{} +{} {}B #{:016x}", buffer_names_.of(x.buffer.index), x.offset, x.data.size,
-                 fnv1a64(bytes_view(list.bytes(x.data))));
-          } else if constexpr (std::is_same_v<T, cmd::CopyBuffer>) {
-            std::memmove(buffers_[x.dst.index].data() + x.dst_offset, buffers_[x.src.index].data() + x.src_offset,
-                         x.size);
-            line("  copy_buffer buf{}+{} buf{}+{} {}B", buffer_names_.of(x.src.index), x.src_offset,
-                 buffer_names_.of(x.dst.index), x.dst_offset, x.size);
-          } else if constexpr (std::is_same_v<T, cmd::CopyTexture>) {
-            const TextureRegion r = resolve_region(x.src, x.src_region);
-            std::vector<std::byte> tmp(region_bytes(texture_info(x.src)->format, r));
-            copy_region(x.src, r, {}, false, tmp);
-            const TextureRegion dr{x.dst_mip, x.dst_x, x.dst_y, x.dst_z, r.width, r.height, r.depth};
-            copy_region(x.dst, dr, tmp, true, {});
-            line("  copy_texture tex{} m{} ({},{},{}) {}x{}x{} -> tex{} m{} ({},{},{})", texture_names_.of(x.src.index),
-                 r.mip, r.x, r.y, r.z, r.width, r.height, r.depth, texture_names_.of(x.dst.index), x.dst_mip, x.dst_x,
-                 x.dst_y, x.dst_z);
-          } else if constexpr (std::is_same_v<T, cmd::PushDebugGroup>) {
-            line("  push_debug_group '{}'", list.text(x.name));
-          } else if constexpr (std::is_same_v<T, cmd::PopDebugGroup>) {
-            line("  pop_debug_group");
-          } else if constexpr (std::is_same_v<T, cmd::DebugLabel>) {
-            line("  debug_label '{}'", list.text(x.name));
-          } else if constexpr (std::is_same_v<T, cmd::BeginTimer>) {
-            line("  begin_timer tmr{}", timer_names_.of(x.timer.index));
-          } else if constexpr (std::is_same_v<T, cmd::EndTimer>) {
-            line("  end_timer tmr{}", timer_names_.of(x.timer.index));
-          }
-        },
-        c);
-  }
+  Executor exec{*this, list};
+  for (const Command& c : list.commands()) visit_command(exec, c);
   return {};
 }
 
