@@ -22,3 +22,7 @@ if(TARGET brume_airlight)
   install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders/airlight_constants.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
+
+# brume-reference, the dispatcher over every module's reference subcommand (after the modules, so it
+# sees which subcommand libraries exist).
+add_subdirectory(${PROJECT_SOURCE_DIR}/tools/reference ${CMAKE_BINARY_DIR}/tools/reference)

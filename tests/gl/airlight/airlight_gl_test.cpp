@@ -1,13 +1,12 @@
-// The GL path (airlight_math.glsl in a compute shader, tables as textures) against the reference file and the CPU.
-#include <glad/gl.h>
-
+// The GL path (airlight_eval.comp through the RHI's GL device, tables as textures) against the reference file and the CPU.
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "airlight_gl_eval.hpp"
+#include "airlight_eval.hpp"
 #include "airlight_test_support.hpp"
 #include "brume/airlight/airlight_tabulated.hpp"
 #include "brume/math/rng.hpp"
+#include "brume/rhi/gl/gl_device.hpp"
 #include "brume/test/gl_context.hpp"
 #include "brume/test/reference_data.hpp"
 
@@ -16,6 +15,17 @@ using brume::airlight::test::ray_of;
 
 namespace {
 
+// The GL device over the suite's headless context (declared before the evaluators it outlives).
+std::unique_ptr<brume::rhi::Device> gl_device() {
+  auto device = brume::rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  return std::move(*device);
+}
+
+std::vector<float> values(brume::Result<std::vector<float>> r) {
+  if (!r.ok()) FAIL(r.error().message);
+  return std::move(*r);
+}
 
 // Legendre H (512²) and J (64²×9), exact-HG tables for one g.
 AirlightTables tables_for(double g, bool with_j) {
@@ -32,12 +42,13 @@ AirlightTables tables_for(double g, bool with_j) {
 }  // namespace
 
 TEST_CASE("GL path: every reference case within 0.5% (exact mode, and Legendre mode at g = 0)", "[gl]") {
-  // The issue's bound for the GL path: 0.5% relative or 1e-9 absolute. The CPU float path measures
+  // The bound the tables are built for: 0.5% relative or 1e-9 absolute. The CPU float path measures
   // 0.11% worst; llvmpipe's float transcendental functions and filtering add ~1e-6.
   const auto ref = brume::test::load_reference("airlight_point_light.json");
+  const auto device = gl_device();
   for (const double g : {0.0, 0.5, 0.9}) {
     const AirlightTables t = tables_for(g, false);
-    auto eval = AirlightGlEvaluator::create(t);
+    auto eval = AirlightEvaluator::create(*device, t);
     REQUIRE(eval.ok());
     std::vector<AirlightRay> rays;
     std::vector<double> want;
@@ -47,14 +58,14 @@ TEST_CASE("GL path: every reference case within 0.5% (exact mode, and Legendre m
         want.push_back(c.at("La"));
       }
     REQUIRE(rays.size() > 100);
-    const auto got = eval->airlight(rays, AirlightPhase{PhaseMode::kExact, g, 0});
+    const auto got = values(eval->airlight(rays, AirlightPhase{PhaseMode::kExact, g, 0}));
     for (std::size_t i = 0; i < rays.size(); ++i) {
       INFO("g " << g << " dsv " << rays[i].dsv << " gamma " << rays[i].gamma << " kt " << rays[i].kt << " D "
                 << rays[i].length << " want " << want[i] << " got " << got[i]);
       CHECK(std::abs(got[i] - want[i]) <= std::max(5e-3 * want[i], 1e-9));
     }
     if (g == 0.0) {
-      const auto leg = eval->airlight(rays, AirlightPhase{PhaseMode::kLegendre, 0.0, 7});
+      const auto leg = values(eval->airlight(rays, AirlightPhase{PhaseMode::kLegendre, 0.0, 7}));
       for (std::size_t i = 0; i < rays.size(); ++i) CHECK(std::abs(leg[i] - want[i]) <= std::max(5e-3 * want[i], 1e-9));
     }
   }
@@ -69,7 +80,8 @@ TEST_CASE("GL path agrees with the CPU float path on random rays in both phase m
   // own model error (tens of %, docs/airlight/legendre_error.md). A formula mismatch between
   // airlight_math.glsl and airlight_tabulated.cpp would show up as O(1) errors.
   const AirlightTables t = tables_for(0.9, false);
-  auto eval = AirlightGlEvaluator::create(t);
+  const auto device = gl_device();
+  auto eval = AirlightEvaluator::create(*device, t);
   REQUIRE(eval.ok());
   brume::math::Rng rng(5);
   std::vector<AirlightRay> rays;
@@ -87,7 +99,7 @@ TEST_CASE("GL path agrees with the CPU float path on random rays in both phase m
       std::pair{AirlightPhase{PhaseMode::kLegendre, 0.5, 7}, 2e-4f},
       std::pair{AirlightPhase{PhaseMode::kLegendre, 0.9, 3}, 5e-3f}};
   for (const auto& [ph, tol] : cases) {
-    const auto gl = eval->airlight(rays, ph);
+    const auto gl = values(eval->airlight(rays, ph));
     float worst = 0.0f;
     const HTable& h = ph.mode == PhaseMode::kExact ? t.h_exact : t.h_legendre;
     for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -108,7 +120,8 @@ TEST_CASE("GL surface radiance agrees with the CPU float path", "[gl]") {
   // computes Lp,d in double; llvmpipe's float pow(cos, n) for n up to 300 and exp(−T) add up to
   // ~n·2^-21 relative (GLSL's pow = exp2(n log2 x) precision): 1e-3 bounds it.
   const AirlightTables t = tables_for(0.5, true);
-  auto eval = AirlightGlEvaluator::create(t);
+  const auto device = gl_device();
+  auto eval = AirlightEvaluator::create(*device, t);
   REQUIRE(eval.ok());
   brume::math::Rng rng(9);
   std::vector<SurfaceEvalSample> s;
@@ -125,7 +138,7 @@ TEST_CASE("GL surface radiance agrees with the CPU float path", "[gl]") {
     s.push_back(e);
   }
   for (const AirlightPhase ph : {AirlightPhase{PhaseMode::kExact, 0.5, 0}, AirlightPhase{PhaseMode::kLegendre, 0.5, 7}}) {
-    const auto gl = eval->surface(s, ph);
+    const auto gl = values(eval->surface(s, ph));
     double worst = 0.0;
     const JTable& j = ph.mode == PhaseMode::kExact ? t.j_exact : t.j_legendre;
     for (std::size_t i = 0; i < s.size(); ++i) {

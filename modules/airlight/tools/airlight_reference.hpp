@@ -1,0 +1,12 @@
+// The airlight subcommand of brume-reference (args without the technique name; exit 0 done, 1 failed, 2 bad input).
+#pragma once
+
+#include <ostream>
+#include <span>
+#include <string_view>
+
+namespace brume::airlight {
+
+int run_airlight_reference(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+}  // namespace brume::airlight

@@ -1,0 +1,93 @@
+// airlight-resolve on the null device, through the whole frame (scene -> registry -> extract ->
+// graph -> null rasteriser with the passes' CPU twins): every pixel against the module's CPU
+// reference pixel_radiance_tabulated() for the ray through the pixel centre, and a grid of pixels
+// against pixel_radiance_exact() (double-precision physics). Deterministic across thread counts.
+#include <catch2/catch.hpp>
+
+#include "airlight_floor_frame.hpp"
+#include "brume/rhi/null/null_device.hpp"
+
+using namespace brume;
+
+TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel by pixel", "[null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::FloorFrame frame(*device, jobs);
+  constexpr std::uint32_t kW = test::kFloorW, kH = test::kFloorH;
+  for (const test::FloorCase& c : test::kFloorCases) {
+    SECTION(c.name) {
+      const std::vector<float> img = frame.render(c);
+      const airlight::Medium medium = frame.medium(c);
+      const auto lights = frame.lights();
+      const airlight::AirlightTables tables = test::FloorFrame::tables_for(c, jobs);
+
+      double peak = 0.0;
+      std::vector<std::array<float, 3>> tab(std::size_t{kW} * kH);
+      std::size_t hits = 0;
+      for (std::uint32_t y = 0; y < kH; ++y)
+        for (std::uint32_t x = 0; x < kW; ++x) {
+          const airlight::PixelInput px = frame.pixel(x, y);
+          hits += px.hit ? 1 : 0;
+          tab[y * kW + x] = airlight::pixel_radiance_tabulated(px, medium, lights, tables);
+          for (float v : tab[y * kW + x]) peak = std::max(peak, static_cast<double>(v));
+        }
+      REQUIRE(peak > 0.0);
+      REQUIRE(hits > kW * kH / 4);       // floor and sky both in view
+      REQUIRE(hits < kW * kH * 3 / 4);
+
+      // The kernel runs the same function; what differs is the frame's plumbing: the view ray and
+      // d_vp rebuilt in float from the rasterised depth32f G-buffer, and the rgba16f result (4.9e-4).
+      // The rasterised window depth of this 600 m floor is off the plane's by up to ~3e-6 (measured:
+      // 0.9936125 for 0.9936153 at pixel (36, 14)), 4e-4 of d_vp; near the Phong highlight that is
+      // 3.4e-3 of the radiance (measured). Pixels under 1% of the peak are held to 1% of it.
+      double worst = 0.0;
+      std::size_t worst_at = 0;
+      for (std::uint32_t y = 0; y < kH; ++y)
+        for (std::uint32_t x = 0; x < kW; ++x)
+          for (std::size_t ch = 0; ch < 3; ++ch) {
+            const double v = img[(std::size_t{y} * kW + x) * 4 + ch];
+            REQUIRE(std::isfinite(v));
+            const double r = tab[y * kW + x][ch];
+            const double e = std::abs(v - r) / std::max(r, 0.01 * peak);
+            if (e > worst) {
+              worst = e;
+              worst_at = y * kW + x;
+            }
+          }
+      INFO("worst relative error against the tabulated CPU path " << worst << " at pixel (" << worst_at % kW << ", "
+                                                                   << worst_at / kW << ")");
+      CHECK(worst < 5e-3);
+
+      // Against the double-precision reference on an 8x6 grid: the tables' own error (<= 0.23% for
+      // H and J, 0.73% for J between Phong layers) plus the above, as on GL.
+      double worst_exact = 0.0, sum = 0.0;
+      std::size_t n = 0;
+      for (std::uint32_t gy = 0; gy < 6; ++gy)
+        for (std::uint32_t gx = 0; gx < 8; ++gx) {
+          const std::uint32_t x = gx * kW / 8 + 3, y = gy * kH / 6 + 2;
+          const auto ref = airlight::pixel_radiance_exact(frame.pixel(x, y), medium, lights);
+          for (std::size_t ch = 0; ch < 3; ++ch) {
+            const double e = std::abs(img[(std::size_t{y} * kW + x) * 4 + ch] - ref[ch]) / std::max(ref[ch], 0.01 * peak);
+            worst_exact = std::max(worst_exact, e);
+            sum += e;
+            ++n;
+          }
+        }
+      INFO("worst relative error against the exact reference " << worst_exact << ", mean " << sum / static_cast<double>(n));
+      CHECK(worst_exact < 0.01);
+      CHECK(sum / static_cast<double>(n) < 0.003);
+    }
+  }
+}
+
+TEST_CASE("The fogged null frame is bit-identical for 0, 1 and 3 worker threads", "[null]") {
+  std::vector<std::vector<float>> frames;
+  for (std::uint32_t threads : {0u, 1u, 3u}) {
+    jobs::JobSystem jobs({.worker_threads = threads});
+    auto device = rhi::create_null_device({.jobs = &jobs});
+    test::FloorFrame frame(*device, jobs);
+    frames.push_back(frame.render(test::kFloorCases[1]));
+  }
+  CHECK(frames[0] == frames[1]);
+  CHECK(frames[0] == frames[2]);
+}
