@@ -32,10 +32,11 @@ struct ListState {
   BufferHandle index_buffer{};
   std::array<BufferHandle, 16> uniform_buffers{};
   std::array<BufferHandle, 16> storage_buffers{};
-  std::array<StorageAccess, 16> storage_access{};
   std::array<TextureHandle, 8> images{};
-  std::array<StorageAccess, 8> image_access{};
-  // Storage bindings made inside the open render pass (bit per slot): what its draws store through.
+  // Writable storage bindings (bit per slot), and those made inside the open render pass: what a
+  // dispatch and a draw store through.
+  std::uint32_t writable_images = 0;
+  std::uint32_t writable_storage_buffers = 0;
   std::uint32_t pass_images = 0;
   std::uint32_t pass_storage_buffers = 0;
 };
@@ -44,6 +45,10 @@ bool attaches(const FramebufferInfo& fb, TextureHandle t) {
   for (std::uint32_t i = 0; i < fb.color_count; ++i)
     if (fb.desc.colors[i].texture == t) return true;
   return fb.desc.depth.texture == t;
+}
+
+void set_bit(std::uint32_t& mask, std::uint32_t bit, bool on) {
+  mask = on ? mask | (1u << bit) : mask & ~(1u << bit);
 }
 
 std::string_view access_name(BarrierFlags f) {
@@ -132,8 +137,8 @@ struct Device::CommandValidator {
   }
   // Every binding a draw or dispatch uses must see earlier stores; then its storage bindings store.
   [[nodiscard]] Status use_bindings(bool draw, bool indexed) {
-    const std::uint32_t image_stores = draw ? st.pass_images : ~0u;
-    const std::uint32_t buffer_stores = draw ? st.pass_storage_buffers : ~0u;
+    const std::uint32_t image_stores = st.writable_images & (draw ? st.pass_images : ~0u);
+    const std::uint32_t buffer_stores = st.writable_storage_buffers & (draw ? st.pass_storage_buffers : ~0u);
     if (!writes.empty()) {
       for (int k = 0; k < static_cast<int>(st.textures.size()); ++k)
         BRUME_TRY(visible(st.textures[k], BarrierFlags::texture_fetch, "texture slot", k));
@@ -149,14 +154,12 @@ struct Device::CommandValidator {
         if (indexed) BRUME_TRY(visible(st.index_buffer, BarrierFlags::vertex_index, "index buffer"));
       }
     }
-    const auto writer = [&] { return fmt::format("'{}'[{}] {}", list_name, index, command_name(*current)); };
+    if ((image_stores | buffer_stores) == 0) return {};
+    const std::string writer = fmt::format("'{}'[{}] {}", list_name, index, command_name(*current));
     for (std::size_t k = 0; k < st.images.size(); ++k)
-      if (st.images[k].valid() && st.image_access[k] != StorageAccess::read_only && (image_stores >> k & 1u) != 0)
-        writes.record(WriteTracker::Kind::texture, st.images[k].index, writer());
+      if ((image_stores >> k & 1u) != 0) writes.record(WriteTracker::Kind::texture, st.images[k].index, writer);
     for (std::size_t k = 0; k < st.storage_buffers.size(); ++k)
-      if (st.storage_buffers[k].valid() && st.storage_access[k] != StorageAccess::read_only &&
-          (buffer_stores >> k & 1u) != 0)
-        writes.record(WriteTracker::Kind::buffer, st.storage_buffers[k].index, writer());
+      if ((buffer_stores >> k & 1u) != 0) writes.record(WriteTracker::Kind::buffer, st.storage_buffers[k].index, writer);
     return {};
   }
 
@@ -239,7 +242,7 @@ struct Device::CommandValidator {
                             dev.caps_.storage_offset_alignment);
     if (!b) return b.error();
     st.storage_buffers[x.slot] = x.buffer;
-    st.storage_access[x.slot] = x.access;
+    set_bit(st.writable_storage_buffers, x.slot, x.access != StorageAccess::read_only);
     if (st.in_pass) st.pass_storage_buffers |= 1u << x.slot;
     return {};
   }
@@ -277,7 +280,7 @@ struct Device::CommandValidator {
       return rhi_error(ErrorCode::texture_region, "{}: mip {} of texture '{}' which has {}", where(), x.mip, t->name,
                        t->mip_levels);
     st.images[x.slot] = x.texture;
-    st.image_access[x.slot] = x.access;
+    set_bit(st.writable_images, x.slot, x.access != StorageAccess::read_only);
     if (st.in_pass) st.pass_images |= 1u << x.slot;
     return {};
   }
