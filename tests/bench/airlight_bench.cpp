@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -220,23 +220,29 @@ void airlight_raymarch_4lights(benchmark::State& state) {
 }
 BENCHMARK(airlight_raymarch_4lights)->Name("airlight/cpu/raymarch/4lights");
 
-// Both paths on the same 64 pixels, alternating inside one loop, so that load from other processes
-// affects both alike; `ratio` = march time / analytic time at the matched count.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Both paths on the same 64 pixels, alternating inside one loop; each timed in this thread's CPU
+// time, which other processes' load (two cores shared with builds) inflates far less than wall time.
+// `ratio` = march time / analytic time at the matched count.
 void airlight_ratio_4lights(benchmark::State& state) {
   const Scene& s = scene();
   const Calibration& cal = calibration();
-  using clock = std::chrono::steady_clock;
   double t_analytic = 0.0, t_march = 0.0;
   for (auto _ : state) {
-    const auto t0 = clock::now();
+    const double t0 = thread_cpu_seconds();
     for (int p = 0; p < kPixels; ++p)
       benchmark::DoNotOptimize(pixel_radiance_tabulated(s.pixels[static_cast<std::size_t>(p)], s.medium, s.lights, s.tables));
-    const auto t1 = clock::now();
+    const double t1 = thread_cpu_seconds();
     for (int p = 0; p < kPixels; ++p)
       benchmark::DoNotOptimize(march_pixel(s.pixels[static_cast<std::size_t>(p)], s.medium, s.lights, cal.matched));
-    const auto t2 = clock::now();
-    t_analytic += std::chrono::duration<double>(t1 - t0).count();
-    t_march += std::chrono::duration<double>(t2 - t1).count();
+    const double t2 = thread_cpu_seconds();
+    t_analytic += t1 - t0;
+    t_march += t2 - t1;
   }
   const double it = static_cast<double>(state.iterations());
   state.counters["analytic_us"] = 1e6 * t_analytic / it;

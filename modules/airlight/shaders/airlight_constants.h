@@ -29,8 +29,11 @@
 // Gauss–Legendre nodes of the well-conditioned fallback (light behind the viewer in dense fog).
 #define BRUME_AIRLIGHT_FALLBACK_NODES 16
 // Below this ratio (G_iso(b_d) − G_iso(b_0)) / G_iso(b_d) the table difference is too cancelled: use the
-// fallback. Measured worst error over 3000 random rays at 512²: 0.05 → 0.86%, 0.10 → 0.66%, 0.25 → 0.14%.
-#define BRUME_AIRLIGHT_CANCEL_RATIO 0.25
+// fallback. Measured worst error over 3000 random rays at 512² with a = sqrt(u/(1+u))
+// (brume-airlight-table-error h): g = 0.9: 0.25 → 0.28%, 0.15 → 0.28%, 0.10 → 0.38%, 0.05 → 0.84%; g = 0:
+// 0.08%, 0.10%, 0.10%, 0.10% (0.10 failed one of airlight_tabulated_test's random rays at 0.66%). 0.15 sends
+// 47% of the bench scene's rays to the fallback instead of 59% (a fallback costs ~3.5 table lookups).
+#define BRUME_AIRLIGHT_CANCEL_RATIO 0.15
 // Fallback rule: exponential map in tan ξ when the ray's decay κt h Δtan ξ exceeds this, else uniform in ξ.
 #define BRUME_AIRLIGHT_FALLBACK_EXPMAP 4.0
 // ... and when the decay length is shorter than the phase term's scale: κt h (1 + tan ξ0) above this.

@@ -74,15 +74,16 @@ float airlight_fallback(AirlightPhaseGpu ph, float h, float t, float r, float kt
   float sum = 0.0;
   if (c1_dw < BRUME_AIRLIGHT_FALLBACK_EXPMAP || c1 * (1.0 + w0) < BRUME_AIRLIGHT_FALLBACK_EXPSCALE) {
     float xi0 = atan(w0);
+    float cos_xi0 = cos(xi0);
     float dxi = 0.5 * dtheta;
     for (int i = 0; i < 16; ++i) {
       float x = i < 8 ? -kAlGlNode[7 - i] : kAlGlNode[i - 8];
       float wgt = i < 8 ? kAlGlWeight[7 - i] : kAlGlWeight[i - 8];
       float off = 0.5 * dxi * (x + 1.0);
-      float xi = xi0 + off;
-      // tan ξ − tan ξ0 without cancellation: sin(ξ − ξ0) / (cos ξ cos ξ0).
-      float dtan = sin(off) / max(cos(xi) * cos(xi0), 1e-30);
-      sum += 0.5 * wgt * exp(-c1 * dtan) * airlight_phase(ph, cos(2.0 * xi));
+      float cos_xi = cos(xi0 + off);
+      // tan ξ − tan ξ0 without cancellation: sin(ξ − ξ0) / (cos ξ cos ξ0); cos 2ξ = 2 cos²ξ − 1.
+      float dtan = sin(off) / max(cos_xi * cos_xi0, 1e-30);
+      sum += 0.5 * wgt * exp(-c1 * dtan) * airlight_phase(ph, 2.0 * cos_xi * cos_xi - 1.0);
     }
     return max(0.0, pre * dxi * sum);
   }

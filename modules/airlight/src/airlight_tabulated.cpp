@@ -62,14 +62,16 @@ float fallback_float(const AirlightPhase& ph, const PhaseWeights& pw, float h, f
   if (c1_dw < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPMAP) ||
       c1 * (1.0f + w0) < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPSCALE)) {
     const float xi0 = std::atan(w0);
+    const float cos_xi0 = std::cos(xi0);
     const float dxi = 0.5f * dtheta;
     for (int i = 0; i < 16; ++i) {
       const float x = i < 8 ? -kGlNode[static_cast<std::size_t>(7 - i)] : kGlNode[static_cast<std::size_t>(i - 8)];
       const float wgt = i < 8 ? kGlWeight[static_cast<std::size_t>(7 - i)] : kGlWeight[static_cast<std::size_t>(i - 8)];
       const float off = 0.5f * dxi * (x + 1.0f);
-      const float xi = xi0 + off;
-      const float dtan = std::sin(off) / std::max(std::cos(xi) * std::cos(xi0), 1e-30f);
-      sum += 0.5f * wgt * std::exp(-c1 * dtan) * phase_float(ph, pw, std::cos(2.0f * xi));
+      const float cos_xi = std::cos(xi0 + off);
+      const float dtan = std::sin(off) / std::max(cos_xi * cos_xi0, 1e-30f);
+      // cos 2ξ = 2 cos²ξ − 1: one cosine per node serves the exponent and the phase.
+      sum += 0.5f * wgt * std::exp(-c1 * dtan) * phase_float(ph, pw, 2.0f * cos_xi * cos_xi - 1.0f);
     }
     return std::max(0.0f, pre * dxi * sum);
   }

@@ -32,12 +32,14 @@ TEST_CASE("Tabulated airlight is within 0.5% of every reference case (isotropic 
   // through the fallback (16-node rule, measured < 1e-3).
   const auto ref = brume::test::load_reference("airlight_point_light.json");
   int n = 0, fallbacks_in_item4 = 0;
+  double worst_ref = 0.0;
   for (const auto& c : ref.at("cases")) {
     const double g = c.at("g");
     const AirlightPhase ph{PhaseMode::kExact, g, 0};
     bool fb = false;
     const double la = airlight_tabulated(ray_of(c), ph, exact_table(g), &fb);
     const double want = c.at("La");
+    if (want > 0.0) worst_ref = std::max(worst_ref, std::abs(la - want) / want);
     INFO("case " << n << ": " << c.dump() << " got " << la << " fallback " << fb);
     CHECK(std::abs(la - want) <= std::max(5e-3 * want, 1e-9));
     // README item 4 (light behind the viewer, κt·dsv >= 5): the table difference cancels there.
@@ -50,6 +52,7 @@ TEST_CASE("Tabulated airlight is within 0.5% of every reference case (isotropic 
   }
   CHECK(n == 338);
   CHECK(fallbacks_in_item4 >= 5);  // the file holds 5 such cases; each must take the fallback
+  WARN("worst relative error over the reference cases " << worst_ref);
 }
 
 TEST_CASE("Legendre-mode tables reproduce the truncated-series airlight at g = 0 to 0.5%", "[null]") {
