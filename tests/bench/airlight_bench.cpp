@@ -234,6 +234,10 @@ void airlight_ratio_4lights(benchmark::State& state) {
   const Calibration& cal = calibration();
   double t_analytic = 0.0, t_march = 0.0;
   for (auto _ : state) {
+    // One untimed pass first: the march evicts the tables (2.4 MB) from the caches, and a frame runs
+    // its pixels back to back with the tables warm, as airlight/cpu/pixel does.
+    for (int p = 0; p < kPixels; ++p)
+      benchmark::DoNotOptimize(pixel_radiance_tabulated(s.pixels[static_cast<std::size_t>(p)], s.medium, s.lights, s.tables));
     const double t0 = thread_cpu_seconds();
     for (int p = 0; p < kPixels; ++p)
       benchmark::DoNotOptimize(pixel_radiance_tabulated(s.pixels[static_cast<std::size_t>(p)], s.medium, s.lights, s.tables));
