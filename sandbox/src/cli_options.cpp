@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cstdlib>
 
+#include "sandbox_error.hpp"
+
 namespace brume::sandbox {
 namespace {
 
@@ -11,13 +13,13 @@ Result<std::uint32_t> parse_u32(const std::string& flag, const std::string& v, s
   std::uint32_t x = 0;
   auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
   if (ec != std::errc{} || p != v.data() + v.size() || x < lo || x > hi)
-    return make_error("{}: expected an integer in [{}, {}], got '{}'", flag, lo, hi, v);
+    return make_error(code(SandboxErrc::usage), "{}: expected an integer in [{}, {}], got '{}'", flag, lo, hi, v);
   return x;
 }
 
 }  // namespace
 
-std::string cli_usage() {
+std::string cli_usage(const std::string& parameters) {
   return R"(usage: brume-sandbox [options]
   --scene NAME|FILE    pavilion, atrium, cathedral, translucent, slime, cloudscape,
                        or a .gltf/.glb file                                [pavilion]
@@ -30,10 +32,15 @@ std::string cli_usage() {
   --dt SECONDS         fixed time step along the camera path               [0.0333]
   --camera-path FILE   camera path JSON (default: the scene's own path)
   --threads N          job-system worker threads                           [2]
-  --exposure X         multiplier of scene radiance before tone mapping    [8]
+  --exposure X         the same as --set view.exposure=X
+  --set NAME=VALUE     set a parameter (repeatable; the list below)
+  --export FILE.glb    write the scene as binary glTF and exit
+  --draco              with --export: compress meshes (KHR_draco_mesh_compression)
   --info               print the scene summary as JSON and exit
   --help               this text
-)";
+
+parameters (--set NAME=VALUE; the window's panels show the same):
+)" + parameters;
 }
 
 Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
@@ -41,7 +48,7 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> Result<std::string> {
-      if (i + 1 >= args.size()) return make_error("{}: missing value", a);
+      if (i + 1 >= args.size()) return make_error(code(SandboxErrc::usage), "{}: missing value", a);
       return args[++i];
     };
     if (a == "--help" || a == "-h") {
@@ -59,7 +66,7 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
       BRUME_TRY(v);
       if (*v == "gl") o.backend = BackendKind::gl;
       else if (*v == "null") o.backend = BackendKind::null;
-      else return make_error("--backend: expected gl or null, got '{}'", *v);
+      else return make_error(code(SandboxErrc::usage), "--backend: expected gl or null, got '{}'", *v);
     } else if (a == "--frames") {
       auto v = value();
       BRUME_TRY(v);
@@ -86,21 +93,30 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
       char* end = nullptr;
       const double d = std::strtod(v->c_str(), &end);
       if (end != v->c_str() + v->size() || !(d > 0.0 && d <= 10.0))
-        return make_error("--dt: expected seconds in (0, 10], got '{}'", *v);
+        return make_error(code(SandboxErrc::usage), "--dt: expected seconds in (0, 10], got '{}'", *v);
       o.dt = d;
     } else if (a == "--exposure") {
       auto v = value();
       BRUME_TRY(v);
-      char* end = nullptr;
-      const double x = std::strtod(v->c_str(), &end);
-      if (end != v->c_str() + v->size() || !(x > 0.0 && x <= 1e6))
-        return make_error("--exposure: expected a number in (0, 1e6], got '{}'", *v);
-      o.exposure = static_cast<float>(x);
+      o.sets.push_back({"view.exposure", *v});
+    } else if (a == "--set") {
+      auto v = value();
+      BRUME_TRY(v);
+      auto assignment = parse_assignment(*v);
+      BRUME_TRY(assignment);
+      o.sets.push_back(std::move(assignment).value());
+    } else if (a == "--export") {
+      auto v = value();
+      BRUME_TRY(v);
+      if (v->empty()) return make_error(code(SandboxErrc::usage), "--export: expected a file name");
+      o.export_file = *v;
+    } else if (a == "--draco") {
+      o.draco = true;
     } else if (a == "--size") {
       auto v = value();
       BRUME_TRY(v);
       const auto x = v->find('x');
-      if (x == std::string::npos) return make_error("--size: expected WxH, got '{}'", *v);
+      if (x == std::string::npos) return make_error(code(SandboxErrc::usage), "--size: expected WxH, got '{}'", *v);
       auto w = parse_u32(a, v->substr(0, x), 16, 8192);
       BRUME_TRY(w);
       auto h = parse_u32(a, v->substr(x + 1), 16, 8192);
@@ -108,9 +124,10 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
       o.width = *w;
       o.height = *h;
     } else {
-      return make_error("unknown option '{}' (see --help)", a);
+      return make_error(code(SandboxErrc::usage), "unknown option '{}' (see --help)", a);
     }
   }
+  if (o.draco && o.export_file.empty()) return make_error(code(SandboxErrc::usage), "--draco: only with --export FILE.glb");
   return o;
 }
 

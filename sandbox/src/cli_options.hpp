@@ -1,4 +1,4 @@
-// The sandbox's command line: what to render, how, and where the capture goes.
+// The sandbox's command line: what to render, how, where the capture goes, and --set values.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "brume/base/error.hpp"
+#include "parameter_catalog.hpp"
 
 namespace brume::sandbox {
 
@@ -24,12 +25,17 @@ struct CliOptions {
   double dt = 1.0 / 30.0;              // fixed time step along the camera path, seconds
   std::string camera_path;             // JSON file; empty = the scene's default path
   std::uint32_t threads = 2;           // worker threads of the job system
-  float exposure = 8.0f;               // display multiplier of scene radiance (W/(sr m^2))
+  // --set NAME=VALUE in command-line order (--exposure X is view.exposure=X); checked against
+  // the parameter catalogue after parsing, applied once the scene is loaded.
+  std::vector<ParameterAssignment> sets;
+  std::string export_file;             // write the scene as .glb and exit
+  bool draco = false;                  // --export with KHR_draco_mesh_compression
   bool help = false;
 };
 
-// Parses argv; an unknown flag or a bad value gives an Error naming it.
+// Parses argv; an unknown flag or a bad value gives an Error naming it (code SandboxErrc::usage).
 Result<CliOptions> parse_cli(const std::vector<std::string>& args);
-std::string cli_usage();
+// The flags, then `parameters` (the --set list, from parameter_help()).
+std::string cli_usage(const std::string& parameters);
 
 }  // namespace brume::sandbox

@@ -1,4 +1,4 @@
-// The capture loop: frame i at path time start + i·dt (from the integer step, never accumulated).
+// The capture loop: render, read back or hash, and hand each frame's timings on once final.
 #include "headless_capture.hpp"
 
 #include <chrono>
@@ -9,80 +9,104 @@
 
 #include "canvas.hpp"
 #include "progress_bar.hpp"
-#include "timing_log.hpp"
+#include "sandbox_error.hpp"
 
 namespace brume::sandbox {
 
-Status run_capture(const CliOptions& o, SandboxSession& session, rhi::NullDevice* null_device,
-                   const std::string& renderer_name) {
-  using Clock = std::chrono::steady_clock;
-  const std::uint32_t frames =
-      o.frames ? *o.frames : static_cast<std::uint32_t>(std::floor(session.path_duration_s() / o.dt)) + 1;
+Result<std::unique_ptr<Capture>> Capture::start(const CliOptions& o, SandboxSession& session,
+                                                rhi::NullDevice* null_device, std::string renderer_name) {
+  auto c = std::unique_ptr<Capture>(new Capture(o, session));
+  c->null_device_ = null_device;
+  c->frames_ = o.frames ? *o.frames : static_cast<std::uint32_t>(std::floor(session.path_duration_s() / o.dt)) + 1;
+  c->info_ = CaptureInfo{o.scene, null_device ? "null" : "gl", std::move(renderer_name), o.width, o.height, o.dt};
   if (!o.out_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.out_dir, ec);
-    if (ec) return make_error("--out {}: cannot create the directory: {}", o.out_dir, ec.message());
+    if (ec) return make_error(SandboxErrc::io, "--out {}: cannot create the directory: {}", o.out_dir, ec.message());
+    BRUME_TRY(c->log_.open_report(o.out_dir + "/report.json", c->info_));
   }
-  render::Renderer& renderer = session.renderer();
-  std::vector<FrameTiming> timing_frames;
-  std::uint64_t first_graph_frame = 0;
-  // The graph keeps kTimingFrames frames of timings and fills GPU times a frame or two late:
-  // refresh the recent frames' pass times after every frame.
-  auto refresh_pass_times = [&](std::uint32_t upto) {
-    const std::uint32_t from = upto >= graph::FrameGraph::kTimingFrames ? upto - graph::FrameGraph::kTimingFrames + 1 : 0;
-    for (std::uint32_t j = from; j <= upto; ++j) {
-      if (const graph::FrameTimings* gt = renderer.timings(first_graph_frame + j)) {
-        timing_frames[j].passes.clear();
-        for (const auto& p : gt->passes) timing_frames[j].passes.push_back({p.name, p.cpu_ms, p.gpu_ms});
-      }
-    }
-  };
+  return c;
+}
 
-  ProgressBar progress(frames);
-  const double start = session.path().path().start_time_s();
-  for (std::uint32_t i = 0; i < frames; ++i) {
-    const auto t0 = Clock::now();
-    const double t = start + o.dt * i;
-    BRUME_TRY(session.render_frame(i, t));
-    if (i == 0) first_graph_frame = renderer.graph().frame();
-    FrameTiming ft;
-    ft.index = i;
-    ft.time_s = t;
-    if (null_device != nullptr) {
-      ft.trace_hash = fmt::format("{:016x}", null_device->trace_hash());
-      null_device->clear_trace();
-    } else if (!o.out_dir.empty()) {
-      auto pixels = renderer.read_output_rgba8();
-      BRUME_TRY(pixels);
-      BRUME_TRY(write_png_rgba8(fmt::format("{}/frame_{:04d}.png", o.out_dir, i), static_cast<int>(o.width),
-                                static_cast<int>(o.height), pixels->data()));
+// The graph keeps kTimingFrames frames of timings and fills GPU times a frame or two late.
+void Capture::refresh_pending() {
+  render::Renderer& renderer = session_.renderer();
+  for (FrameTiming& ft : pending_) {
+    if (const graph::FrameTimings* gt = renderer.timings(first_graph_frame_ + ft.index)) {
+      ft.passes.clear();
+      for (const auto& p : gt->passes) ft.passes.push_back({p.name, p.cpu_ms, p.gpu_ms});
     }
-    ft.frame_cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    timing_frames.push_back(std::move(ft));
-    refresh_pass_times(i);
-    progress.update(i + 1);
   }
-  progress.finish();
+}
 
+Status Capture::frame(std::uint32_t i) {
+  using Clock = std::chrono::steady_clock;
+  render::Renderer& renderer = session_.renderer();
+  const auto t0 = Clock::now();
+  // Past the path's end the capture starts the path again, as the window does.
+  const double d = session_.path_duration_s();
+  double offset = options_.dt * i;
+  if (d > 0.0 && offset > d) offset = std::fmod(offset, d);
+  const double t = session_.path().path().start_time_s() + offset;
+  BRUME_TRY(session_.render_frame(i, t));
+  if (i == 0) first_graph_frame_ = renderer.graph().frame();
+  FrameTiming ft;
+  ft.index = i;
+  ft.time_s = t;
+  if (null_device_ != nullptr) {
+    ft.trace_hash = fmt::format("{:016x}", null_device_->trace_hash());
+    null_device_->clear_trace();
+  } else if (!options_.out_dir.empty()) {
+    auto pixels = renderer.read_output_rgba8();
+    BRUME_TRY(pixels);
+    BRUME_TRY(write_png_rgba8(fmt::format("{}/frame_{:04d}.png", options_.out_dir, i), static_cast<int>(options_.width),
+                              static_cast<int>(options_.height), pixels->data()));
+  }
+  ft.frame_cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  pending_.push_back(std::move(ft));
+  refresh_pending();
+  // The oldest record is final once the graph no longer keeps its frame's timings.
+  while (pending_.size() >= graph::FrameGraph::kTimingFrames) {
+    BRUME_TRY(log_.add(pending_.front()));
+    pending_.pop_front();
+  }
+  return {};
+}
+
+Status Capture::finish() {
+  refresh_pending();
+  for (const FrameTiming& ft : pending_) BRUME_TRY(log_.add(ft));
+  pending_.clear();
+  const CliOptions& o = options_;
   if (o.out_dir.empty()) return {};
-  TimingLog log;
-  for (auto& f : timing_frames) log.add(f);
-  const CaptureInfo info{o.scene, null_device ? "null" : "gl", renderer_name, o.width, o.height, o.dt};
-  BRUME_TRY(log.write_report(o.out_dir + "/report.json", info));
-  BRUME_TRY(log.write_plot(o.out_dir + "/frame_times.png", info));
+  BRUME_TRY(log_.close_report());
+  BRUME_TRY(log_.write_plot(o.out_dir + "/frame_times.png", info_));
   {
     // The last frame's compiled graph, for `dot -Tpng frame_graph.dot` (culled passes dashed).
     std::ofstream dot(o.out_dir + "/frame_graph.dot");
-    dot << renderer.graph().to_dot();
-    if (!dot) return make_error("{}/frame_graph.dot: write failed", o.out_dir);
+    dot << session_.renderer().graph().to_dot();
+    if (!dot) return make_error(SandboxErrc::io, "{}/frame_graph.dot: write failed", o.out_dir);
   }
-  std::printf("brume-sandbox: %u frames of '%s' on %s at %ux%u -> %s/ (%sreport.json, frame_times.png, frame_graph.dot)\n", frames,
-              o.scene.c_str(), renderer_name.c_str(), o.width, o.height, o.out_dir.c_str(),
-              null_device ? "" : "frame_NNNN.png, ");
-  for (const auto& m : log.mean_per_pass(2))
+  std::printf("brume-sandbox: %zu frames of '%s' on %s at %ux%u -> %s/ (%sreport.json, frame_times.png, frame_graph.dot)\n",
+              log_.frames_added(), o.scene.c_str(), info_.renderer.c_str(), o.width, o.height, o.out_dir.c_str(),
+              null_device_ ? "" : "frame_NNNN.png, ");
+  for (const auto& m : log_.mean_per_pass())
     std::printf("  %-22s cpu %7.3f ms   gpu %s\n", m.name.c_str(), m.cpu_ms,
                 m.gpu_ms ? fmt::format("{:8.3f} ms", *m.gpu_ms).c_str() : "     n/a");
   return {};
+}
+
+Status run_capture(const CliOptions& o, SandboxSession& session, rhi::NullDevice* null_device,
+                   const std::string& renderer_name) {
+  auto capture = Capture::start(o, session, null_device, renderer_name);
+  BRUME_TRY(capture);
+  ProgressBar progress((*capture)->frame_count());
+  for (std::uint32_t i = 0; i < (*capture)->frame_count(); ++i) {
+    BRUME_TRY((*capture)->frame(i));
+    progress.update(i + 1);
+  }
+  progress.finish();
+  return (*capture)->finish();
 }
 
 }  // namespace brume::sandbox

@@ -1,11 +1,14 @@
-// add_sandbox_modules: the technique modules the sandbox enables, in the order their passes run.
+// make_sandbox_modules: the technique modules the sandbox enables, in the order their passes run.
 #pragma once
 
-#include "brume/base/error.hpp"
-#include "brume/render/renderer.hpp"
+#include <memory>
+#include <vector>
+
+#include "brume/render/render_module.hpp"
 
 namespace brume::sandbox {
 
-[[nodiscard]] Status add_sandbox_modules(render::Renderer& renderer);
+// New, not yet initialised modules (cheap: init() does the GPU work).
+[[nodiscard]] std::vector<std::unique_ptr<render::RenderModule>> make_sandbox_modules();
 
 }  // namespace brume::sandbox

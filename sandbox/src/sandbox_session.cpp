@@ -5,12 +5,19 @@
 #include "brume/render/extract.hpp"
 #include "brume/scene/camera_path_json.hpp"
 #include "module_setup.hpp"
+#include "sandbox_parameters.hpp"
 #include "scene_catalog.hpp"
 
 namespace brume::sandbox {
 
 Result<std::unique_ptr<SandboxSession>> SandboxSession::create(const CliOptions& o, rhi::Device& device,
                                                               jobs::JobSystem& jobs) {
+  return create(o, device, jobs, make_sandbox_modules());
+}
+
+Result<std::unique_ptr<SandboxSession>> SandboxSession::create(
+    const CliOptions& o, rhi::Device& device, jobs::JobSystem& jobs,
+    std::vector<std::unique_ptr<render::RenderModule>> modules) {
   auto s = std::unique_ptr<SandboxSession>(new SandboxSession());
   s->options_ = o;
   s->device_ = &device;
@@ -26,10 +33,19 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(const CliOptions&
   BRUME_TRY(inst);
   s->instance_ = std::move(inst).value();
   auto renderer = render::Renderer::create(device, jobs, s->gpu_,
-                                           {.width = o.width, .height = o.height, .exposure = o.exposure});
+                                           {.width = o.width, .height = o.height, .exposure = s->settings_.exposure});
   BRUME_TRY(renderer);
   s->renderer_ = std::move(renderer).value();
-  BRUME_TRY(add_sandbox_modules(*s->renderer_));
+  std::vector<render::RenderModule*> module_list;
+  for (auto& m : modules) {
+    module_list.push_back(m.get());
+    BRUME_TRY(s->renderer_->add_module(std::move(m)));
+  }
+  SandboxSession* self = s.get();
+  auto catalog = make_sandbox_catalog(s->settings_, [self] { return self->medium(); }, o.scene, module_list);
+  BRUME_TRY(catalog);
+  s->parameters_ = std::move(catalog).value();
+  BRUME_TRY(s->parameters_.apply(o.sets));
   std::size_t point = 0, other = 0;
   for (const auto& l : s->scene_.lights) (std::holds_alternative<scene::PointLight>(l.value) ? point : other) += 1;
   if (other > 0)
@@ -47,6 +63,13 @@ double SandboxSession::path_duration_s() const {
   return sampler_->path().end_time_s() - sampler_->path().start_time_s();
 }
 
+scene::ParticipatingMedium* SandboxSession::medium() {
+  // instance_.media also holds the scene's LPV and cloud volumes.
+  for (ecs::Entity e : instance_.media)
+    if (auto* m = registry_.try_get<scene::ParticipatingMedium>(e)) return m;
+  return nullptr;
+}
+
 CameraPose SandboxSession::path_pose(double time_s) const {
   const scene::CameraSample s = sampler_->sample(time_s);
   return {s.position_m, s.orientation, s.vertical_fov_rad};
@@ -60,6 +83,9 @@ Status SandboxSession::render_frame(std::uint64_t index, double time_s, const st
   tr.translation_m = glm::vec3(p.position_m);
   tr.rotation = glm::quat(p.orientation);
   registry_.get<scene::Camera>(camera).vertical_fov_rad = static_cast<float>(p.vertical_fov_rad);
+  renderer_->set_exposure(settings_.exposure);
+  renderer_->set_wireframe(settings_.wireframe);
+  for (const ModuleSwitch& m : settings_.modules) renderer_->set_module_enabled(m.module, m.enabled);
   BRUME_TRY(render::update_world_transforms(registry_));
   BRUME_TRY(render::extract_frame(registry_, {camera, renderer_->width(), renderer_->height(), index, time_s}, view_));
   return renderer_->render(registry_, view_);

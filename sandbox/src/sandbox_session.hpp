@@ -16,6 +16,8 @@
 #include "brume/scene/camera_path_sampler.hpp"
 #include "brume/scene/scene_data.hpp"
 #include "cli_options.hpp"
+#include "parameter_catalog.hpp"
+#include "sandbox_settings.hpp"
 
 namespace brume::sandbox {
 
@@ -27,9 +29,13 @@ struct CameraPose {
 
 class SandboxSession {
  public:
-  // Loads the scene and the camera path; uploads to `device`; adds the sandbox's modules.
+  // Loads the scene and the camera path; uploads to `device`; adds `modules` (the sandbox's
+  // by default) and applies the options' --set values.
   static Result<std::unique_ptr<SandboxSession>> create(const CliOptions& options, rhi::Device& device,
                                                         jobs::JobSystem& jobs);
+  static Result<std::unique_ptr<SandboxSession>> create(const CliOptions& options, rhi::Device& device,
+                                                        jobs::JobSystem& jobs,
+                                                        std::vector<std::unique_ptr<render::RenderModule>> modules);
   ~SandboxSession();
 
   // Renders one frame with the camera at `pose` (the path's pose at time_s when absent).
@@ -43,6 +49,11 @@ class SandboxSession {
   [[nodiscard]] const render::SceneInstance& instance() const { return instance_; }
   [[nodiscard]] const scene::SceneData& scene() const { return scene_; }
   [[nodiscard]] const render::FrameView& frame_view() const { return view_; }
+  // Every parameter of the panels and --set; changes reach the renderer at the next frame.
+  [[nodiscard]] ParameterCatalog& parameters() { return parameters_; }
+  [[nodiscard]] const SandboxSettings& settings() const { return settings_; }
+  // The medium the panels edit (the scene's first), nullptr when it has none.
+  [[nodiscard]] scene::ParticipatingMedium* medium();
 
  private:
   SandboxSession() = default;
@@ -56,6 +67,8 @@ class SandboxSession {
   render::SceneInstance instance_;
   std::unique_ptr<render::Renderer> renderer_;
   render::FrameView view_;
+  SandboxSettings settings_;
+  ParameterCatalog parameters_;
 };
 
 }  // namespace brume::sandbox

@@ -14,6 +14,7 @@
 #include "brume/scene/pavilion.hpp"
 #include "brume/scene/slime.hpp"
 #include "brume/scene/translucent_scene.hpp"
+#include "sandbox_error.hpp"
 
 namespace brume::sandbox {
 
@@ -60,7 +61,7 @@ Result<scene::SceneData> load_scene(const std::string& name_or_file, std::uint64
   if (p.extension() == ".gltf" || p.extension() == ".glb") return assets::load_gltf(p);
   std::string known;
   for (auto n : procedural_scene_names()) known += (known.empty() ? "" : ", ") + std::string(n);
-  return make_error("unknown scene '{}' (procedural scenes: {}; or give a .gltf/.glb file)", name_or_file, known);
+  return make_error(SandboxErrc::unknown_scene, "unknown scene '{}' (procedural scenes: {}; or give a .gltf/.glb file)", name_or_file, known);
 }
 
 Result<scene::CameraPath> default_camera_path(const std::string& name_or_file, const scene::SceneData& s) {

@@ -1,15 +1,14 @@
-// report.json writing and the stacked frame-time plot, drawn with the sandbox's own Canvas.
+// report.json streaming, running means, and the stacked frame-time plot drawn with the figure kit's Canvas.
 #include "timing_log.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "canvas.hpp"
+#include "sandbox_error.hpp"
 
 namespace brume::sandbox {
 namespace {
@@ -22,101 +21,144 @@ constexpr Rgba8 kPalette[] = {{230, 159, 0, 255},  {86, 180, 233, 255}, {0, 158,
 
 double plotted_ms(const PassTiming& p) { return p.gpu_ms ? *p.gpu_ms : p.cpu_ms; }
 
-std::vector<std::string> pass_names(const std::vector<FrameTiming>& frames) {
-  std::vector<std::string> names;
-  for (const auto& f : frames)
-    for (const auto& p : f.passes)
-      if (std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
-  return names;
+double total_ms(const FrameTiming& f) {
+  double t = 0.0;
+  for (const auto& p : f.passes) t += plotted_ms(p);
+  return t;
+}
+
+nlohmann::json frame_json(const FrameTiming& f) {
+  nlohmann::json jf;
+  jf["index"] = f.index;
+  jf["time_s"] = f.time_s;
+  jf["frame_cpu_ms"] = f.frame_cpu_ms;
+  if (f.trace_hash) jf["trace_hash"] = *f.trace_hash;
+  nlohmann::json passes = nlohmann::json::array();
+  for (const auto& p : f.passes) {
+    nlohmann::json jp{{"name", p.name}, {"cpu_ms", p.cpu_ms}};
+    jp["gpu_ms"] = p.gpu_ms ? nlohmann::json(*p.gpu_ms) : nlohmann::json(nullptr);
+    passes.push_back(jp);
+  }
+  jf["passes"] = passes;
+  return jf;
 }
 
 }  // namespace
 
-std::vector<PassTiming> TimingLog::mean_per_pass(std::size_t skip_first) const {
-  std::vector<PassTiming> out;
-  for (const auto& name : pass_names(frames_)) {
-    PassTiming m{name, 0.0, std::nullopt};
-    double gpu = 0.0;
-    std::size_t n = 0, ngpu = 0;
-    for (std::size_t i = std::min(skip_first, frames_.size() > 1 ? frames_.size() - 1 : 0); i < frames_.size(); ++i) {
-      for (const auto& p : frames_[i].passes) {
-        if (p.name != name) continue;
-        m.cpu_ms += p.cpu_ms;
-        ++n;
-        if (p.gpu_ms) {
-          gpu += *p.gpu_ms;
-          ++ngpu;
-        }
-      }
-    }
-    if (n) m.cpu_ms /= static_cast<double>(n);
-    if (ngpu) m.gpu_ms = gpu / static_cast<double>(ngpu);
-    out.push_back(m);
-  }
-  return out;
+TimingLog::TimingLog(std::size_t skip_first, std::size_t max_plot_frames)
+    : skip_first_(skip_first), max_plot_frames_(std::max<std::size_t>(max_plot_frames, 2)) {
+  // One more than the cap: the series briefly holds it before thinning.
+  plot_.reserve(max_plot_frames_ + 1);
 }
 
-Status TimingLog::write_report(const std::string& path, const CaptureInfo& info) const {
-  nlohmann::json j;
-  j["scene"] = info.scene;
-  j["backend"] = info.backend;
-  j["renderer"] = info.renderer;
-  j["resolution"] = {info.width, info.height};
-  j["dt_s"] = info.dt;
-  nlohmann::json frames = nlohmann::json::array();
-  for (const auto& f : frames_) {
-    nlohmann::json jf;
-    jf["index"] = f.index;
-    jf["time_s"] = f.time_s;
-    jf["frame_cpu_ms"] = f.frame_cpu_ms;
-    if (f.trace_hash) jf["trace_hash"] = *f.trace_hash;
-    nlohmann::json passes = nlohmann::json::array();
-    for (const auto& p : f.passes) {
-      nlohmann::json jp{{"name", p.name}, {"cpu_ms", p.cpu_ms}};
-      jp["gpu_ms"] = p.gpu_ms ? nlohmann::json(*p.gpu_ms) : nlohmann::json(nullptr);
-      passes.push_back(jp);
-    }
-    jf["passes"] = passes;
-    frames.push_back(jf);
+TimingLog::~TimingLog() {
+  if (!report_.is_open()) return;
+  report_.close();
+  std::error_code ec;
+  std::filesystem::remove(report_path_ + ".tmp", ec);
+}
+
+Status TimingLog::open_report(const std::string& path, const CaptureInfo& info) {
+  report_path_ = path;
+  report_.open(path + ".tmp", std::ios::trunc);
+  if (!report_) return make_error(SandboxErrc::io, "{}: cannot open {}.tmp for writing", path, path);
+  // The same document nlohmann would write for the whole capture, with the frames one per line
+  // so that they can be written as they become final.
+  report_ << "{\n"
+          << "  \"backend\": " << nlohmann::json(info.backend).dump() << ",\n"
+          << "  \"dt_s\": " << nlohmann::json(info.dt).dump() << ",\n"
+          << "  \"renderer\": " << nlohmann::json(info.renderer).dump() << ",\n"
+          << "  \"resolution\": " << nlohmann::json({info.width, info.height}).dump() << ",\n"
+          << "  \"scene\": " << nlohmann::json(info.scene).dump() << ",\n"
+          << "  \"frames\": [";
+  first_report_frame_ = true;
+  if (!report_) return make_error(SandboxErrc::io, "{}: write failed", path);
+  return {};
+}
+
+Status TimingLog::add(const FrameTiming& f) {
+  if (report_.is_open()) {
+    report_ << (first_report_frame_ ? "\n    " : ",\n    ") << frame_json(f).dump();
+    first_report_frame_ = false;
+    if (!report_) return make_error(SandboxErrc::io, "{}: write failed at frame {}", report_path_, f.index);
   }
-  j["frames"] = frames;
+  for (const auto& p : f.passes) {
+    auto it = std::find_if(sums_.begin(), sums_.end(), [&](const PassSums& s) { return s.name == p.name; });
+    if (it == sums_.end()) it = sums_.insert(sums_.end(), PassSums{p.name});
+    if (frames_added_ < skip_first_) continue;
+    it->cpu_ms += p.cpu_ms;
+    ++it->n;
+    if (p.gpu_ms) {
+      it->gpu_ms += *p.gpu_ms;
+      ++it->n_gpu;
+    }
+  }
+  if (frames_added_ < skip_first_) early_.push_back(f);
+
+  const double total = total_ms(f);
+  max_total_all_ms_ = std::max(max_total_all_ms_, total);
+  if (frames_added_ >= skip_first_) max_total_steady_ms_ = std::max(max_total_steady_ms_, total);
+  if (f.index % plot_stride_ == 0) {
+    plot_.push_back(PlotFrame{f.index, f.passes, total});
+    if (plot_.size() > max_plot_frames_) {
+      // Keep every other frame and double the stride: the series stays evenly spaced.
+      plot_stride_ *= 2;
+      std::erase_if(plot_, [&](const PlotFrame& p) { return p.index % plot_stride_ != 0; });
+    }
+  }
+  ++frames_added_;
+  return {};
+}
+
+Status TimingLog::close_report() {
+  if (!report_.is_open()) return {};
   nlohmann::json summary = nlohmann::json::array();
-  for (const auto& m : mean_per_pass(2)) {
+  for (const auto& m : mean_per_pass()) {
     nlohmann::json jm{{"name", m.name}, {"mean_cpu_ms", m.cpu_ms}};
     jm["mean_gpu_ms"] = m.gpu_ms ? nlohmann::json(*m.gpu_ms) : nlohmann::json(nullptr);
     summary.push_back(jm);
   }
-  j["mean_per_pass_after_2_frames"] = summary;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) return make_error("{}: cannot open for writing", path);
-    out << j.dump(2) << "\n";
-    if (!out) return make_error("{}: write failed", path);
-  }
+  report_ << (first_report_frame_ ? "],\n" : "\n  ],\n") << "  \"mean_per_pass_after_2_frames\": " << summary.dump()
+          << "\n}\n";
+  report_.close();
+  if (!report_) return make_error(SandboxErrc::io, "{}: write failed", report_path_);
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return make_error("{}: cannot move {} into place: {}", path, tmp, ec.message());
+  std::filesystem::rename(report_path_ + ".tmp", report_path_, ec);
+  if (ec) return make_error(SandboxErrc::io, "{}: cannot move {}.tmp into place: {}", report_path_, report_path_, ec.message());
   return {};
+}
+
+std::vector<PassTiming> TimingLog::mean_per_pass() const {
+  std::vector<PassTiming> out;
+  // Too few frames to skip the first ones: the last frame stands for the mean.
+  const FrameTiming* only = frames_added_ > 0 && frames_added_ <= skip_first_ ? &early_.back() : nullptr;
+  for (const PassSums& s : sums_) {
+    PassTiming m{s.name, 0.0, std::nullopt};
+    if (only != nullptr) {
+      for (const auto& p : only->passes) {
+        if (p.name != s.name) continue;
+        m.cpu_ms = p.cpu_ms;
+        m.gpu_ms = p.gpu_ms;
+      }
+    } else {
+      if (s.n) m.cpu_ms = s.cpu_ms / static_cast<double>(s.n);
+      if (s.n_gpu) m.gpu_ms = s.gpu_ms / static_cast<double>(s.n_gpu);
+    }
+    out.push_back(m);
+  }
+  return out;
 }
 
 Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) const {
   constexpr int kW = 960, kH = 480, kLeft = 70, kRight = 220, kTop = 40, kBottom = 50;
   const Rgba8 bg{24, 26, 30, 255}, axis{200, 200, 200, 255}, grid{55, 58, 64, 255}, text{230, 230, 230, 255};
   Canvas c(kW, kH, bg);
-  const auto names = pass_names(frames_);
   const int pw = kW - kLeft - kRight, ph = kH - kTop - kBottom;
+  const std::size_t n = frames_added_;
 
-  // The first frames pay for shader compiles and table uploads; scaling the axis to them would
-  // flatten the rest, so the axis covers the steady frames and taller bars are clipped and marked.
-  std::vector<double> totals;
-  for (const auto& f : frames_) {
-    double t = 0.0;
-    for (const auto& p : f.passes) t += plotted_ms(p);
-    totals.push_back(t);
-  }
-  double max_total = 0.0;
-  for (std::size_t i = totals.size() > 4 ? 2 : 0; i < totals.size(); ++i) max_total = std::max(max_total, totals[i]);
+  // Scaling the axis to the first frames would flatten the rest, so the axis covers the steady
+  // frames and taller bars are clipped and marked.
+  const double max_total = n > skip_first_ + 2 ? max_total_steady_ms_ : max_total_all_ms_;
   // Round the axis up to 1, 2 or 5 × 10^k so the tick labels are readable.
   double top = 1e-3;
   while (top < max_total) {
@@ -125,7 +167,7 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
       if (top >= max_total) break;
     }
   }
-  const bool any_gpu = std::any_of(frames_.begin(), frames_.end(), [](const FrameTiming& f) {
+  const bool any_gpu = std::any_of(plot_.begin(), plot_.end(), [](const PlotFrame& f) {
     return std::any_of(f.passes.begin(), f.passes.end(), [](const PassTiming& p) { return p.gpu_ms.has_value(); });
   });
   c.draw_text(kLeft, 12, fmt::format("{} / {} / {}x{} - {} time per pass (ms), stacked", info.scene,
@@ -137,21 +179,21 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
     const std::string label = fmt::format("{:.2f}", top * i / 4.0);
     c.draw_text(kLeft - 6 - Canvas::text_width(label), y - 3, label, axis);
   }
-  const std::size_t n = frames_.size();
-  if (n > 0) {
+  if (!plot_.empty()) {
     for (int x = 0; x < pw; ++x) {
       const std::size_t fi = std::min(n - 1, static_cast<std::size_t>(static_cast<double>(x) / pw * static_cast<double>(n)));
+      const PlotFrame& f = plot_[std::min(plot_.size() - 1, fi / plot_stride_)];
       double acc = 0.0;
-      for (std::size_t k = 0; k < names.size(); ++k) {
+      for (std::size_t k = 0; k < sums_.size(); ++k) {
         double v = 0.0;
-        for (const auto& p : frames_[fi].passes)
-          if (p.name == names[k]) v += plotted_ms(p);
+        for (const auto& p : f.passes)
+          if (p.name == sums_[k].name) v += plotted_ms(p);
         const int y0 = kTop + ph - static_cast<int>(acc / top * ph);
         acc += v;
         const int y1 = kTop + ph - static_cast<int>(acc / top * ph);
         c.fill_rect(kLeft + x, std::max(y1, kTop), kLeft + x + 1, std::max(y0, kTop), kPalette[k % std::size(kPalette)]);
       }
-      if (totals[fi] > top) c.fill_rect(kLeft + x, kTop - 4, kLeft + x + 1, kTop, Rgba8{255, 60, 60, 255});
+      if (f.total_ms > top) c.fill_rect(kLeft + x, kTop - 4, kLeft + x + 1, kTop, Rgba8{255, 60, 60, 255});
     }
   }
   c.vline(kLeft, kTop, kTop + ph + 1, axis);
@@ -160,19 +202,21 @@ Status TimingLog::write_plot(const std::string& path, const CaptureInfo& info) c
   const std::string last = fmt::format("frame {}", n ? n - 1 : 0);
   c.draw_text(kLeft + pw - Canvas::text_width(last), kTop + ph + 10, last, axis);
   c.draw_text(kLeft + pw / 2 - 60, kTop + ph + 28, "along the camera path", axis);
-  for (std::size_t i = 0; i < totals.size(); ++i) {
-    if (totals[i] > top) {
-      c.draw_text(kLeft + 8, kTop + 6, fmt::format("red marks: clipped (frame {} took {:.0f} ms)", i, totals[i]),
+  // Only frames before the steady range can exceed the axis, and those are kept whole.
+  for (const FrameTiming& f : early_) {
+    const double t = total_ms(f);
+    if (t > top) {
+      c.draw_text(kLeft + 8, kTop + 6, fmt::format("red marks: clipped (frame {} took {:.0f} ms)", f.index, t),
                   Rgba8{255, 90, 90, 255});
       break;
     }
   }
-  const auto means = mean_per_pass(2);
-  for (std::size_t k = 0; k < names.size(); ++k) {
+  const auto means = mean_per_pass();
+  for (std::size_t k = 0; k < sums_.size(); ++k) {
     const int y = kTop + static_cast<int>(k) * 18;
     c.fill_rect(kLeft + pw + 14, y, kLeft + pw + 26, y + 10, kPalette[k % std::size(kPalette)]);
     const double mean = means[k].gpu_ms ? *means[k].gpu_ms : means[k].cpu_ms;
-    c.draw_text(kLeft + pw + 32, y + 2, fmt::format("{} {:.2f}", names[k], mean), text);
+    c.draw_text(kLeft + pw + 32, y + 2, fmt::format("{} {:.2f}", sums_[k].name, mean), text);
   }
   return c.write_png(path);
 }

@@ -1,7 +1,11 @@
-// TimingLog: per-frame, per-pass CPU and GPU times of a capture, written as report.json and plotted.
+// TimingLog: per-frame, per-pass CPU and GPU times of a capture, streamed to report.json as each
+// frame becomes final, summarised as means per pass and plotted. What it keeps in memory is
+// bounded whatever the capture's length: running sums, the first frames, and a plot series
+// thinned to at most `max_plot_frames` evenly spaced frames.
 #pragma once
 
 #include <cstdint>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,18 +38,56 @@ struct CaptureInfo {
 
 class TimingLog {
  public:
-  void add(FrameTiming frame) { frames_.push_back(std::move(frame)); }
-  [[nodiscard]] const std::vector<FrameTiming>& frames() const { return frames_; }
+  // Means leave out the first `skip_first` frames (they pay for shader compiles and uploads).
+  explicit TimingLog(std::size_t skip_first = 2, std::size_t max_plot_frames = 1024);
+  // A report never closed (a failed capture) is removed rather than left half-written.
+  ~TimingLog();
+  TimingLog(const TimingLog&) = delete;
+  TimingLog& operator=(const TimingLog&) = delete;
 
-  // Mean per pass over the frames after `skip_first` (the first frames pay for shader compiles).
-  [[nodiscard]] std::vector<PassTiming> mean_per_pass(std::size_t skip_first) const;
+  // Starts report.json at `path` (written as path.tmp, moved into place by close_report()).
+  [[nodiscard]] Status open_report(const std::string& path, const CaptureInfo& info);
+  // A final frame (its GPU times in): into the report, the sums and the plot series. Frames
+  // come in index order, 0, 1, 2, ...
+  [[nodiscard]] Status add(const FrameTiming& frame);
+  // Writes the summary and moves the report into place.
+  [[nodiscard]] Status close_report();
 
-  [[nodiscard]] Status write_report(const std::string& path, const CaptureInfo& info) const;
+  // Per pass, in order of first appearance: the mean over the frames after `skip_first` (over
+  // the last frame alone when there are no more).
+  [[nodiscard]] std::vector<PassTiming> mean_per_pass() const;
+  [[nodiscard]] std::size_t frames_added() const { return frames_added_; }
+  // Frames held in memory (first frames + plot series): at most skip_first + max_plot_frames.
+  [[nodiscard]] std::size_t retained_frames() const { return early_.size() + plot_.size(); }
+
   // A stacked area plot of GPU time per pass (CPU time where there is no GPU time) along the path.
   [[nodiscard]] Status write_plot(const std::string& path, const CaptureInfo& info) const;
 
  private:
-  std::vector<FrameTiming> frames_;
+  struct PassSums {
+    std::string name;
+    double cpu_ms = 0.0, gpu_ms = 0.0;
+    std::size_t n = 0, n_gpu = 0;
+  };
+  struct PlotFrame {
+    std::uint32_t index = 0;
+    std::vector<PassTiming> passes;
+    double total_ms = 0.0;
+  };
+
+  std::size_t skip_first_;
+  std::size_t max_plot_frames_;
+  std::size_t frames_added_ = 0;
+  std::vector<PassSums> sums_;           // every pass name seen, in order
+  std::vector<FrameTiming> early_;       // frames before skip_first (the means' fallback)
+  std::vector<PlotFrame> plot_;          // frames whose index is a multiple of plot_stride_ (capacity fixed)
+  std::uint32_t plot_stride_ = 1;
+  double max_total_all_ms_ = 0.0;        // over every frame
+  double max_total_steady_ms_ = 0.0;     // over frames after skip_first
+
+  std::string report_path_;
+  std::ofstream report_;
+  bool first_report_frame_ = true;
 };
 
 }  // namespace brume::sandbox

@@ -1,7 +1,9 @@
-// Dear ImGui panels of the sandbox: per-module parameters, per-pass timings, toggles and debug views.
+// Dear ImGui panels of the sandbox: the parameter groups (view, medium, one per module, drawn
+// from the catalogue), per-pass timings and the camera toggles.
 #pragma once
 
 #include <deque>
+#include <map>
 #include <string>
 
 #include "sandbox_session.hpp"
@@ -14,9 +16,10 @@ struct UiState {
   bool show_graph = false;
   std::deque<float> frame_ms;  // recent frame times for the graph
   std::string renderer_name;
+  std::map<std::string, std::string> parameter_errors;  // per group: the last rejected edit
 };
 
-// Draws every panel; edits go straight into the registry's components (validated at extract).
+// Draws every panel; parameter edits go through the session's catalogue.
 void draw_panels(SandboxSession& session, UiState& ui, double fps);
 
 }  // namespace brume::sandbox

@@ -57,10 +57,7 @@ Result<double> parse_number_parameter(const ParameterInfo& info, std::string_vie
   const char* first = value.data();
   const char* last = value.data() + value.size();
   // from_chars rejects a leading '+', which users type.
-  if (first != last && *first == '+') {
-    ++first;
-    if (first != last && *first == '-') return bad_value(info, value);
-  }
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
   auto [end, ec] = std::from_chars(first, last, x);
   if (value.empty() || ec != std::errc{} || end != last || !std::isfinite(x) || x < info.min || x > info.max)
     return bad_value(info, value);
@@ -71,10 +68,7 @@ Result<int> parse_integer_parameter(const ParameterInfo& info, std::string_view 
   long long x = 0;
   const char* first = value.data();
   const char* last = value.data() + value.size();
-  if (first != last && *first == '+') {
-    ++first;
-    if (first != last && *first == '-') return bad_value(info, value);
-  }
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
   auto [end, ec] = std::from_chars(first, last, x);
   if (value.empty() || ec != std::errc{} || end != last || static_cast<double>(x) < info.min ||
       static_cast<double>(x) > info.max)
