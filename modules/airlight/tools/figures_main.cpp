@@ -94,7 +94,7 @@ void add_light(scene::SceneData& s, glm::vec3 at, glm::vec3 intensity) {
 
 scene::Material material(glm::vec3 base, float metallic, float roughness) {
   scene::Material m;
-  m.name = "m";
+  m.name = std::string("m");  // move-assigned: GCC 12 -O3 warns (-Wrestrict, a false positive) on a literal
   m.base_color_factor = glm::vec4(base, 1.0f);
   m.metallic_factor = metallic;
   m.roughness_factor = roughness;
