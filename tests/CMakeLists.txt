@@ -1,9 +1,11 @@
-# Tests: unit/ (no GL context, label null), gl/ (needs one: llvmpipe in CI, label gl), bench/, consumer/.
+# Tests: unit/ (no GL context, label null), gl/ (needs one: llvmpipe in CI, label gl), bench/, consumer/,
+# docs/ (the READMEs' C++ blocks, compiled).
 #
 # brume_add_test_suite(<name> SOURCES ... DEPS ... [GL])
 #   One Catch2 executable; each TEST_CASE becomes a ctest test. Cases tagged [slow] get the extra
 #   label `slow` (ctest -LE slow skips them). GL suites use a main that makes a headless context:
 #   without one they exit 77 (ctest: skipped, reason printed) — except when CI=true, where they fail.
+include(BrumeCatchTests)
 function(brume_add_test_suite name)
   cmake_parse_arguments(ARG "GL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -19,8 +21,7 @@ function(brume_add_test_suite name)
     set(_label null)
     set(_extra)
   endif()
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "${_label}" ${_extra})
-  catch_discover_tests(${name} TEST_SPEC "[slow]" PROPERTIES LABELS "${_label};slow" ${_extra})
+  brume_catch_discover_tests(${name} LABELS ${_label} PROPERTIES ${_extra})
 endfunction()
 
 add_subdirectory(support)
@@ -41,4 +42,5 @@ endforeach()
 if(BRUME_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+add_subdirectory(docs)
 add_subdirectory(consumer)
