@@ -48,6 +48,7 @@ TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[g
           }
       INFO("worst relative error against the tabulated CPU path " << worst_tab);
       CHECK(worst_tab < 2e-3);
+      WARN(c.name << ": GL vs tabulated CPU, worst relative " << worst_tab);
 
       // Against the double-precision reference on an 8x6 grid of pixels (both sides of the horizon).
       // Budget: the tables themselves (<= 0.23% H and J, 0.73% J between Phong layers) plus the above.
@@ -99,6 +100,7 @@ TEST_CASE("The fogged frame on GL and on the null device agree pixel by pixel", 
       }
       INFO("worst relative difference GL vs null " << worst);
       CHECK(worst < 5e-3);
+      WARN(c.name << ": GL vs null, worst relative " << worst);
     }
   }
 }

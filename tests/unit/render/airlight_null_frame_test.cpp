@@ -39,7 +39,7 @@ TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel b
       // d_vp rebuilt in float from the rasterised depth32f G-buffer, and the rgba16f result (4.9e-4).
       // The rasterised window depth of this 600 m floor is off the plane's by up to ~3e-6 (measured:
       // 0.9936125 for 0.9936153 at pixel (36, 14)), 4e-4 of d_vp; near the Phong highlight that is
-      // 3.4e-3 of the radiance (measured). Pixels under 1% of the peak are held to 1% of it.
+      // about 3e-3 of the radiance (measured 2.7e-3 to 3.4e-3). Pixels under 1% of the peak are held to 1% of it.
       double worst = 0.0;
       std::size_t worst_at = 0;
       for (std::uint32_t y = 0; y < kH; ++y)
@@ -57,6 +57,7 @@ TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel b
       INFO("worst relative error against the tabulated CPU path " << worst << " at pixel (" << worst_at % kW << ", "
                                                                    << worst_at / kW << ")");
       CHECK(worst < 5e-3);
+      WARN(c.name << ": null vs tabulated CPU, worst relative " << worst);
 
       // Against the double-precision reference on an 8x6 grid: the tables' own error (<= 0.23% for
       // H and J, 0.73% for J between Phong layers) plus the above, as on GL.
@@ -75,6 +76,7 @@ TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel b
         }
       INFO("worst relative error against the exact reference " << worst_exact << ", mean " << sum / static_cast<double>(n));
       CHECK(worst_exact < 0.01);
+      WARN(c.name << ": null vs exact CPU, worst " << worst_exact << ", mean " << sum / static_cast<double>(n));
       CHECK(sum / static_cast<double>(n) < 0.003);
     }
   }
