@@ -24,10 +24,11 @@ namespace {
 constexpr double kL = 4.0;
 constexpr std::uint32_t kLateral = 31;
 
-CloudDiffusionInput cloud_slab(std::uint32_t N, double kappa, double albedo, double g, double q0, double q1x) {
+CloudDiffusionInput cloud_slab(std::uint32_t N, double kappa, double albedo, double g, double q0, double q1x,
+                               double lateral_m = 4.0) {
   CloudDiffusionInput in;
   in.size = {N, kLateral, kLateral};
-  in.spacing = {kL / N, 4.0, 4.0};
+  in.spacing = {kL / N, lateral_m, lateral_m};
   const std::size_t n = static_cast<std::size_t>(N) * kLateral * kLateral;
   in.extinction.assign(n, static_cast<float>(kappa));
   in.albedo = albedo;
@@ -37,10 +38,11 @@ CloudDiffusionInput cloud_slab(std::uint32_t N, double kappa, double albedo, dou
   return in;
 }
 
-std::vector<double> solve_cloud(const CloudDiffusionInput& in) {
+// 1e-12 by default: above the residual's rounding floor of these problems, far below their errors.
+std::vector<double> solve_cloud(const CloudDiffusionInput& in, double tolerance = 1e-12) {
   REQUIRE(validate(in).ok());
   DiffusionSolverSettings s;
-  s.solve.tolerance = 1e-13;
+  s.solve.tolerance = tolerance;
   s.solve.max_iterations = 300;
   auto r = solve_diffusion(assemble_cloud_diffusion(in), s);
   REQUIRE(r.ok());
@@ -107,6 +109,35 @@ TEST_CASE("Cloud slab, uniform Q1: the div(3 D Q1) source and its Marshak term, 
     CHECK(observed_order(err_lo[i], err_lo[i + 1]) >= 1.9);
     CHECK(observed_order(err_hi[i], err_hi[i + 1]) >= 1.9);
   }
+}
+
+TEST_CASE("Cloud slab, conservative scattering (albedo 1): the Marshak parabola at second order", "[null]") {
+  // sigma_a = 0: -D I0'' = Q0 with J . n_out = I0 / (2 A) at both faces gives
+  // I0 = Q0 x (L - x) / (2 D) + A Q0 L. Sampled over g (backward to strongly forward) and A.
+  // Without absorption the lateral faces' influence decays only through the x faces' leakage,
+  // as e^{-pi d / (L + 4 A D)} (d the distance): 400 m voxels put them 6 km away.
+  const double kappa = 1.5, Q0 = static_cast<float>(0.4);  // the value the float grid holds
+  for (const double g : {-0.5, 0.0, 0.9})
+    for (const double A : {1.0, 2.5}) {
+      const double D = 1.0 / (3.0 * kappa * (1.0 - g));
+      auto exact = [&](double x) { return Q0 * x * (kL - x) / (2.0 * D) + A * Q0 * kL; };
+      std::vector<double> err;
+      for (const std::uint32_t N : {8u, 16u, 32u}) {
+        auto in = cloud_slab(N, kappa, 1.0, g, Q0, 0.0, 400.0);
+        in.marshak_A = A;
+        const auto phi = solve_cloud(in);
+        // At a voxel centre: the mean of two centres at a face happens to be exact for this
+        // parabola (the discrete solution is the parabola plus a constant of order h^2).
+        const std::size_t row = (static_cast<std::size_t>(kLateral / 2) * kLateral + kLateral / 2) * in.size[0];
+        err.push_back(phi[row + N / 4] - exact((N / 4 + 0.5) * in.spacing[0]));
+      }
+      for (std::size_t i = 0; i + 1 < err.size(); ++i) {
+        print_order("cloud slab albedo 1 g=" + std::to_string(g) + " A=" + std::to_string(A) + " voxel N/4", kL / (8 << i),
+                    err[i], err[i + 1]);
+        CAPTURE(g, A);
+        CHECK(observed_order(err[i], err[i + 1]) >= 1.9);
+      }
+    }
 }
 
 TEST_CASE("Cloud: empty voxels inside the grid are boundaries too, and mirror symmetry holds", "[null]") {
