@@ -17,9 +17,9 @@ Result<ParameterAssignment> parse_assignment(std::string_view text) {
 Status ParameterCatalog::add(std::string_view title, render::ParameterSet& set, std::string_view prefix) {
   for (const render::ParameterInfo& info : set.parameter_infos()) {
     if (find(info.name) != nullptr)
-      return make_error(SandboxErrc::unknown_parameter, "parameter '{}' of '{}' is listed twice", info.name, title);
+      return make_error(SandboxErrc::invalid_parameter_list, "parameter '{}' of '{}' is listed twice", info.name, title);
     if (!prefix.empty() && info.name.rfind(prefix, 0) != 0)
-      return make_error(SandboxErrc::unknown_parameter, "parameter '{}' of '{}' does not start with '{}'", info.name, title, prefix);
+      return make_error(SandboxErrc::invalid_parameter_list, "parameter '{}' of '{}' does not start with '{}'", info.name, title, prefix);
   }
   auto it = std::find_if(groups_.begin(), groups_.end(), [&](const ParameterGroup& g) { return g.title == title; });
   if (it == groups_.end()) it = groups_.insert(groups_.end(), ParameterGroup{std::string(title), {}});

@@ -12,7 +12,8 @@ namespace brume::sandbox {
   X(bad_parameter_value, 9002, "--set gives a value the parameter rejects")                    \
   X(no_parameter_target, 9003, "the parameter exists but this scene has nothing it applies to") \
   X(unknown_scene, 9010, "the scene is neither a procedural scene nor a .gltf/.glb file")      \
-  X(io, 9011, "an output file or directory could not be written")
+  X(io, 9011, "an output file or directory could not be written")                             \
+  X(invalid_parameter_list, 9020, "a module lists a parameter twice or outside its name prefix")
 BRUME_ERROR_CATALOGUE(SandboxErrc, sandbox, BRUME_SANDBOX_ERRORS);
 
 [[nodiscard]] constexpr int code(SandboxErrc e) { return static_cast<int>(e); }

@@ -243,6 +243,8 @@ TEST_CASE("A module's parameter outside its name prefix or listed twice is refus
   const Status twice = c.add("again", a);
   REQUIRE_FALSE(twice.ok());
   CHECK(twice.error().message == "parameter 'probe.x' of 'again' is listed twice");
+  // A module's mistake, not the user's: not a command-line exit.
+  CHECK_FALSE(sandbox::is_usage_error(twice.error().code));
 }
 
 TEST_CASE("A --set value changes the null device's commands; the same values give the same commands", "[null]") {
