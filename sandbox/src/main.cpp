@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     auto detached = DetachedParameters::create(SandboxSettings{}.exposure);
     if (!detached) return fail(detached.error());
     if (options->help) {
-      std::printf("%s", cli_usage(parameter_help((*detached)->catalog(), "the scene's")).c_str());
+      std::printf("%s", cli_usage(parameter_help((*detached)->catalog(), {"medium"}, "the scene's")).c_str());
       return 0;
     }
     if (auto s = (*detached)->catalog().apply(options->sets); !s) return fail(s.error());

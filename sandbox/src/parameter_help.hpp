@@ -3,13 +3,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "parameter_catalog.hpp"
 
 namespace brume::sandbox {
 
-// One block per group; per parameter: name, kind and range, help, and the current value
-// (left out where it is empty, as for a medium that comes from the scene).
-[[nodiscard]] std::string parameter_help(const ParameterCatalog& catalog, const std::string& value_note_for_empty);
+// One block per group; per parameter: name, kind and range, help, and the current value, or
+// `scene_note` for the groups in `scene_groups`, whose values come from the scene loaded later.
+[[nodiscard]] std::string parameter_help(const ParameterCatalog& catalog, const std::vector<std::string>& scene_groups,
+                                         const std::string& scene_note);
 
 }  // namespace brume::sandbox

@@ -113,6 +113,7 @@ TEST_CASE("--help lists every parameter with its range and help line", "[null]")
                            "medium.phase", "one of legendre|exact", "medium.legendre_order", "an integer in [0, 7]",
                            "medium.kappa_t", "medium.albedo", "view.exposure", "view.wireframe",
                            "airlight.enabled", "a boolean (true|false); run the airlight module's passes [true]",
+                           "every channel [the scene's]",
                            "--set NAME=VALUE", "--export FILE.glb", "--draco"})
     CHECK(r.out.find(line) != std::string::npos);
 }

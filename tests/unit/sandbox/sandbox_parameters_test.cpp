@@ -215,7 +215,7 @@ TEST_CASE("--help's list and a session's catalogue are the same parameters", "[n
     CHECK(from_help.count(n) == 1);
 
   // Every parameter appears in the help text with its range and its help line.
-  const std::string help = sandbox::parameter_help(f.session->parameters(), "the scene's");
+  const std::string help = sandbox::parameter_help(f.session->parameters(), {"medium"}, "the scene's");
   for (const auto& i : f.session->parameters().infos()) {
     INFO(i.name);
     CHECK(help.find(i.name + " ") != std::string::npos);
@@ -223,6 +223,7 @@ TEST_CASE("--help's list and a session's catalogue are the same parameters", "[n
   }
   CHECK(help.find("probe.mode") != std::string::npos);
   CHECK(help.find("one of flat|ramp|wave; a choice [flat]") != std::string::npos);
+  CHECK(help.find("(legendre mode) [the scene's]") != std::string::npos);
 }
 
 TEST_CASE("A module's parameter outside its name prefix or listed twice is refused", "[null]") {
