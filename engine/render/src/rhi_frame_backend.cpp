@@ -2,6 +2,7 @@
 #include "brume/render/rhi_frame_backend.hpp"
 
 #include "brume/base/log.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 
@@ -23,7 +24,7 @@ Result<rhi::Format> to_rhi_format(graph::TextureFormat f) {
     case G::kRGBA8Srgb:
     case G::kR11G11B10F: break;
   }
-  return make_error("graph texture format {} has no RHI equivalent", static_cast<int>(f));
+  return make_error(RenderErrc::unsupported_format, "graph texture format {} has no RHI equivalent", static_cast<int>(f));
 }
 
 rhi::TextureUsage to_rhi_usage(graph::TextureUsage u) {
