@@ -106,7 +106,7 @@ TEST_CASE("A medium parameter on a scene without a medium exits 2 once the scene
         std::string::npos);
 }
 
-TEST_CASE("--help lists every parameter with its range and help line", "[null]") {
+TEST_CASE("The --help text lists every parameter with its range and help line", "[null]") {
   const Run r = run_sandbox("--help", "help");
   CHECK(r.exit_code == 0);
   for (const char* line : {"medium.g", "a number in [-0.99, 0.99]; Henyey-Greenstein asymmetry g",
@@ -118,7 +118,7 @@ TEST_CASE("--help lists every parameter with its range and help line", "[null]")
     CHECK(r.out.find(line) != std::string::npos);
 }
 
-TEST_CASE("--export writes the scene and exits 0; the file loads as glTF", "[null]") {
+TEST_CASE("The --export flag writes the scene and exits 0; the file loads as glTF", "[null]") {
   const fs::path file = fs::path(BRUME_TEST_WORK_DIR) / "cli" / "cathedral.glb";
   fs::remove(file);
   const Run r = run_sandbox("--scene cathedral --export " + file.string() + " --draco", "export");

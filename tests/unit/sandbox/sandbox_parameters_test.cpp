@@ -181,7 +181,7 @@ TEST_CASE("Medium parameters on a scene without a medium are rejected, naming th
   CHECK(f.session->parameters().set("view.exposure", "3").ok());
 }
 
-TEST_CASE("--set parsing: NAME=VALUE, the value may be empty or contain '='", "[null]") {
+TEST_CASE("The --set parsing: NAME=VALUE, the value may be empty or contain '='", "[null]") {
   auto a = sandbox::parse_assignment("probe.mode=ramp");
   REQUIRE(a.ok());
   CHECK(a->name == "probe.mode");
@@ -198,7 +198,7 @@ TEST_CASE("--set parsing: NAME=VALUE, the value may be empty or contain '='", "[
   }
 }
 
-TEST_CASE("--help's list and a session's catalogue are the same parameters", "[null]") {
+TEST_CASE("The --help list and a session's catalogue are the same parameters", "[null]") {
   auto detached = sandbox::DetachedParameters::create(8.0f);
   REQUIRE(detached.ok());
   test::SandboxFixture f;

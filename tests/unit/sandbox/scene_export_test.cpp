@@ -68,7 +68,7 @@ void check_same_scene(const scene::SceneData& a, const scene::SceneData& b, bool
 
 }  // namespace
 
-TEST_CASE("--export writes every procedural scene as a .glb that loads back to the same scene", "[null]") {
+TEST_CASE("Export writes every procedural scene as a .glb that loads back to the same scene", "[null]") {
   const bool draco = GENERATE(false, true);
   for (std::string_view name : sandbox::procedural_scene_names()) {
     INFO(name << (draco ? " (Draco)" : ""));
@@ -86,7 +86,7 @@ TEST_CASE("--export writes every procedural scene as a .glb that loads back to t
   }
 }
 
-TEST_CASE("--export reads .glb files too: an exported scene exports again unchanged", "[null]") {
+TEST_CASE("Export reads .glb files too: an exported scene exports again unchanged", "[null]") {
   const fs::path first = work_dir() / "pavilion-once.glb";
   const fs::path second = work_dir() / "pavilion-twice.glb";
   REQUIRE(sandbox::export_scene("pavilion", first.string(), false).ok());
@@ -98,7 +98,7 @@ TEST_CASE("--export reads .glb files too: an exported scene exports again unchan
   check_same_scene(*a, *b, true);
 }
 
-TEST_CASE("--export errors name the file or the scene and write nothing", "[null]") {
+TEST_CASE("Export errors name the file or the scene and write nothing", "[null]") {
   const fs::path gltf = work_dir() / "pavilion.gltf";
   fs::remove(gltf);
   const Status wrong_ext = sandbox::export_scene("pavilion", gltf.string(), false);
