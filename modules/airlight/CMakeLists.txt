@@ -42,8 +42,12 @@ if(BRUME_BUILD_TESTS)
   add_test(NAME airlight/brume-reference/cpu COMMAND ${_airlight_check} --rel 1e-8 -- --phase exact --path cpu)
   add_test(NAME airlight/brume-reference/tables COMMAND ${_airlight_check} --rel 5e-3 -- --phase exact --path tables)
   add_test(NAME airlight/brume-reference/null COMMAND ${_airlight_check} --rel 5e-3 -- --phase exact --path null)
+  # gamma one ulp past pi is the same ray as gamma = pi (clamped, not rejected).
+  add_test(NAME airlight/brume-reference/gamma-clamp COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_same_la.py --tool $<TARGET_FILE:brume-reference>
+    --cases ${PROJECT_SOURCE_DIR}/tests/data/airlight/gamma_past_pi.json -- --phase exact --path cpu)
   set_tests_properties(airlight/brume-reference/cpu airlight/brume-reference/tables airlight/brume-reference/null
-    PROPERTIES LABELS null)
+    airlight/brume-reference/gamma-clamp PROPERTIES LABELS null)
   if(TARGET brume_rhi_gl)
     add_test(NAME airlight/brume-reference/gl COMMAND ${_airlight_check} --rel 5e-3 -- --phase exact --path gl)
     set_tests_properties(airlight/brume-reference/gl PROPERTIES LABELS gl)

@@ -3,10 +3,6 @@
 # README that shows a function that does not exist fails the build (tests/docs/README.md).
 file(GLOB _readmes CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/engine/*/README.md ${PROJECT_SOURCE_DIR}/modules/*/README.md)
-# engine/rhi/README.md's two blocks are fragments: they use names the reader supplies (a job system,
-# embedded shader sources) and namespaces opened elsewhere. Compiled once they are complete
-# translation units or marked cpp-nocompile.
-list(REMOVE_ITEM _readmes ${PROJECT_SOURCE_DIR}/engine/rhi/README.md)
 # Re-extract when a README or the extractor changes (cmake re-runs itself on these).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_readmes} ${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.py)
 execute_process(

@@ -8,6 +8,7 @@
 // shader's CPU twin. Bad input exits 2 with a message naming the file, case and field.
 #include "airlight_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -106,8 +107,13 @@ Result<std::vector<Case>> load_cases(const Options& o) {
     for (const auto* r : {&dsv, &gamma, &kt, &d, &g, &i0})
       if (!r->ok()) return r->error();
     if (!(*dsv >= 0.0) || !std::isfinite(*dsv)) return make_error(AirlightErrc::tool_input, "{}: dsv = {} must be finite and >= 0", where, *dsv);
-    if (!(*gamma >= 0.0 && *gamma <= 3.14159265358979324))
+    // A gamma computed as acos of a rounded cosine may land an ulp or two outside [0, pi]: clamp
+    // those as airlight_exact does; anything further out is a wrong input.
+    constexpr double kPi = 3.14159265358979324;
+    constexpr double kGammaSlack = 1e-12;
+    if (!(*gamma >= -kGammaSlack && *gamma <= kPi + kGammaSlack))
       return make_error(AirlightErrc::tool_input, "{}: gamma = {} must lie in [0, pi]", where, *gamma);
+    *gamma = std::clamp(*gamma, 0.0, kPi);
     if (!(*d >= 0.0)) return make_error(AirlightErrc::tool_input, "{}: D = {} must be >= 0 or \"inf\"", where, *d);
     BRUME_TRY(validate_medium_params({*kt, *kt, *kt}, *g, 1.0, where));
     BRUME_TRY(validate_point_light({*i0, *i0, *i0}, where));

@@ -4,7 +4,7 @@
 if(TARGET brume_rhi_gl AND TARGET brume_render AND TARGET brume_scene AND TARGET brume_figure_kit)
   brume_add_executable(brume-airlight-figures
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/figures_main.cpp
-    DEPS brume_airlight_passes brume_render brume_rhi_gl brume_scene brume_jobs brume_figure_kit)
+    DEPS brume_airlight_passes brume_render brume_reference_kit brume_scene brume_jobs brume_figure_kit)
   add_custom_target(figures-airlight
     COMMAND brume-airlight-figures ${PROJECT_SOURCE_DIR}/docs/airlight
     COMMENT "Airlight figures into docs/airlight/" VERBATIM)

@@ -20,8 +20,7 @@
 #include "brume/render/extract.hpp"
 #include "brume/render/renderer.hpp"
 #include "brume/render/scene_instance.hpp"
-#include "brume/rhi/gl/gl_device.hpp"
-#include "brume/rhi/gl/headless_context.hpp"
+#include "brume/reference/reference_device.hpp"
 #include "brume/scene/camera_path_sampler.hpp"
 #include "brume/scene/mesh_ops.hpp"
 #include "brume/scene/pavilion.hpp"
@@ -189,11 +188,12 @@ void compose(const std::string& path, const std::string& title, const std::vecto
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : "docs/airlight";
   std::filesystem::create_directories(out);
-  auto ctx = gl::HeadlessContext::create();
-  FigureRenderer::check(ctx, "OpenGL 4.5 core through headless EGL");
-  auto device = rhi::create_gl_device({});
-  FigureRenderer::check(device, "GL device");
   jobs::JobSystem jobs({.worker_threads = 2});
+  // The figures are GL renders (llvmpipe through headless EGL where there is no GPU); the tools'
+  // device kit opens it, so this module's code never names a backend.
+  auto opened = reference::open_reference_device("gl", &jobs);
+  FigureRenderer::check(opened, "OpenGL 4.5 core device through headless EGL");
+  rhi::Device& device = (*opened)->device();
 
   {  // Figure 8: glows of two lights, one in view and one just outside it, for g = 0, 0.5, 0.9.
     scene::SceneData s;
@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
     cn.name = "camera";
     cn.camera = 0;
     s.nodes.push_back(cn);
-    FigureRenderer fr(**device, jobs, s, 6.0f);
+    FigureRenderer fr(device, jobs, s, 6.0f);
     const View v{{0, 0.3, 0}, {0, 0.3, -5}, 50.0};
     std::vector<std::vector<std::uint8_t>> imgs;
     std::vector<std::string> cols;
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
     cn.name = "camera";
     cn.camera = 0;
     s.nodes.push_back(cn);
-    FigureRenderer fr(**device, jobs, s, 3.0f);
+    FigureRenderer fr(device, jobs, s, 3.0f);
     const View v{{0, 0.4, 6.0}, {0, 0, 0}, 40.0};
     std::vector<std::vector<std::uint8_t>> imgs;
     const std::vector<MediumSetting> settings = {{"clear air", 0.0f, 0.0f, scene::PhaseMode::exact},
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
       cn.name = "camera";
       cn.camera = 0;
       s.nodes.push_back(cn);
-      FigureRenderer fr(**device, jobs, s, 3.0f);
+      FigureRenderer fr(device, jobs, s, 3.0f);
       for (const auto& m : settings) imgs.push_back(fr.render(v, m));
     }
     std::vector<std::string> cols;
@@ -276,7 +276,7 @@ int main(int argc, char** argv) {
     const auto sample = sampler.sample(path.start_time_s());
     const glm::dvec3 fwd = sample.orientation * glm::dvec3(0, 0, -1);
     const View v{sample.position_m, sample.position_m + fwd, 60.0};
-    FigureRenderer fr(**device, jobs, scene::build_pavilion(1), 8.0f);
+    FigureRenderer fr(device, jobs, scene::build_pavilion(1), 8.0f);
     std::vector<std::vector<std::uint8_t>> imgs;
     std::vector<std::string> cols;
     for (float kt : {0.0f, 0.05f, 0.2f}) {
