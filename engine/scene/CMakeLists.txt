@@ -20,7 +20,7 @@ brume_add_library(brume_scene
     src/builders/translucent_scene.cpp
     src/builders/slime.cpp
     src/builders/cloudscape.cpp
-  DEPS brume_base glm::glm
+  DEPS brume_base brume_math glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # The ECS bridge (instantiate, drive_camera) is its own target, so brume_scene never waits on

@@ -3,14 +3,14 @@
 
 #include "builder_util.hpp"
 #include "geometry.hpp"
-#include "rng.hpp"
+#include "brume/math/split_mix64.hpp"
 
 namespace brume::scene {
 
 using namespace build;
 
 SceneData build_cathedral(std::uint64_t seed) {
-  SplitMix64 rng(seed);
+  math::SplitMix64 rng(seed);
   SceneData s;
   s.name = "cathedral";
   const std::int32_t root = add_node(s, "cathedral", kNone, glm::vec3(0.0f));

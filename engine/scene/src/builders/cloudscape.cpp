@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brume/math/split_mix64.hpp"
 #include "geometry.hpp"
 
 namespace brume::scene {
@@ -14,10 +15,7 @@ namespace {
 float lattice(std::uint64_t seed, std::int64_t x, std::int64_t y, std::int64_t z) {
   std::uint64_t h = seed ^ (static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^
                     (static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full) ^ (static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull);
-  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-  h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
-  return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
+  return static_cast<float>(math::SplitMix64::mix(h) >> 40) * (1.0f / 16777216.0f);
 }
 
 float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }  // C2 quintic

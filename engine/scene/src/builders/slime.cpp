@@ -7,7 +7,7 @@
 
 #include "brume/scene/marching_tetrahedra.hpp"
 #include "geometry.hpp"
-#include "rng.hpp"
+#include "brume/math/split_mix64.hpp"
 
 namespace brume::scene {
 namespace {
@@ -17,7 +17,7 @@ constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 }  // namespace
 
 SlimeField::SlimeField(std::uint64_t seed, int balls) {
-  SplitMix64 rng(seed);
+  math::SplitMix64 rng(seed);
   for (int i = 0; i < balls; ++i) {
     Ball b;
     b.radius = rng.uniform(0.14f, 0.24f);

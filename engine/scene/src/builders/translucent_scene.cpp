@@ -6,7 +6,7 @@
 
 #include "builder_util.hpp"
 #include "geometry.hpp"
-#include "rng.hpp"
+#include "brume/math/split_mix64.hpp"
 
 namespace brume::scene {
 
@@ -29,7 +29,7 @@ Material translucent(std::string name, glm::vec3 colour, float roughness, glm::v
 }  // namespace
 
 SceneData build_translucent(std::uint64_t seed) {
-  SplitMix64 rng(seed);
+  math::SplitMix64 rng(seed);
   SceneData s;
   s.name = "translucent";
   const std::int32_t root = add_node(s, "translucent", kNone, glm::vec3(0.0f));
