@@ -27,7 +27,7 @@ const HTable& legendre_table() {
 }  // namespace
 
 TEST_CASE("Tabulated airlight is within 0.5% of every reference case (isotropic and exact mode)", "[null]") {
-  // The issue's requirement: 0.5% relative or 1e-9 absolute for tiny values. Measured worst at
+  // The accuracy the tables are built for: 0.5% relative, or 1e-9 absolute for tiny values. Measured worst at
   // 512² is ~0.11% (bilinear error on the g = 0.9 forward peak); the hard cancellation cases go
   // through the fallback (16-node rule, measured < 1e-3).
   const auto ref = brume::test::load_reference("airlight_point_light.json");
@@ -99,7 +99,7 @@ TEST_CASE("Tabulated airlight stays within 0.5% of airlight_exact over random ra
 }
 
 TEST_CASE("No NaN or Inf from the tabulated path at the edges of the domain", "[null]") {
-  // Sweeps every degenerate regime of the issue at once: γ ∈ {0, π} (h = 0), dsv = 0 (viewer at
+  // Sweeps every degenerate regime of the formulas at once: γ ∈ {0, π} (h = 0), dsv = 0 (viewer at
   // the light), D ∈ {0, tiny, huge, inf}, κt ∈ {0, 1e-12, 50}; the float output must be finite and >= 0.
   const double inf = std::numeric_limits<double>::infinity();
   int count = 0;
@@ -130,7 +130,7 @@ TEST_CASE("No NaN or Inf from the tabulated path at the edges of the domain", "[
 TEST_CASE("Legendre-mode tables reproduce the truncated-series airlight (g = 0.5, N = 7) over random rays", "[null]") {
   // Table error alone (both sides use the same truncated series). The weighted sum Σ w_k ΔG_k
   // amplifies the per-channel table error by Σ|w_k ΔG_k| / |Σ w_k ΔG_k|; at g = 0.5, N = 7 the
-  // measured worst is 0.13%; the bound is the issue's 0.5%. Negative values are clamped by the tabulated
+  // measured worst is 0.13%; the bound is the tables' design accuracy, 0.5%. Negative values are clamped by the tabulated
   // path, so the reference is clamped too.
   brume::math::Rng rng(78);
   double worst = 0.0;
