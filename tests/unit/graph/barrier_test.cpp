@@ -18,18 +18,12 @@ using namespace brume;
 using namespace brume::graph;
 using brume::graph::test::NoData;
 using brume::graph::test::RecordingAllocator;
+using brume::graph::test::kNoop;
+using brume::graph::test::One;
+using brume::graph::test::OneBuffer;
 using brume::graph::test::TestRng;
 
 namespace {
-
-constexpr auto kNoop = [](const auto&, const PassResources&, ExecuteContext&) {};
-
-struct One {
-  TextureHandle t;
-};
-struct OneBuffer {
-  BufferHandle b;
-};
 
 // "fog-first" writes a texture with `first`, "fog-second" then uses it as `second` (reading,
 // or writing when `second_writes`) and is kept alive; returns fog-second's barriers. A write

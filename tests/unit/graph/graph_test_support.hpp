@@ -89,5 +89,14 @@ class TestRng {
 };
 
 struct NoData {};
+// Pass data with one texture or one buffer handle, and an execute lambda that records nothing: what
+// most graph tests need, since they check compile()'s decisions rather than commands.
+struct One {
+  TextureHandle t;
+};
+struct OneBuffer {
+  BufferHandle b;
+};
+inline constexpr auto kNoop = [](const auto&, const PassResources&, ExecuteContext&) {};
 
 }  // namespace brume::graph::test

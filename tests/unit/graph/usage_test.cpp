@@ -9,17 +9,11 @@ using namespace brume;
 using namespace brume::graph;
 using brume::graph::test::NoData;
 using brume::graph::test::RecordingAllocator;
+using brume::graph::test::kNoop;
+using brume::graph::test::One;
+using brume::graph::test::OneBuffer;
 
 namespace {
-
-constexpr auto kNoop = [](const auto&, const PassResources&, ExecuteContext&) {};
-
-struct One {
-  TextureHandle t;
-};
-struct OneBuffer {
-  BufferHandle b;
-};
 
 bool names(const Error& e, std::string_view what) { return e.message.find(what) != std::string::npos; }
 

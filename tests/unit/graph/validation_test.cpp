@@ -10,14 +10,10 @@ using namespace brume;
 using namespace brume::graph;
 using brume::graph::test::NoData;
 using brume::graph::test::RecordingAllocator;
+using brume::graph::test::kNoop;
+using brume::graph::test::One;
 
 namespace {
-
-constexpr auto kNoop = [](const auto&, const PassResources&, ExecuteContext&) {};
-
-struct One {
-  TextureHandle t;
-};
 
 // The code compile() returns and the message, for assertions on both.
 Error compile_error(FrameGraph& g) {
