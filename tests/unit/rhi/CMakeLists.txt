@@ -18,8 +18,8 @@ add_test(NAME rhi/executor_complete
           ${CMAKE_CURRENT_SOURCE_DIR}/executor_missing_handler.cpp
   COMMAND_EXPAND_LISTS)
 set_tests_properties(rhi/executor_complete PROPERTIES LABELS null)
-# The null device's CPU rasteriser: coverage, depth and interpolation, pipeline state, sampling, determinism.
+# The null device's CPU rasteriser: coverage, depth and interpolation, pipeline state, sampling (incl. depth comparison), determinism.
 brume_add_test_suite(brume_rhi_raster_tests
   SOURCES raster_coverage_test.cpp raster_depth_test.cpp raster_state_test.cpp raster_sampling_test.cpp
-          raster_determinism_test.cpp
+          raster_determinism_test.cpp compare_sampling_test.cpp
   DEPS brume_rhi_null brume_jobs)

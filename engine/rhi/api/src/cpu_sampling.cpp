@@ -122,6 +122,56 @@ Float4 sample_3d(const KernelImage& image, const SamplerDesc& sampler, float u, 
              : sample_trilinear(image, u, v, w, sampler.wrap_u, sampler.wrap_v, sampler.wrap_w);
 }
 
+namespace {
+
+bool compare_passes(CompareOp op, float r, float d) {
+  switch (op) {
+    case CompareOp::less: return r < d;
+    case CompareOp::less_equal: return r <= d;
+    case CompareOp::greater: return r > d;
+    case CompareOp::greater_equal: return r >= d;
+    case CompareOp::equal: return r == d;
+    case CompareOp::not_equal: return r != d;
+    case CompareOp::always: return true;
+    case CompareOp::never: return false;
+  }
+  return false;
+}
+
+float compare_texel(const KernelImage& image, CompareOp op, std::int32_t x, std::int32_t y, std::uint32_t z, float r) {
+  const float d = image.read<float>(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), z);
+  return compare_passes(op, r, d) ? 1.0f : 0.0f;
+}
+
+}  // namespace
+
+float sample_compare(const KernelImage& image, const SamplerDesc& sampler, float u, float v, std::uint32_t layer,
+                     float reference) {
+  BRUME_ASSERT(image.bound() && is_depth(image.format), "sample_compare: no depth image bound");
+  const float r = image.format == Format::depth24 ? std::fmin(std::fmax(reference, 0.0f), 1.0f) : reference;
+  const std::int32_t w = extent(image.width), h = extent(image.height);
+  const std::uint32_t z = layer_of(image, layer);
+  const CompareOp op = sampler.compare_op;
+  if (sampler.mag_filter == Filter::nearest)
+    return compare_texel(image, op, wrap_index(nearest_index(u, w), w, sampler.wrap_u),
+                         wrap_index(nearest_index(v, h), h, sampler.wrap_v), z, r);
+  const LinearTaps tu = linear_taps(u, w), tv = linear_taps(v, h);
+  const std::int32_t x0 = wrap_index(tu.i0, w, sampler.wrap_u), x1 = wrap_index(tu.i0 + 1, w, sampler.wrap_u);
+  const std::int32_t y0 = wrap_index(tv.i0, h, sampler.wrap_v), y1 = wrap_index(tv.i0 + 1, h, sampler.wrap_v);
+  const float c00 = compare_texel(image, op, x0, y0, z, r), c10 = compare_texel(image, op, x1, y0, z, r);
+  const float c01 = compare_texel(image, op, x0, y1, z, r), c11 = compare_texel(image, op, x1, y1, z, r);
+  const float bottom = c00 + (c10 - c00) * tu.a;
+  const float top = c01 + (c11 - c01) * tu.a;
+  return bottom + (top - bottom) * tv.a;
+}
+
+float sample_compare(const KernelBindings& bindings, std::uint32_t slot, float u, float v, std::uint32_t layer,
+                     float reference) {
+  BRUME_ASSERT(slot < bindings.samplers.size() && bindings.samplers[slot] != nullptr, "kernel: no sampler bound");
+  BRUME_ASSERT(bindings.samplers[slot]->compare, "sample_compare: the sampler bound is not a comparison sampler");
+  return sample_compare(bindings.texture(slot), *bindings.samplers[slot], u, v, layer, reference);
+}
+
 Float4 sample(const KernelBindings& bindings, std::uint32_t slot, float u, float v) {
   BRUME_ASSERT(slot < bindings.samplers.size() && bindings.samplers[slot] != nullptr, "kernel: no sampler bound");
   return sample(bindings.texture(slot), *bindings.samplers[slot], u, v);

@@ -4,8 +4,8 @@
 // centre is at (i + 0.5)/W. Nearest picks texel floor(u*W); linear blends the two texels around
 // u*W - 0.5 with weight frac(u*W - 0.5), per axis (bilinear in 2-D, trilinear in 3-D), each index
 // wrapped by the sampler's Wrap mode. Textures bind mip 0 only and kernels have no derivatives, so
-// filtering is the sampler's mag_filter (what GL uses at a 1:1 pixel-to-texel ratio); comparison
-// (shadow) samplers are not modelled. Values are converted as KernelImage::load does.
+// filtering is the sampler's mag_filter (what GL uses at a 1:1 pixel-to-texel ratio). Comparison
+// (shadow) samplers follow GL 4.5 8.23.1, see sample_compare(). Values are converted as KernelImage::load does.
 //
 // GL leaves the precision of filtering weights to the implementation (llvmpipe blends rgba8 with
 // 8-bit weights), so linear filtering of unorm textures may differ from GL by about 1/255; nearest
@@ -44,6 +44,19 @@ namespace brume::rhi {
 [[nodiscard]] Float4 sample(const KernelImage& image, const SamplerDesc& sampler, float u, float v,
                             std::uint32_t layer = 0);
 [[nodiscard]] Float4 sample_3d(const KernelImage& image, const SamplerDesc& sampler, float u, float v, float w);
+
+// Depth comparison (GLSL sampler2DShadow / sampler2DArrayShadow, GL 4.5 8.23.1): each texel's
+// stored depth D_t is compared with the reference r as `r <op> D_t` (compare_op less_equal: 1 where
+// r <= D_t, i.e. lit), giving 0 or 1; nearest returns that of the texel floor(u*W), floor(v*H);
+// linear blends the four results around (u*W - 0.5, v*H - 0.5) with the bilinear weights of
+// sample_bilinear (the 2x2 PCF GL does; llvmpipe weighs exactly so). For a fixed-point depth
+// format (depth24) r is clamped to [0, 1] first; depth32f compares r unclamped. `layer` is the
+// array layer, already rounded (GL: clamp(round(w), 0, layers - 1)). The image must be a depth format.
+[[nodiscard]] float sample_compare(const KernelImage& image, const SamplerDesc& sampler, float u, float v,
+                                   std::uint32_t layer, float reference);
+// texture(s, vec4(u, v, layer, reference)) for the depth texture and comparison sampler bound at `slot`.
+[[nodiscard]] float sample_compare(const KernelBindings& bindings, std::uint32_t slot, float u, float v,
+                                   std::uint32_t layer, float reference);
 
 // GLSL texture(t, vec2(u, v)) / texture(t, vec3(u, v, w)) for the texture and sampler bound at `slot`.
 [[nodiscard]] Float4 sample(const KernelBindings& bindings, std::uint32_t slot, float u, float v);

@@ -1,0 +1,72 @@
+// ShadowMaps: the frame's shadow maps on the blackboard ("shadow-maps"), and the per-shadow record shaders read.
+//
+// Which lights get a map: every light whose `shadow.enabled` is set, in FrameView order (point
+// lights, then spot lights, then directional lights); shadow index k is the k-th of them. The
+// lighting pass fills its light record's shadow index from shadow_indices().
+//
+// Storage: one depth32f 2-D array for the frame, `size` x `size` texels per layer, where `size`
+// is the largest resolution asked for. Each map is one layer per face or cascade (point light:
+// six layers, faces +X -X +Y -Y +Z -Z; spot light: one, or six when its cone is wider than a
+// perspective map covers well, see kSpotCubeCosOuter; directional light: BRUME_SHADOW_CASCADES
+// layers, near to far). A map of resolution r < size is drawn into texels [0, r)^2 of its layers;
+// the rest of those layers holds 1 (the far plane: lit). A texel holds the window depth in [0, 1]
+// (GL's default depth range) of the nearest caster along the texel's light ray under that face's
+// view_proj: world point = inverse(view_proj) * (2 uv - 1, 2 depth - 1, 1), divided by w, with
+// uv = (texel + 0.5) / r. Perspective maps (point, spot) have near plane bias.z and far plane
+// bias.w metres from the light; orthographic cascades are linear in depth along the light.
+#pragma once
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+#include <string_view>
+#include <vector>
+
+#include "brume/graph/resource_handle.hpp"
+#include "brume/render/shadow_constants.h"
+
+namespace brume::render {
+
+// The std430 record of one shadow (shadow_common.glsl's BrumeShadowRecord), one per shadow index.
+struct ShadowRecord {
+  // World -> the map's clip space, per face (cube: +X -X +Y -Y +Z -Z) or cascade (near to far);
+  // unused entries are identity.
+  glm::mat4 view_proj[BRUME_SHADOW_MAX_FACES];
+  // Point/spot: xyz light position (m), w = 0. Directional: xyz unit direction towards the light, w = 1.
+  glm::vec4 light;
+  // Directional: view-space depth (m, along the camera's forward axis) where cascade i ends;
+  // cascade i covers [splits[i-1], splits[i]] (splits[-1] = camera near). Others: 0.
+  glm::vec4 splits;
+  // World size of one texel: directional, per cascade, metres; point/spot, x for every face, metres
+  // per metre of distance along the face's axis (multiply by clip w); unused entries 0.
+  glm::vec4 texel_m;
+  // x = normal offset, y = offset towards the light (both in texels of the receiver's face),
+  // z = near plane, w = far plane (m; perspective maps, else 0).
+  glm::vec4 bias;
+  // x = resolution r (texels per side), y = r / array size (the lookup's uv scale),
+  // z = 1 / array size, w = 0.
+  glm::vec4 extent;
+  // x = light index in its FrameView column, y = type (BRUME_SHADOW_*), z = face/cascade count,
+  // w = the array layer of face 0 (faces are consecutive layers).
+  glm::ivec4 info;
+};
+static_assert(sizeof(ShadowRecord) == 64 * BRUME_SHADOW_MAX_FACES + 6 * 16,
+              "ShadowRecord must match std430 BrumeShadowRecord in shadow_common.glsl");
+
+// Written by the shadow passes (shadow_passes.cpp); read by the lighting pass and any module
+// that needs the lit region (light volumes). Absent when no light casts a shadow.
+struct ShadowMaps {
+  static constexpr std::string_view kBlackboardName = "shadow-maps";
+  graph::TextureHandle depth;    // depth32f 2-D array, size x size x layers, window depth in [0, 1]
+  graph::BufferHandle records;   // ShadowRecord[records_host.size()], std430
+  std::uint32_t size = 0;        // texels per side of every layer
+  std::uint32_t layers = 0;
+  std::vector<ShadowRecord> records_host;  // the same records, for CPU-side readers (tests, tools)
+};
+
+// Spot lights whose cos(outer half-angle) is below this (cones wider than ~60 degrees) get a
+// six-face cube: one perspective map of such a cone spends most texels far off its axis, and at
+// 90 degrees it cannot be built at all.
+inline constexpr float kSpotCubeCosOuter = 0.5f;
+
+}  // namespace brume::render
