@@ -22,6 +22,7 @@ struct DeferredPassData {
   SceneGBuffer gbuffer;
   std::vector<graph::TextureHandle> inputs;
   graph::TextureHandle color;
+  graph::TextureHandle scene_color;  // over_scene_color: the version read
   std::uint32_t framebuffer = 0;
 };
 
@@ -29,8 +30,10 @@ struct DeferredPassData {
 
 Result<DeferredPass> DeferredPass::create(rhi::Device& device, const DeferredPassDesc& desc) {
   if (desc.name.empty()) return make_error(RenderErrc::invalid_desc, "DeferredPassDesc.name: empty");
-  if (desc.output_name.empty()) return make_error(RenderErrc::invalid_desc, "DeferredPassDesc.output_name: empty (pass '{}')", desc.name);
-  auto p = create_fullscreen_pipeline(device, desc.name, desc.fragment, desc.cpu_fragment);
+  if (desc.output_name.empty() && desc.compose != DeferredCompose::add_to_scene_color) return make_error(RenderErrc::invalid_desc, "DeferredPassDesc.output_name: empty (pass '{}')", desc.name);
+  const rhi::BlendMode blend =
+      desc.compose == DeferredCompose::add_to_scene_color ? rhi::BlendMode::additive : rhi::BlendMode::replace;
+  auto p = create_fullscreen_pipeline(device, desc.name, desc.fragment, desc.cpu_fragment, blend);
   if (!p) return p.error().with_context(fmt::format("deferred pass '{}'", desc.name));
   DeferredPass pass;
   pass.device_ = &device;
@@ -38,6 +41,7 @@ Result<DeferredPass> DeferredPass::create(rhi::Device& device, const DeferredPas
   pass.name_ = std::string(desc.name);
   pass.output_name_ = std::string(desc.output_name);
   pass.output_format_ = desc.output_format;
+  pass.compose_ = desc.compose;
   return pass;
 }
 
@@ -46,7 +50,8 @@ DeferredPass::DeferredPass(DeferredPass&& o) noexcept
       pipeline_(std::exchange(o.pipeline_, {})),
       name_(std::move(o.name_)),
       output_name_(std::move(o.output_name_)),
-      output_format_(o.output_format_) {}
+      output_format_(o.output_format_),
+      compose_(o.compose_) {}
 
 DeferredPass& DeferredPass::operator=(DeferredPass&& o) noexcept {
   if (this != &o) {
@@ -56,6 +61,7 @@ DeferredPass& DeferredPass::operator=(DeferredPass&& o) noexcept {
     name_ = std::move(o.name_);
     output_name_ = std::move(o.output_name_);
     output_format_ = o.output_format_;
+    compose_ = o.compose_;
   }
   return *this;
 }
@@ -86,6 +92,11 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
   const SceneGBuffer* gb = graph.blackboard().find<SceneGBuffer>();
   if (gb == nullptr) return make_error(RenderErrc::missing_input, "{} needs the core G-buffer (scene-gbuffer) on the blackboard", name_);
 
+  const SceneColor* scene_color = graph.blackboard().find<SceneColor>();
+  if (compose_ != DeferredCompose::new_output && scene_color == nullptr)
+    return make_error(RenderErrc::missing_input, "{} composes onto SceneColor, but no stage before it wrote one", name_);
+  const DeferredCompose compose = compose_;
+
   std::vector<rhi::SamplerHandle> samplers;
   for (const DeferredInput& in : inputs) samplers.push_back(in.sampler);
   const std::vector<std::byte> block_bytes(block.begin(), block.end());
@@ -103,26 +114,37 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
           const graph::TextureHandle h = b.import_texture(inputs[i].name, input_descs[i], id_of(inputs[i].texture));
           d.inputs.push_back(b.read(h, graph::TextureUsage::sampled));
         }
-        graph::TextureDesc out;
-        out.width = view.camera.width;
-        out.height = view.camera.height;
-        out.format = output_format_;
-        d.color = b.write(b.create_texture(output_name_, out), graph::TextureUsage::color_target);
+        if (compose == DeferredCompose::add_to_scene_color) {
+          // Blending reads what the earlier stages wrote.
+          d.color = b.write(b.read(scene_color->color, graph::TextureUsage::color_target), graph::TextureUsage::color_target);
+        } else {
+          if (compose == DeferredCompose::over_scene_color)
+            d.scene_color = b.read(scene_color->color, graph::TextureUsage::sampled);
+          graph::TextureDesc out;
+          out.width = view.camera.width;
+          out.height = view.camera.height;
+          out.format = output_format_;
+          d.color = b.write(b.create_texture(output_name_, out), graph::TextureUsage::color_target);
+        }
         d.framebuffer = ctx.framebuffers.request({d.color});
       },
-      [pipeline, gbuffer_sampler, framebuffers, camera, lights, samplers, block_bytes](
+      [pipeline, gbuffer_sampler, framebuffers, camera, lights, samplers, block_bytes, compose](
           const DeferredPassData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
-        begin_fullscreen(cl, framebuffers->get(d.framebuffer), pipeline);
+        begin_fullscreen(cl, framebuffers->get(d.framebuffer), pipeline,
+                         compose == DeferredCompose::add_to_scene_color ? rhi::LoadOp::load : rhi::LoadOp::dont_care);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         cl.push_uniforms(BRUME_UBO_PASS, std::span<const std::byte>(block_bytes));
         bind_gbuffer(cl, res, d.gbuffer, gbuffer_sampler);
+        if (d.scene_color.valid())
+          cl.bind_texture(BRUME_TEX_SCENE_COLOR, texture_of(res.texture(d.scene_color)), gbuffer_sampler);
         for (std::size_t i = 0; i < d.inputs.size(); ++i)
           cl.bind_texture(static_cast<std::uint32_t>(BRUME_TEX_MODULE_FIRST + i), texture_of(res.texture(d.inputs[i])),
                           samplers[i]);
         draw_fullscreen(cl);
       });
+  if (compose != DeferredCompose::new_output) BRUME_TRY(graph.blackboard().replace(SceneColor{data.color}));
   return DeferredPassOutputs{data.color, data.inputs};
 }
 

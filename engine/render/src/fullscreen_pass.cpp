@@ -11,13 +11,16 @@
 namespace brume::render {
 
 Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
-                                                      rhi::StageSource fragment, rhi::CpuFragmentKernel cpu_fragment) {
+                                                      rhi::StageSource fragment, rhi::CpuFragmentKernel cpu_fragment,
+                                                      rhi::BlendMode blend) {
   rhi::ShaderDesc desc{.name = name, .vertex = fullscreen_vertex_stage(), .fragment = fragment};
   if (cpu_fragment)
     desc.cpu_raster = {.vertex = rhi::fullscreen_vertex_kernel(), .fragment = std::move(cpu_fragment), .varyings = 1};
   auto shader = device.create_shader(desc);
   BRUME_TRY(shader);
-  auto pipeline = device.create_graphics_pipeline({.name = name, .shader = *shader});
+  rhi::GraphicsPipelineDesc pd{.name = name, .shader = *shader};
+  pd.blend[0] = blend;
+  auto pipeline = device.create_graphics_pipeline(pd);
   if (!pipeline) {
     (void)device.destroy(*shader);
     return pipeline.error();
@@ -31,10 +34,11 @@ void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p) {
   p = {};
 }
 
-void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline) {
+void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline,
+                      rhi::LoadOp op) {
   rhi::RenderPassDesc rp;
   rp.framebuffer = framebuffer;
-  rp.colors[0].op = rhi::LoadOp::dont_care;
+  rp.colors[0].op = op;
   cl.begin_render_pass(rp);
   cl.bind_pipeline(pipeline);
 }

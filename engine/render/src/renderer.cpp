@@ -146,6 +146,10 @@ Status Renderer::add_module(std::unique_ptr<RenderModule> module) {
   for (const auto& m : modules_)
     if (m.module->name() == module->name())
       return make_error(RenderErrc::duplicate_module, "Renderer::add_module: a module named '{}' is already added", module->name());
+  constexpr StageMask kKnownStages = stage_bit(Stage::surfaces) | stage_bit(Stage::media) | stage_bit(Stage::clouds);
+  if ((module->stages() & ~kKnownStages) != 0)
+    return make_error(RenderErrc::invalid_desc, "Renderer::add_module: module '{}' declares unknown stages (mask {:#x})",
+                      module->name(), module->stages());
   ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, {}, {}, linear_clamp_, nearest_clamp_};
   if (Status s = module->init(ctx); !s) return s.error().with_context(fmt::format("module '{}'", module->name()));
   modules_.push_back({std::move(module), true});
@@ -307,15 +311,26 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   lights.count = glm::ivec4(static_cast<int>(n), 0, 0, 0);
 
   add_gbuffer_pass(view, camera);
-  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, camera, lights, linear_clamp_, nearest_clamp_};
+
+  bool media_active = false;
+  for (const auto& m : modules_)
+    if (m.enabled && (m.module->stages() & stage_bit(Stage::media)) != 0) media_active = true;
+  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, camera, lights, linear_clamp_, nearest_clamp_, media_active};
   for (auto& m : modules_) {
     if (!m.enabled) continue;
     if (Status s = m.module->extract(registry, view); !s)
       return s.error().with_context(fmt::format("module '{}' extract", m.module->name()));
-    if (Status s = m.module->add_passes(*graph_, view, ctx); !s)
-      return s.error().with_context(fmt::format("module '{}' add_passes", m.module->name()));
   }
-  if (!graph_->blackboard().contains<SceneColor>()) add_lighting_pass(camera, lights);
+  // The composition order (engine/render/README.md): the core's direct lighting opens the surfaces
+  // stage; each stage's modules run in the order they were added, each composing onto SceneColor.
+  add_lighting_pass(camera, lights);
+  for (const Stage stage : kStageOrder) {
+    for (auto& m : modules_) {
+      if (!m.enabled || (m.module->stages() & stage_bit(stage)) == 0) continue;
+      if (Status s = m.module->add_passes(*graph_, view, ctx, stage); !s)
+        return s.error().with_context(fmt::format("module '{}' add_passes ({} stage)", m.module->name(), to_string(stage)));
+    }
+  }
   add_tonemap_pass();
 
   BRUME_TRY(graph_->compile());

@@ -163,7 +163,9 @@ Status AirlightModule::ensure_exact_tables(render::ModuleContext& ctx, double g)
   return {};
 }
 
-Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx) {
+Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
+                                  render::Stage stage) {
+  if (stage != render::Stage::media) return {};
   // Clear air (no medium, or κt = 0 everywhere): the core lighting is the same result, cheaper.
   if (!view.medium.present) return {};
   const scene::ParticipatingMedium& m = view.medium.medium;
@@ -205,7 +207,8 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
                                           {"airlight-j-hi", t.j_hi, ctx.linear_clamp}};
   auto out = gpu_->pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
-  BRUME_TRY(graph.blackboard().add(render::SceneColor{out->color}));
+  // The pass still computes the whole lit image through the medium, so it takes SceneColor's place.
+  BRUME_TRY(graph.blackboard().replace(render::SceneColor{out->color}));
   BRUME_TRY(graph.blackboard().add(AirlightLuts{out->inputs[0], out->inputs[1], out->inputs[2], out->inputs[3], exact}));
   return {};
 }

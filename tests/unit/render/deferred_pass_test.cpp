@@ -59,12 +59,14 @@ class TestModule final : public render::RenderModule {
     pass_ = std::move(*p);
     return {};
   }
-  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx) override {
+  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::media); }
+  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
+                    render::Stage) override {
     const render::DeferredInput inputs[] = {{"test-input", input_, ctx.nearest_clamp}};
     auto out = pass_.add(graph, view, ctx, inputs, TestBlock{{0.625f, 0, 0, 0}});
     BRUME_TRY(out);
     output = out->color;
-    return graph.blackboard().add(render::SceneColor{out->color});
+    return graph.blackboard().replace(render::SceneColor{out->color});
   }
   ~TestModule() override {
     if (device_ != nullptr) (void)device_->destroy(input_);

@@ -23,7 +23,8 @@ class ProbeModule final : public render::RenderModule, public render::ParameterS
  public:
   [[nodiscard]] std::string_view name() const override { return "probe"; }
   Status init(render::ModuleContext&) override { return {}; }
-  Status add_passes(graph::FrameGraph&, const render::FrameView& view, render::ModuleContext&) override {
+  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::surfaces); }
+  Status add_passes(graph::FrameGraph&, const render::FrameView& view, render::ModuleContext&, render::Stage) override {
     last = ProbeObservation{view.frame, gain_, steps_, mirror_, kModes[mode_], view.medium.medium.g};
     ++frames_seen;
     return {};

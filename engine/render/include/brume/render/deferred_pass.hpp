@@ -8,7 +8,8 @@
 //   BRUME_UBO_PASS                       the module's block (a std140 mirror, trivially copyable)
 //   BRUME_TEX_GBUFFER_*                  the G-buffer (gbuffer_inputs.glsl), nearest sampler
 //   BRUME_TEX_MODULE_FIRST + i           inputs[i] with the sampler given for it
-// and it writes colour location 0 of the output (one texture, every pixel: nothing is loaded).
+//   BRUME_TEX_SCENE_COLOR                the current SceneColor (compose = over_scene_color only)
+// and it writes colour location 0 of its output, as `compose` says.
 #pragma once
 
 #include <cstddef>
@@ -29,6 +30,20 @@ namespace brume::render {
 
 struct ModuleContext;
 
+// How a deferred pass's output joins the frame.
+enum class DeferredCompose : std::uint8_t {
+  // A new texture `output_name`, every pixel written, nothing loaded (tables, intermediate images).
+  new_output,
+  // Added onto the current SceneColor (additive blending, the target loaded): a surface-stage
+  // contribution such as subsurface light or the airlight onto surfaces. The pass replaces the
+  // blackboard's SceneColor with the version it wrote; `output_name` is unused.
+  add_to_scene_color,
+  // Reads the current SceneColor (sampled at BRUME_TEX_SCENE_COLOR, nearest) and writes a new
+  // texture `output_name` that replaces it on the blackboard: a media or clouds stage, e.g.
+  // SceneColor <- T * SceneColor + in-scatter.
+  over_scene_color,
+};
+
 struct DeferredPassDesc {
   std::string_view name{};         // kebab-case with the module prefix ("airlight-resolve")
   rhi::StageSource fragment{};     // GLSL; v_uv at location 0 from the core full-screen vertex stage
@@ -37,6 +52,7 @@ struct DeferredPassDesc {
   rhi::CpuFragmentKernel cpu_fragment{};
   std::string_view output_name{};  // the transient the pass writes ("airlight-scene-color")
   graph::TextureFormat output_format = graph::TextureFormat::kRGBA16F;
+  DeferredCompose compose = DeferredCompose::new_output;
 };
 
 // A persistent RHI texture the pass samples: imported into the graph each frame under `name`.
@@ -65,8 +81,8 @@ class DeferredPass {
   [[nodiscard]] std::string_view name() const { return name_; }
   [[nodiscard]] rhi::PipelineHandle pipeline() const { return pipeline_.pipeline; }
 
-  // Adds this frame's pass (size of the view's camera). Needs SceneGBuffer on the blackboard;
-  // errors name the pass.
+  // Adds this frame's pass (size of the view's camera). Needs SceneGBuffer on the blackboard, and
+  // SceneColor for the compose modes that read it (which also replace it); errors name the pass.
   template <class Block>
   Result<DeferredPassOutputs> add(graph::FrameGraph& graph, const FrameView& view, const ModuleContext& ctx,
                                   std::span<const DeferredInput> inputs, const Block& block) const {
@@ -87,6 +103,7 @@ class DeferredPass {
   std::string name_;
   std::string output_name_;
   graph::TextureFormat output_format_ = graph::TextureFormat::kRGBA16F;
+  DeferredCompose compose_ = DeferredCompose::new_output;
 };
 
 }  // namespace brume::render

@@ -11,7 +11,7 @@
 
 namespace brume::render {
 
-// A full-screen triangle (fullscreen_vertex_stage()) with `fragment`; no depth, one target, replace.
+// A full-screen triangle (fullscreen_vertex_stage()) with `fragment`; no depth, one target, `blend`.
 // With `cpu_fragment` the shader also carries its CPU twin (rhi::fullscreen_vertex_kernel() and
 // the kernel, v_uv as varying 0), so the null device rasterises the pass instead of only recording it.
 struct FullscreenPipeline {
@@ -20,12 +20,15 @@ struct FullscreenPipeline {
 };
 [[nodiscard]] Result<FullscreenPipeline> create_fullscreen_pipeline(rhi::Device& device, std::string_view name,
                                                                    rhi::StageSource fragment,
-                                                                   rhi::CpuFragmentKernel cpu_fragment = {});
+                                                                   rhi::CpuFragmentKernel cpu_fragment = {},
+                                                                   rhi::BlendMode blend = rhi::BlendMode::replace);
 void destroy_fullscreen_pipeline(rhi::Device& device, FullscreenPipeline& p);
 
-// Opens a render pass on `framebuffer` (contents not loaded: the pass covers every pixel) and
-// binds `pipeline`; draw_fullscreen() draws the triangle and closes the pass.
-void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline);
+// Opens a render pass on `framebuffer` and binds `pipeline`; draw_fullscreen() draws the triangle
+// and closes the pass. Contents are not loaded (the pass covers every pixel) unless `op` is load
+// (a pass that blends onto what is there).
+void begin_fullscreen(rhi::CommandList& cl, rhi::FramebufferHandle framebuffer, rhi::PipelineHandle pipeline,
+                      rhi::LoadOp op = rhi::LoadOp::dont_care);
 void draw_fullscreen(rhi::CommandList& cl);
 
 // Binds depth, normal, albedo, specular and emission at their BRUME_TEX_GBUFFER_* slots.

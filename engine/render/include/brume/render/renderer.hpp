@@ -1,8 +1,10 @@
 // Renderer: builds, compiles and executes each frame's graph: core passes plus the enabled modules'.
 //
-// Core passes: `scene-gbuffer` (depth, normal, kd, ks/n), then every enabled module's passes,
-// then `scene-lighting` (clear-air lighting, only when no module published SceneColor) and
-// `scene-tonemap` into the renderer's output texture (RGBA8, sRGB-encoded).
+// The frame is composed in stages (render_module.hpp, engine/render/README.md): the core's
+// `scene-gbuffer`; the surfaces stage, opened by the core's `scene-lighting` (direct light into
+// SceneColor) and followed by the modules' surface contributions; the media and clouds stages,
+// each module composing onto SceneColor; then `scene-tonemap` into the renderer's output texture
+// (RGBA8, sRGB-encoded). Modules run in the order they were added within each stage.
 #pragma once
 
 #include <cstdint>

@@ -61,7 +61,9 @@ class AirlightModule final : public render::RenderModule, public render::Paramet
 
   [[nodiscard]] std::string_view name() const override { return "airlight"; }
   Status init(render::ModuleContext& ctx) override;
-  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx) override;
+  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::media); }
+  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
+                    render::Stage stage) override;
   render::ParameterSet* parameters() override { return this; }
 
   [[nodiscard]] std::vector<render::ParameterInfo> parameter_infos() const override;
