@@ -39,19 +39,19 @@ Status load_lights(const LoadContext& cx, SceneData& s) {
     const json* type = jf::find(lj, "type");
     const std::string t = type != nullptr && type->is_string() ? type->get<std::string>() : "";
     if (t == "point") {
-      l.value = PointLight{radiometric, *range};
+      l.value = PointLight{radiometric, *range, {}};
     } else if (t == "spot") {
       const json& spot = jf::object_or_empty(lj, "spot");
       auto inner = jf::number_f(spot, w + ".spot", "innerConeAngle", 0.0);
       if (!inner) return inner.error();
       auto outer = jf::number_f(spot, w + ".spot", "outerConeAngle", 0.7853981633974483);
       if (!outer) return outer.error();
-      l.value = SpotLight{radiometric, *range, *inner, *outer};
+      l.value = SpotLight{radiometric, *range, *inner, *outer, {}};
     } else if (t == "directional") {
       const json& bl = jf::object_or_empty(jf::object_or_empty(lj, "extensions"), "BRUME_light");
       auto radius = jf::number_f(bl, w + ".extensions.BRUME_light", "angularRadius", 0.0);
       if (!radius) return radius.error();
-      l.value = DirectionalLight{radiometric, *radius};
+      l.value = DirectionalLight{radiometric, *radius, {}};
     } else {
       return make_error(jf::kInvalid, "{}.type = '{}': expected point, spot or directional", w, t);
     }

@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "brume/render/world_transform.hpp"
@@ -11,7 +12,10 @@
 #include "brume/scene/instantiate.hpp"
 #include "brume/scene/mesh_renderer.hpp"
 #include "brume/scene/participating_medium.hpp"
+#include "brume/scene/directional_light.hpp"
 #include "brume/scene/point_light.hpp"
+#include "brume/scene/sky.hpp"
+#include "brume/scene/spot_light.hpp"
 #include "brume/scene/transform.hpp"
 #include "brume/render/render_error.hpp"
 
@@ -64,6 +68,30 @@ Status update_world_transforms(ecs::Registry& registry) {
   return {};
 }
 
+namespace {
+
+template <class Component>
+Status validated(const Component& c, ecs::Entity e, const char* what) {
+  Status s = scene::validate(c);
+  if (!s) return s.error().with_context(fmt::format("entity {}: {}", e.index, what));
+  return s;
+}
+
+// The node's -Z axis in world space: where spot and directional lights shine (glTF's convention).
+// A direction transforms by the matrix's upper 3x3; a scale of zero leaves no direction.
+Status travel_direction(const glm::mat4& world, ecs::Entity e, const char* what, glm::vec3& out) {
+  const glm::vec3 d = -glm::vec3(world[2]);
+  const float len = glm::length(d);
+  if (!(len > 1e-20f) || !std::isfinite(len))
+    return make_error(RenderErrc::invalid_scene,
+                      "entity {}: {}: WorldTransform's -Z axis has length {}, no direction to shine along", e.index,
+                      what, len);
+  out = d / len;
+  return {};
+}
+
+}  // namespace
+
 Status extract_frame(const ecs::Registry& registry, const ExtractDesc& desc, FrameView& out) {
   out.clear();
   out.frame = desc.frame;
@@ -95,13 +123,51 @@ Status extract_frame(const ecs::Registry& registry, const ExtractDesc& desc, Fra
   registry.view<const scene::PointLight, const WorldTransform>().each(
       [&](ecs::Entity e, const scene::PointLight& l, const WorldTransform& w) {
         if (!status) return;
-        if (Status s = scene::validate(l); !s) {
-          status = s.error().with_context(fmt::format("entity {}: PointLight", e.index));
-          return;
-        }
+        status = validated(l, e, "PointLight");
+        if (!status) return;
         out.point_lights.position_m.emplace_back(w.matrix[3]);
         out.point_lights.intensity_w_per_sr.push_back(l.intensity_w_per_sr);
+        out.point_lights.range_m.push_back(l.range_m);
+        out.point_lights.shadow.push_back(l.shadow);
       });
+  registry.view<const scene::SpotLight, const WorldTransform>().each(
+      [&](ecs::Entity e, const scene::SpotLight& l, const WorldTransform& w) {
+        if (!status) return;
+        status = validated(l, e, "SpotLight");
+        if (!status) return;
+        glm::vec3 dir{0.0f};
+        status = travel_direction(w.matrix, e, "SpotLight", dir);
+        if (!status) return;
+        SpotLightColumns& sc = out.spot_lights;
+        sc.position_m.emplace_back(w.matrix[3]);
+        sc.direction.push_back(dir);
+        sc.intensity_w_per_sr.push_back(l.intensity_w_per_sr);
+        sc.range_m.push_back(l.range_m);
+        sc.cos_inner.push_back(std::cos(l.inner_cone_rad));
+        sc.cos_outer.push_back(std::cos(l.outer_cone_rad));
+        sc.shadow.push_back(l.shadow);
+      });
+  registry.view<const scene::DirectionalLight, const WorldTransform>().each(
+      [&](ecs::Entity e, const scene::DirectionalLight& l, const WorldTransform& w) {
+        if (!status) return;
+        status = validated(l, e, "DirectionalLight");
+        if (!status) return;
+        glm::vec3 dir{0.0f};
+        status = travel_direction(w.matrix, e, "DirectionalLight", dir);
+        if (!status) return;
+        DirectionalLightColumns& dc = out.directional_lights;
+        dc.direction.push_back(dir);
+        dc.irradiance_w_per_m2.push_back(l.irradiance_w_per_m2);
+        dc.angular_radius_rad.push_back(l.angular_radius_rad);
+        dc.shadow.push_back(l.shadow);
+      });
+  registry.view<const scene::Sky>().each([&](ecs::Entity e, const scene::Sky& sky) {
+    if (!status) return;
+    status = validated(sky, e, "Sky");
+    if (!status) return;
+    // One sky per view; the first one wins, as for the medium.
+    if (!out.sky.present) out.sky = SkyView{true, sky.zenith_radiance_w_per_m2_sr, sky.horizon_radiance_w_per_m2_sr};
+  });
   registry.view<const scene::MeshRenderer, const WorldTransform>().each(
       [&](ecs::Entity, const scene::MeshRenderer& m, const WorldTransform& w) {
         out.draws.mesh.push_back(m.mesh);
@@ -109,10 +175,8 @@ Status extract_frame(const ecs::Registry& registry, const ExtractDesc& desc, Fra
       });
   registry.view<const scene::ParticipatingMedium>().each([&](ecs::Entity e, const scene::ParticipatingMedium& m) {
     if (!status) return;
-    if (Status s = scene::validate(m); !s) {
-      status = s.error().with_context(fmt::format("entity {}: ParticipatingMedium", e.index));
-      return;
-    }
+    status = validated(m, e, "ParticipatingMedium");
+    if (!status) return;
     // One global medium per view (the airlight model is homogeneous); the first one wins.
     if (!out.medium.present) out.medium = MediumView{true, m};
   });

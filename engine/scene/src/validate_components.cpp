@@ -8,6 +8,7 @@
 #include "brume/scene/cloud_volume.hpp"
 #include "brume/scene/density_grid.hpp"
 #include "brume/scene/directional_light.hpp"
+#include "brume/scene/light_shadow.hpp"
 #include "brume/scene/lpv_volume.hpp"
 #include "brume/scene/material.hpp"
 #include "brume/scene/mesh_data.hpp"
@@ -105,9 +106,19 @@ Status validate(const Camera& c) {
   return {};
 }
 
+Status validate(const LightShadow& s, const char* component) {
+  const std::uint32_t r = s.resolution;
+  if (r < kMinShadowResolution || r > kMaxShadowResolution || (r & (r - 1)) != 0) {
+    return make_error(kInvalid, "{}.shadow.resolution = {}: must be a power of two in [{}, {}]", component, r,
+                      kMinShadowResolution, kMaxShadowResolution);
+  }
+  return {};
+}
+
 Status validate(const PointLight& l) {
   BRUME_TRY(check_finite_non_negative("PointLight", "intensity_w_per_sr", l.intensity_w_per_sr));
-  return check_finite_non_negative("PointLight", "range_m", l.range_m);
+  BRUME_TRY(check_finite_non_negative("PointLight", "range_m", l.range_m));
+  return validate(l.shadow, "PointLight");
 }
 
 Status validate(const SpotLight& l) {
@@ -118,7 +129,7 @@ Status validate(const SpotLight& l) {
     return make_error(kInvalid, "SpotLight.inner_cone_rad = {}, outer_cone_rad = {}: need 0 <= inner < outer <= pi/2",
                       l.inner_cone_rad, l.outer_cone_rad);
   }
-  return {};
+  return validate(l.shadow, "SpotLight");
 }
 
 Status validate(const DirectionalLight& l) {
@@ -126,7 +137,7 @@ Status validate(const DirectionalLight& l) {
   if (!(l.angular_radius_rad >= 0.0f && l.angular_radius_rad < 0.5f * std::numbers::pi_v<float>)) {
     return make_error(kInvalid, "DirectionalLight.angular_radius_rad = {}: must lie in [0, pi/2)", l.angular_radius_rad);
   }
-  return {};
+  return validate(l.shadow, "DirectionalLight");
 }
 
 Status validate(const ParticipatingMedium& m) {

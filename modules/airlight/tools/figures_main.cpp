@@ -83,7 +83,7 @@ void add_mesh_node(scene::SceneData& s, scene::Primitive prim, int material, glm
 }
 
 void add_light(scene::SceneData& s, glm::vec3 at, glm::vec3 intensity) {
-  s.lights.push_back({"light" + std::to_string(s.lights.size()), scene::PointLight{intensity, 0.0f}});
+  s.lights.push_back({"light" + std::to_string(s.lights.size()), scene::PointLight{intensity, 0.0f, {}}});
   scene::Node n;
   n.name = "light-node" + std::to_string(s.nodes.size());
   n.local.translation_m = at;

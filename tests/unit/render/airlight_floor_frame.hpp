@@ -68,7 +68,7 @@ inline scene::SceneData floor_scene() {
   const glm::vec3 pos[2] = {{1.0f, 1.5f, -6.0f}, {-3.0f, 3.0f, -15.0f}};
   const glm::vec3 inten[2] = {{2.0f, 1.5f, 1.0f}, {5.0f, 5.0f, 5.0f}};
   for (int i = 0; i < 2; ++i) {
-    s.lights.push_back({"l", scene::PointLight{inten[i], 0.0f}});
+    s.lights.push_back({"l", scene::PointLight{inten[i], 0.0f, {}}});
     scene::Node n;
     n.name = "light";
     n.local.translation_m = pos[i];

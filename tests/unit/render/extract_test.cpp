@@ -22,7 +22,7 @@ struct World {
     r.emplace<scene::Camera>(camera);
     light = r.create();
     r.emplace<scene::Transform>(light, scene::Transform{{2, 3, -4}, glm::quat(1, 0, 0, 0), glm::vec3(1)});
-    r.emplace<scene::PointLight>(light, scene::PointLight{glm::vec3(1, 2, 3), 0.0f});
+    r.emplace<scene::PointLight>(light, scene::PointLight{glm::vec3(1, 2, 3), 0.0f, {}});
     REQUIRE(render::update_world_transforms(r).ok());
   }
 };

@@ -50,16 +50,16 @@ TEST_CASE("default components are valid", "[null][scene]") {
 }
 
 TEST_CASE("light validation names the field and value", "[null][scene]") {
-  require_rejected(validate(PointLight{{kNaN, 1.0f, 1.0f}, 0.0f}), "PointLight.intensity_w_per_sr = (nan, 1, 1)");
-  require_rejected(validate(PointLight{{1.0f, -2.0f, 1.0f}, 0.0f}), "PointLight.intensity_w_per_sr = (1, -2, 1)");
-  require_rejected(validate(PointLight{{1.0f, 1.0f, 1.0f}, -1.0f}), "PointLight.range_m = -1");
+  require_rejected(validate(PointLight{{kNaN, 1.0f, 1.0f}, 0.0f, {}}), "PointLight.intensity_w_per_sr = (nan, 1, 1)");
+  require_rejected(validate(PointLight{{1.0f, -2.0f, 1.0f}, 0.0f, {}}), "PointLight.intensity_w_per_sr = (1, -2, 1)");
+  require_rejected(validate(PointLight{{1.0f, 1.0f, 1.0f}, -1.0f, {}}), "PointLight.range_m = -1");
   SpotLight spot;
   spot.inner_cone_rad = 0.8f;  // beyond the default outer cone, pi/4
   require_rejected(validate(spot), "SpotLight.inner_cone_rad = 0.8");
   spot = SpotLight{};
   spot.outer_cone_rad = 2.0f;  // > pi/2 is not a cone glTF allows
   require_rejected(validate(spot), "outer_cone_rad = 2");
-  require_rejected(validate(DirectionalLight{{kInf, 0.0f, 0.0f}, 0.0f}), "DirectionalLight.irradiance_w_per_m2 = (inf");
+  require_rejected(validate(DirectionalLight{{kInf, 0.0f, 0.0f}, 0.0f, {}}), "DirectionalLight.irradiance_w_per_m2 = (inf");
 }
 
 TEST_CASE("medium validation rejects g = +-1, negative or non-finite kappa_t and bad orders", "[null][scene]") {

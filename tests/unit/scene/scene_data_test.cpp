@@ -30,7 +30,7 @@ SceneData small_scene() {
   s.meshes.push_back({"quad", {quad}});
   s.materials.resize(2);
   s.materials[1].translucent = TranslucentMaterial{};
-  s.lights.push_back({"p", PointLight{{1, 1, 1}, 0}});
+  s.lights.push_back({"p", PointLight{{1, 1, 1}, 0, {}}});
   s.lights.push_back({"s", SpotLight{}});
   s.lights.push_back({"d", DirectionalLight{}});
   s.media.push_back(ParticipatingMedium{});

@@ -73,12 +73,12 @@ SceneData build_atrium(std::uint64_t seed) {
   }
 
   // Sun high over the courtyard, sky, and two torches in the ground-floor galleries.
-  Light sun{"", DirectionalLight{{700.0f, 680.0f, 640.0f}, 0.00465f}};
+  Light sun{"", DirectionalLight{{700.0f, 680.0f, 640.0f}, 0.00465f, {true, 2048}}};
   const std::int32_t sn = add_light(s, "sun", root, glm::vec3(0.0f), sun);
   s.nodes[static_cast<std::size_t>(sn)].local.rotation = glm::quat(look_at_rotation({0, 0, 0}, {0.35, -0.8, 0.25}));
   s.sky = Sky{{0.03f, 0.05f, 0.12f}, {0.08f, 0.08f, 0.09f}};
-  add_light(s, "torch-0", root, {-kAtriumHalfX - 3.5f, 2.5f, -6.0f}, Light{"", PointLight{{2.0f, 1.3f, 0.5f}, 0.0f}});
-  add_light(s, "torch-1", root, {kAtriumHalfX + 3.5f, 2.5f, 6.0f}, Light{"", PointLight{{2.0f, 1.3f, 0.5f}, 0.0f}});
+  add_light(s, "torch-0", root, {-kAtriumHalfX - 3.5f, 2.5f, -6.0f}, Light{"", PointLight{{2.0f, 1.3f, 0.5f}, 0.0f, {true, 512}}});
+  add_light(s, "torch-1", root, {kAtriumHalfX + 3.5f, 2.5f, 6.0f}, Light{"", PointLight{{2.0f, 1.3f, 0.5f}, 0.0f, {true, 512}}});
 
   s.cameras.push_back(Camera{});
   const CameraPath path = atrium_camera_path();

@@ -56,11 +56,11 @@ SceneData build_cathedral(std::uint64_t seed) {
   }
 
   // A low sun beyond the windows: its light enters at ~30 degrees down, across the nave.
-  Light sun{"", DirectionalLight{{900.0f, 850.0f, 760.0f}, 0.00465f}};
+  Light sun{"", DirectionalLight{{900.0f, 850.0f, 760.0f}, 0.00465f, {true, 2048}}};
   const std::int32_t sn = add_light(s, "sun", root, glm::vec3(0.0f), sun);
   s.nodes[static_cast<std::size_t>(sn)].local.rotation = glm::quat(look_at_rotation({0, 0, 0}, {-0.85, -0.5, 0.15}));
   // A spot from the vault onto the crossing.
-  Light spot{"", SpotLight{{40.0f, 38.0f, 34.0f}, 0.0f, 0.15f, 0.3f}};
+  Light spot{"", SpotLight{{40.0f, 38.0f, 34.0f}, 0.0f, 0.15f, 0.3f, {true, 1024}}};
   const std::int32_t sp = add_light(s, "vault-spot", root, {0.0f, h - 0.5f, 4.0f}, spot);
   s.nodes[static_cast<std::size_t>(sp)].local.rotation = glm::quat(look_at_rotation({0, h - 0.5, 4}, {0, 0, 4}));
   // Incense haze: thin, forward scattering, so the shafts show from the nave.

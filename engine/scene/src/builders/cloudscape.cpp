@@ -96,7 +96,7 @@ SceneData build_cloudscape(std::uint64_t seed) {
   s.nodes.push_back(g);
 
   // Sun 35 degrees above the horizon; ~600 W/m^2 of visible light at the ground, slightly warm.
-  s.lights.push_back({"sun", DirectionalLight{{620.0f, 600.0f, 560.0f}, 0.00465f}});
+  s.lights.push_back({"sun", DirectionalLight{{620.0f, 600.0f, 560.0f}, 0.00465f, {}}});
   Node sun{"sun", kNone, Transform{}, kNone, kNone, 0};
   sun.local.rotation = glm::quat(look_at_rotation({0.0, 0.0, 0.0}, {-0.6, -0.5736, -0.557}));
   s.nodes.push_back(sun);

@@ -73,7 +73,7 @@ SceneData build_pavilion(std::uint64_t seed) {
     Light light;
     light.name = fmt::format("lantern-light-{}", k);
     // 1.5 W/sr on the red channel: a ~19 W (visible) emitter, bright against fog of 0.04/m.
-    light.value = PointLight{1.5f * tint, 0.0f};
+    light.value = PointLight{1.5f * tint, 0.0f, {true, 512}};
     s.lights.push_back(light);
     const std::int32_t ln = add_node(s, light.name, lantern, glm::vec3(0.0f));
     s.nodes[static_cast<std::size_t>(ln)].light = static_cast<std::int32_t>(s.lights.size() - 1);

@@ -110,11 +110,11 @@ SceneData build_slime(std::uint64_t seed) {
 
   s.nodes.push_back(Node{"head", kNone, Transform{}, 0, kNone, kNone});
   s.nodes.push_back(Node{"slime", kNone, Transform{}, 1, kNone, kNone});
-  s.lights.push_back({"back-light", PointLight{{6.0f, 5.5f, 5.0f}, 0.0f}});
+  s.lights.push_back({"back-light", PointLight{{6.0f, 5.5f, 5.0f}, 0.0f, {}}});
   Node back{"back-light", kNone, Transform{}, kNone, kNone, 0};
   back.local.translation_m = {0.0f, 0.8f, -2.5f};
   s.nodes.push_back(back);
-  s.lights.push_back({"key-spot", SpotLight{{20.0f, 19.0f, 18.0f}, 0.0f, 0.25f, 0.45f}});
+  s.lights.push_back({"key-spot", SpotLight{{20.0f, 19.0f, 18.0f}, 0.0f, 0.25f, 0.45f, {}}});
   Node key{"key-spot", kNone, Transform{}, kNone, kNone, 1};
   key.local.translation_m = {1.5f, 2.5f, 2.5f};
   key.local.rotation = glm::quat(look_at_rotation({1.5, 2.5, 2.5}, {0.0, 0.0, 0.0}));

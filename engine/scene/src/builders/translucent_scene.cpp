@@ -78,8 +78,8 @@ SceneData build_translucent(std::uint64_t seed) {
            add_mesh(s, "marble-slab", geometry::box({0.25f, 0.3f, 0.01f}), marble));
 
   // Back light (behind, -z) much brighter than the front fill.
-  add_light(s, "back-light", root, {0.0f, 1.2f, -1.5f}, Light{"", PointLight{{8.0f, 7.6f, 7.0f}, 0.0f}});
-  Light fill{"", SpotLight{{1.5f, 1.5f, 1.6f}, 0.0f, 0.4f, 0.7f}};
+  add_light(s, "back-light", root, {0.0f, 1.2f, -1.5f}, Light{"", PointLight{{8.0f, 7.6f, 7.0f}, 0.0f, {}}});
+  Light fill{"", SpotLight{{1.5f, 1.5f, 1.6f}, 0.0f, 0.4f, 0.7f, {}}};
   const std::int32_t f = add_light(s, "front-fill", root, {0.5f, 2.0f, 2.5f}, fill);
   s.nodes[static_cast<std::size_t>(f)].local.rotation = glm::quat(look_at_rotation({0.5, 2.0, 2.5}, {0.0, 1.0, 0.0}));
   LpvVolume lpv;

@@ -3,7 +3,7 @@
 // After extract nothing reads the registry: a host engine with its own ECS fills a FrameView
 // itself. Columns are std::vectors that clear() empties without freeing, so a FrameView reused
 // frame after frame allocates only while the scene grows (it is the frame arena of the render
-// layer). Units: metres, radians, W/sr, 1/m.
+// layer). Units: metres, radians, W/sr, W/m^2, W/(m^2 sr), 1/m.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "brume/scene/light_shadow.hpp"
 #include "brume/scene/participating_medium.hpp"
 
 namespace brume::render {
@@ -28,10 +29,61 @@ struct CameraView {
   std::uint32_t height = 0;
 };
 
+// Light columns, one row per light entity in registry order. Directions are unit world vectors
+// pointing the way the light travels (the node's -Z, glTF's convention).
 struct PointLightColumns {
   std::vector<glm::vec3> position_m;          // 12 B each
   std::vector<glm::vec3> intensity_w_per_sr;  // 12 B each
+  std::vector<float> range_m;                 // 4 B each, 0 = unbounded
+  std::vector<scene::LightShadow> shadow;     // 8 B each
   [[nodiscard]] std::size_t size() const { return position_m.size(); }
+  void clear() {
+    position_m.clear();
+    intensity_w_per_sr.clear();
+    range_m.clear();
+    shadow.clear();
+  }
+};
+
+struct SpotLightColumns {
+  std::vector<glm::vec3> position_m;          // 12 B each
+  std::vector<glm::vec3> direction;           // 12 B each: cone axis, unit, world
+  std::vector<glm::vec3> intensity_w_per_sr;  // 12 B each: on the axis
+  std::vector<float> range_m;                 // 4 B each, 0 = unbounded
+  std::vector<float> cos_inner;               // 4 B each: cos of the inner half-angle (> cos_outer)
+  std::vector<float> cos_outer;               // 4 B each
+  std::vector<scene::LightShadow> shadow;     // 8 B each
+  [[nodiscard]] std::size_t size() const { return position_m.size(); }
+  void clear() {
+    position_m.clear();
+    direction.clear();
+    intensity_w_per_sr.clear();
+    range_m.clear();
+    cos_inner.clear();
+    cos_outer.clear();
+    shadow.clear();
+  }
+};
+
+struct DirectionalLightColumns {
+  std::vector<glm::vec3> direction;            // 12 B each: unit, world, the way the light travels
+  std::vector<glm::vec3> irradiance_w_per_m2;  // 12 B each: on a surface facing the light
+  std::vector<float> angular_radius_rad;       // 4 B each
+  std::vector<scene::LightShadow> shadow;      // 8 B each
+  [[nodiscard]] std::size_t size() const { return direction.size(); }
+  void clear() {
+    direction.clear();
+    irradiance_w_per_m2.clear();
+    angular_radius_rad.clear();
+    shadow.clear();
+  }
+};
+
+// The scene's Sky (scene/sky.hpp); absent: black where no geometry is, and no ambient term.
+struct SkyView {
+  bool present = false;
+  glm::vec3 zenith_radiance_w_per_m2_sr{0.0f};
+  glm::vec3 horizon_radiance_w_per_m2_sr{0.0f};
 };
 
 struct DrawColumns {
@@ -51,12 +103,17 @@ struct FrameView {
   double time_s = 0.0;
   CameraView camera;
   PointLightColumns point_lights;
+  SpotLightColumns spot_lights;
+  DirectionalLightColumns directional_lights;
+  SkyView sky;
   DrawColumns draws;
   MediumView medium;
 
   void clear() {
-    point_lights.position_m.clear();
-    point_lights.intensity_w_per_sr.clear();
+    point_lights.clear();
+    spot_lights.clear();
+    directional_lights.clear();
+    sky = {};
     draws.mesh.clear();
     draws.world.clear();
     medium = {};
