@@ -7,3 +7,12 @@ brume_add_test_suite(brume_render_tests
 brume_add_test_suite(brume_render_frame_tests
   SOURCES null_frame_image_test.cpp
   DEPS brume_render brume_rhi_null brume_scene_ecs)
+# The composition order: every subset of stage writers, their order, and the radiance they compose.
+brume_add_test_suite(brume_render_composition_tests
+  SOURCES composition_test.cpp
+  DEPS brume_render brume_rhi_null brume_scene_ecs)
+# Shadow maps: the light matrices, the lookup's CPU twin, the depth passes on the null device.
+brume_add_test_suite(brume_shadow_tests
+  SOURCES shadow_fit_test.cpp
+  DEPS brume_render brume_rhi_null brume_scene_ecs)
+target_include_directories(brume_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)
