@@ -5,3 +5,4 @@ brume_add_library(brume_render
 brume_add_shaders(brume_render NAMESPACE brume::render::shaders HEADER brume/render/render_shaders.hpp
   FILES shaders/render_common.glsl shaders/gbuffer_common.glsl shaders/gbuffer_inputs.glsl shaders/gbuffer.vert shaders/gbuffer.frag
         shaders/fullscreen.vert shaders/lighting.frag shaders/tonemap.frag shaders/lights.glsl)
+include(${CMAKE_CURRENT_SOURCE_DIR}/shadows.cmake)

@@ -10,7 +10,15 @@ FramebufferCache::~FramebufferCache() {
 }
 
 std::uint32_t FramebufferCache::request(std::initializer_list<graph::TextureHandle> colors, graph::TextureHandle depth) {
-  requests_.push_back(Request{std::vector<graph::TextureHandle>(colors), depth});
+  Request r;
+  for (const graph::TextureHandle c : colors) r.colors.push_back({c, 0});
+  r.depth = {depth, 0};
+  requests_.push_back(std::move(r));
+  return static_cast<std::uint32_t>(requests_.size() - 1);
+}
+
+std::uint32_t FramebufferCache::request_layers(std::initializer_list<AttachmentLayer> colors, AttachmentLayer depth) {
+  requests_.push_back(Request{std::vector<AttachmentLayer>(colors), depth});
   return static_cast<std::uint32_t>(requests_.size() - 1);
 }
 
@@ -20,21 +28,24 @@ Status FramebufferCache::realize(const graph::FrameGraph& graph, std::uint64_t f
     const Request& r = requests_[i];
     Key key{};
     bool culled = false;
+    constexpr std::size_t kDepth = rhi::kMaxColorTargets, kLayers = rhi::kMaxColorTargets + 1;
     for (std::size_t c = 0; c < r.colors.size(); ++c) {
-      key[c] = graph.resource(r.colors[c]).backend_id;
+      key[c] = graph.resource(r.colors[c].texture).backend_id;
+      key[kLayers + c] = r.colors[c].layer;
       culled |= key[c] == 0;
     }
-    if (r.depth) {
-      key[rhi::kMaxColorTargets] = graph.resource(r.depth).backend_id;
-      culled |= key[rhi::kMaxColorTargets] == 0;
+    if (r.depth.texture) {
+      key[kDepth] = graph.resource(r.depth.texture).backend_id;
+      key[kLayers + kDepth] = r.depth.layer;
+      culled |= key[kDepth] == 0;
     }
     if (culled) continue;
     auto it = cache_.find(key);
     if (it == cache_.end()) {
       rhi::FramebufferDesc d;
       d.name = "graph-framebuffer";
-      for (std::size_t c = 0; c < r.colors.size(); ++c) d.colors[c].texture = texture_of(key[c]);
-      if (r.depth) d.depth.texture = texture_of(key[rhi::kMaxColorTargets]);
+      for (std::size_t c = 0; c < r.colors.size(); ++c) d.colors[c] = {.texture = texture_of(key[c]), .layer = r.colors[c].layer};
+      if (r.depth.texture) d.depth = {.texture = texture_of(key[kDepth]), .layer = r.depth.layer};
       auto fb = device_.create_framebuffer(d);
       if (!fb) return fb.error();
       it = cache_.emplace(key, Entry{*fb, frame}).first;

@@ -13,6 +13,6 @@ brume_add_test_suite(brume_render_composition_tests
   DEPS brume_render brume_rhi_null brume_scene_ecs)
 # Shadow maps: the light matrices, the lookup's CPU twin, the depth passes on the null device.
 brume_add_test_suite(brume_shadow_tests
-  SOURCES shadow_fit_test.cpp
+  SOURCES shadow_fit_test.cpp shadow_null_test.cpp
   DEPS brume_render brume_rhi_null brume_scene_ecs)
 target_include_directories(brume_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)

@@ -18,6 +18,12 @@
 
 namespace brume::render {
 
+// One attachment: a texture and, for 2-D arrays, the layer drawn into.
+struct AttachmentLayer {
+  graph::TextureHandle texture;
+  std::uint32_t layer = 0;
+};
+
 class FramebufferCache {
  public:
   static constexpr std::uint64_t kIdleFrames = 2;
@@ -27,6 +33,8 @@ class FramebufferCache {
 
   // Setup time. colors: leading colour attachments; depth may be invalid.
   std::uint32_t request(std::initializer_list<graph::TextureHandle> colors, graph::TextureHandle depth = {});
+  // Setup time, attachments on chosen layers (a shadow map's face in the frame's depth array).
+  std::uint32_t request_layers(std::initializer_list<AttachmentLayer> colors, AttachmentLayer depth = {});
   // After compile, before execute, on the device's thread.
   Status realize(const graph::FrameGraph& graph, std::uint64_t frame);
   // Execute time; invalid when the requesting pass was culled.
@@ -35,10 +43,11 @@ class FramebufferCache {
   void new_frame() { requests_.clear(); resolved_.clear(); }
 
  private:
-  using Key = std::array<std::uint64_t, rhi::kMaxColorTargets + 1>;
+  // Physical ids of the colour attachments and the depth, then their layers.
+  using Key = std::array<std::uint64_t, 2 * (rhi::kMaxColorTargets + 1)>;
   struct Request {
-    std::vector<graph::TextureHandle> colors;
-    graph::TextureHandle depth;
+    std::vector<AttachmentLayer> colors;
+    AttachmentLayer depth;
   };
   struct Entry {
     rhi::FramebufferHandle fb;

@@ -1,0 +1,85 @@
+// ShadowPasses: the frame's shadow-map depth passes (scene-shadow-point, -spot, -directional) and the ShadowMaps they publish.
+//
+// One pass per light type, so the frame's timings show each type's cost; a pass draws every
+// shadowed light of its type, face by face, into its layers of the frame's depth array (one
+// framebuffer per layer, viewport = the map's resolution). The first pass creates the array and
+// uploads the records; the others load it and draw their own layers. No light with
+// shadow.enabled: no pass and no ShadowMaps entry. Passes whose maps nobody reads are culled by
+// the graph. On the null device the maps come from the CPU rasteriser (a vertex kernel only).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "brume/base/error.hpp"
+#include "brume/graph/frame_graph.hpp"
+#include "brume/render/frame_view.hpp"
+#include "brume/render/framebuffer_cache.hpp"
+#include "brume/render/gpu_scene.hpp"
+#include "brume/render/shadow_fit.hpp"
+#include "brume/render/shadow_maps.hpp"
+#include "brume/rhi/device.hpp"
+
+namespace brume::render {
+
+// Receiver offsets of the lookup (ShadowRecord::bias.xy), in texels of the receiver's face.
+struct ShadowBias {
+  float normal_texels = 1.5f;  // along the surface normal
+  float light_texels = 1.0f;   // towards the light
+};
+
+// Per light in FrameView order (point lights, spot lights, directional lights, concatenated):
+// its shadow index, or -1 when it casts none. The lighting pass writes these into its light
+// records (intensity_shadow.a); shadow index k is ShadowMaps::records_host[k].
+[[nodiscard]] std::vector<int> shadow_indices(const FrameView& view);
+
+// The frame's shadow records (matrices, layers, resolutions, bias) without drawing anything:
+// what ShadowPasses::add publishes. `scene` bounds the unbounded lights' far planes and the
+// cascades (ShadowPasses::scene_bounds).
+struct ShadowLayout {
+  std::vector<ShadowRecord> records;
+  std::uint32_t size = 0;    // texels per side of the array's layers
+  std::uint32_t layers = 0;
+};
+[[nodiscard]] ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, const ShadowBias& bias);
+
+class ShadowPasses {
+ public:
+  // The depth pipeline, the comparison sampler and the fallbacks; reads back each mesh's vertex
+  // positions once for its bounds (the GpuScene keeps no CPU copy).
+  [[nodiscard]] static Result<std::unique_ptr<ShadowPasses>> create(rhi::Device& device, const GpuScene& scene);
+  ~ShadowPasses();
+  ShadowPasses(const ShadowPasses&) = delete;
+  ShadowPasses& operator=(const ShadowPasses&) = delete;
+
+  // Adds this frame's passes and publishes ShadowMaps (nothing when no light casts a shadow).
+  Status add(graph::FrameGraph& graph, const FrameView& view, FramebufferCache& framebuffers) const;
+
+  void set_bias(const ShadowBias& bias) { bias_ = bias; }
+  [[nodiscard]] const ShadowBias& bias() const { return bias_; }
+
+  // Bind with the ShadowMaps depth at BRUME_TEX_SHADOW_MAPS: less_equal comparison, linear, clamp.
+  [[nodiscard]] rhi::SamplerHandle compare_sampler() const { return compare_sampler_; }
+  // For passes that include shadow_common.glsl in frames without ShadowMaps: a 1x1x1 depth32f
+  // array holding 1 and a buffer of one ShadowRecord (never read: every shadow index is -1).
+  [[nodiscard]] rhi::TextureHandle fallback_maps() const { return fallback_maps_; }
+  [[nodiscard]] rhi::BufferHandle fallback_records() const { return fallback_records_; }
+
+  // World bounds of the view's draws (mesh bounds under the draws' matrices).
+  [[nodiscard]] WorldBounds scene_bounds(const FrameView& view) const;
+
+ private:
+  explicit ShadowPasses(rhi::Device& device) : device_(device) {}
+
+  rhi::Device& device_;
+  const GpuScene* scene_ = nullptr;
+  std::vector<WorldBounds> mesh_bounds_;  // object space, by mesh index
+  ShadowBias bias_{};
+  rhi::ShaderHandle shader_;
+  rhi::PipelineHandle pipeline_;
+  rhi::SamplerHandle compare_sampler_;
+  rhi::TextureHandle fallback_maps_;
+  rhi::BufferHandle fallback_records_;
+};
+
+}  // namespace brume::render

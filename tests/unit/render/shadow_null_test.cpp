@@ -1,0 +1,220 @@
+// Shadow passes on the null device: maps rasterised on the CPU against ray casting the same meshes, culling, determinism.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "brume/jobs/job_system.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "shadow_sampling.hpp"
+#include "shadow_test_scene.hpp"
+
+using namespace brume;
+using namespace brume::shadow_test;
+
+namespace {
+
+struct NullRig {
+  jobs::JobSystem jobs;
+  std::unique_ptr<rhi::Device> device;
+  scene::SceneData data = scene_data();
+  render::GpuScene gpu;
+  explicit NullRig(std::uint32_t workers) : jobs({.worker_threads = workers}) {
+    device = rhi::create_null_device({.jobs = workers == 0 ? nullptr : &jobs, .record_trace = false});
+    REQUIRE(gpu.upload(*device, data).ok());
+  }
+  ~NullRig() { gpu.release(*device); }
+};
+
+bool ran(const ShadowFrame& f, std::string_view name) {
+  return std::find(f.passes_run.begin(), f.passes_run.end(), name) != f.passes_run.end();
+}
+
+// Map visibility (> 1/2 counts as lit) against the ray cast at every receiver. A mismatch is
+// excused only within `band_texels` texels of a shadow edge: where the ray cast changes within
+// that distance (in the map's texels at the receiver) on the receiver's surface.
+struct Agreement {
+  std::size_t samples = 0, mismatches = 0, outside_band = 0, shadowed = 0;
+};
+Agreement compare_with_ray_cast(ShadowFrame& f, const RayCaster& rc, int shadow_index, float band_texels) {
+  Agreement a;
+  const rhi::KernelImage img = image_of(f);
+  const rhi::SamplerDesc s = compare_sampler();
+  const render::ShadowRecord& r = f.records[static_cast<std::size_t>(shadow_index)];
+  for (const Receiver& x : receivers()) {
+    const glm::vec3 to_light = r.info.y == BRUME_SHADOW_DIRECTIONAL ? glm::vec3(r.light) : glm::normalize(glm::vec3(r.light) - x.p);
+    if (glm::dot(to_light, x.n) <= 0.05f) continue;  // facing away or grazing: unlit whatever the map says
+    if (r.info.y != BRUME_SHADOW_DIRECTIONAL && glm::length(glm::vec3(r.light) - x.p) < 1.5f * r.bias.z) continue;
+    const bool truth = rc.lit(r, glm::dvec3(x.p) + 1e-4 * glm::dvec3(x.n));
+    if (r.info.y == BRUME_SHADOW_SPOT && r.info.z == 1) {  // a spot map covers its cone; outside it the light is zero
+      const glm::vec4 c = r.view_proj[0] * glm::vec4(x.p, 1.0f);
+      if (c.w <= 0.0f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) continue;
+    }
+    const float vis = render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), img, s, shadow_index, x.p, x.n);
+    ++a.samples;
+    a.shadowed += truth ? 0 : 1;
+    if ((vis > 0.5f) == truth) continue;
+    ++a.mismatches;
+    // World size of one texel at x (the finest cascade holding it for directional lights).
+    float texel = r.texel_m.x;
+    if (r.info.y == BRUME_SHADOW_DIRECTIONAL) {
+      for (int c = r.info.z - 1; c >= 0; --c) {
+        const glm::vec4 clip = r.view_proj[c] * glm::vec4(x.p, 1.0f);
+        if (std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w) texel = r.texel_m[c];
+      }
+    } else {
+      const int face = r.info.z == BRUME_SHADOW_CUBE_FACES ? render::shadow_cube_face(x.p - glm::vec3(r.light)) : 0;
+      texel *= (r.view_proj[face] * glm::vec4(x.p, 1.0f)).w;
+    }
+    const float rho = band_texels * texel;
+    const glm::vec3 t = glm::normalize(glm::cross(x.n, std::abs(x.n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 b = glm::cross(x.n, t);
+    bool edge = false;
+    for (int k = 0; k < 16 && !edge; ++k) {
+      const float ang = 6.2831853f * static_cast<float>(k) / 16.0f;
+      for (const float frac : {0.5f, 1.0f}) {
+        const glm::vec3 q = x.p + frac * rho * (std::cos(ang) * t + std::sin(ang) * b);
+        edge |= rc.lit(r, glm::dvec3(q) + 1e-4 * glm::dvec3(x.n)) != truth;
+      }
+    }
+    if (!edge) ++a.outside_band;
+  }
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("a frame without shadowed lights adds no shadow pass and publishes no ShadowMaps", "[null][shadow]") {
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  add_point(v, {0, 5, 0}, 256);
+  v.point_lights.shadow[0].enabled = false;  // a light, but casting nothing
+  const ShadowFrame f = render_shadows(*rig.device, nullptr, rig.gpu, v);
+  CHECK_FALSE(f.published);
+  CHECK(f.passes_run.empty());
+  CHECK(render::shadow_indices(v) == std::vector<int>{-1});
+}
+
+TEST_CASE("shadow passes whose maps nobody reads are culled", "[null][shadow]") {
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  add_point(v, {0, 5, 0}, 128);
+  add_directional(v, {0.3f, -1.0f, 0.2f}, 128);
+  const ShadowFrame unread = render_shadows(*rig.device, nullptr, rig.gpu, v, false);
+  CHECK(unread.published);
+  CHECK(unread.passes_run.empty());
+  const ShadowFrame read = render_shadows(*rig.device, nullptr, rig.gpu, v, true);
+  CHECK(ran(read, "scene-shadow-point"));
+  CHECK(ran(read, "scene-shadow-directional"));
+  CHECK_FALSE(ran(read, "scene-shadow-spot"));  // no shadowed spot light: no pass
+}
+
+TEST_CASE("shadow indices follow FrameView order (points, spots, directionals) over the lights that cast",
+          "[null][shadow]") {
+  render::FrameView v = frame_view();
+  add_point(v, {0, 5, 0}, 128);
+  add_point(v, {2, 5, 0}, 128);
+  v.point_lights.shadow[0].enabled = false;
+  add_spot(v, {0, 6, 0}, {0, -1, 0}, 0.6f, 256);
+  add_directional(v, {0, -1, 0}, 512);
+  CHECK(render::shadow_indices(v) == std::vector<int>{-1, 0, 1, 2});
+  const render::ShadowLayout l = render::layout_shadows(v, render::WorldBounds{}, {});
+  REQUIRE(l.records.size() == 3);
+  CHECK(l.records[0].info == glm::ivec4(1, BRUME_SHADOW_POINT, 6, 0));  // light 1 of its column, layers 0-5
+  CHECK(l.records[1].info == glm::ivec4(0, BRUME_SHADOW_SPOT, 1, 6));
+  CHECK(l.records[2].info == glm::ivec4(0, BRUME_SHADOW_DIRECTIONAL, BRUME_SHADOW_CASCADES, 7));
+  CHECK(l.layers == 7 + BRUME_SHADOW_CASCADES);
+  CHECK(l.size == 512);  // the largest resolution; the others use a corner of their layers
+  CHECK(l.records[0].extent.y == 0.25f);
+  CHECK(l.records[1].extent.y == 0.5f);
+  CHECK(l.records[2].extent.y == 1.0f);
+}
+
+TEST_CASE("null-device shadow maps agree with ray casting the same meshes, except near shadow edges", "[null][shadow]") {
+  // Per light type: the map's visibility (PCF through the C++ twin of the GLSL lookup) at ground
+  // and box receivers against a ray cast to the light. Mismatches are allowed only within 3
+  // texels of a shadow edge (PCF spans 1.5 texels, the bias 1.5 more); elsewhere there are none.
+  NullRig rig(2);
+  const RayCaster rc(rig.data, frame_view());
+  struct Case {
+    const char* name;
+    render::FrameView view;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"point", frame_view()});
+  add_point(cases.back().view, {1.0f, 5.0f, 1.5f}, 512);
+  cases.push_back({"spot", frame_view()});
+  add_spot(cases.back().view, {-2.0f, 6.0f, 3.0f}, {0.25f, -1.0f, -0.4f}, 0.8f, 512);
+  cases.push_back({"wide spot (cube)", frame_view()});
+  add_spot(cases.back().view, {0.5f, 4.0f, -0.5f}, {0.0f, -1.0f, 0.0f}, 1.3f, 256);
+  cases.push_back({"directional", frame_view()});
+  add_directional(cases.back().view, {0.45f, -1.0f, -0.3f}, 1024);
+  for (Case& c : cases) {
+    ShadowFrame f = render_shadows(*rig.device, &rig.jobs, rig.gpu, c.view);
+    REQUIRE(f.records.size() == 1);
+    const Agreement a = compare_with_ray_cast(f, rc, 0, 3.0f);
+    INFO(c.name << ": " << a.samples << " receivers, " << a.shadowed << " in shadow by ray cast, " << a.mismatches
+                << " mismatches (" << 100.0 * static_cast<double>(a.mismatches) / static_cast<double>(a.samples)
+                << "%), " << a.outside_band << " outside the edge band");
+    CHECK(a.samples > 5000);
+    CHECK(a.shadowed > 200);  // the boxes do cast shadows onto the receivers
+    CHECK(a.outside_band == 0);
+    CHECK(static_cast<double>(a.mismatches) < 0.03 * static_cast<double>(a.samples));
+    WARN(c.name << ": " << a.mismatches << " of " << a.samples << " receivers differ from the ray cast, all within 3 texels of an edge");
+  }
+}
+
+TEST_CASE("null-device shadow maps are bit-identical on every run and for 0, 1, 2 and 4 worker threads", "[null][shadow]") {
+  render::FrameView v = frame_view();
+  add_point(v, {1.0f, 5.0f, 1.5f}, 128);
+  add_spot(v, {-2.0f, 6.0f, 3.0f}, {0.25f, -1.0f, -0.4f}, 0.8f, 256);
+  add_directional(v, {0.45f, -1.0f, -0.3f}, 256);
+  std::vector<float> serial;
+  {
+    NullRig rig(0);
+    serial = render_shadows(*rig.device, nullptr, rig.gpu, v).depth;
+    CHECK(render_shadows(*rig.device, nullptr, rig.gpu, v).depth == serial);
+  }
+  REQUIRE(!serial.empty());
+  for (const std::uint32_t workers : {1u, 2u, 4u}) {
+    NullRig rig(workers);
+    const ShadowFrame f = render_shadows(*rig.device, &rig.jobs, rig.gpu, v);
+    INFO("workers " << workers);
+    CHECK(std::memcmp(f.depth.data(), serial.data(), serial.size() * sizeof(float)) == 0);
+  }
+}
+
+TEST_CASE("a map texel holds the window depth of the nearest caster along its light ray", "[null][shadow]") {
+  // Directional light straight down: the ortho depth of each texel is linear in height. Texels
+  // over open ground hold the ground's depth, texels over the floating box its top face's.
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  add_directional(v, {0.0f, -1.0f, 0.0f}, 256);
+  ShadowFrame f = render_shadows(*rig.device, nullptr, rig.gpu, v);
+  REQUIRE(f.records.size() == 1);
+  const render::ShadowRecord& r = f.records[0];
+  const auto depth_at = [&](glm::vec3 p, int cascade) {
+    const glm::vec4 c = r.view_proj[cascade] * glm::vec4(p, 1.0f);
+    const glm::vec2 uv = (glm::vec2(c) / c.w * 0.5f + 0.5f) * r.extent.y;
+    const auto x = static_cast<std::uint32_t>(uv.x * static_cast<float>(f.size));
+    const auto y = static_cast<std::uint32_t>(uv.y * static_cast<float>(f.size));
+    const auto layer = static_cast<std::uint32_t>(r.info.w + cascade);
+    return std::pair{f.depth[(std::size_t{layer} * f.size + y) * f.size + x], c.z / c.w * 0.5f + 0.5f};
+  };
+  for (int cascade = 0; cascade < r.info.z; ++cascade) {
+    for (const glm::vec3 p : {glm::vec3(-5.0f, 0.0f, -5.0f), glm::vec3(5.5f, 0.0f, 4.5f)}) {  // open ground
+      const glm::vec4 c = r.view_proj[cascade] * glm::vec4(p, 1.0f);
+      if (std::abs(c.x) > 0.9f * c.w || std::abs(c.y) > 0.9f * c.w) continue;
+      const auto [stored, expected] = depth_at(p, cascade);
+      CAPTURE(cascade, p.x, p.z);
+      CHECK(stored == Approx(expected).margin(1e-5));
+    }
+    const glm::vec3 top(0.1f, boxes()[0].centre.y + 0.5f * boxes()[0].size.y, 0.1f);
+    const glm::vec4 c = r.view_proj[cascade] * glm::vec4(top, 1.0f);
+    if (std::abs(c.x) > 0.9f * c.w || std::abs(c.y) > 0.9f * c.w) continue;
+    const auto [stored, expected] = depth_at({0.1f, 0.0f, 0.1f}, cascade);  // the texel over the box
+    CAPTURE(cascade);
+    CHECK(stored == Approx(c.z / c.w * 0.5f + 0.5f).margin(1e-5));
+    CHECK(stored < expected);  // nearer the light than the ground below
+  }
+}

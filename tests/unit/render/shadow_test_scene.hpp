@@ -1,0 +1,275 @@
+// Shadow test kit: a ground with floating and standing boxes, a brute-force ray caster over the same triangles, and a frame that renders only the shadow maps.
+#pragma once
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+#include <vector>
+
+#include "brume/graph/frame_graph.hpp"
+#include "brume/render/framebuffer_cache.hpp"
+#include "brume/render/frame_view.hpp"
+#include "brume/render/gpu_scene.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/shadow_maps.hpp"
+#include "brume/render/shadow_passes.hpp"
+#include "brume/scene/scene_data.hpp"
+
+namespace brume::shadow_test {
+
+// A unit cube [-0.5, 0.5]^3 with outward face normals (mesh 1) and a 24 m square ground at y = 0
+// (mesh 0).
+inline scene::Primitive ground_primitive() {
+  scene::Primitive p;
+  p.positions = {{-12, 0, -12}, {12, 0, -12}, {12, 0, 12}, {-12, 0, 12}};
+  p.normals.assign(4, glm::vec3(0, 1, 0));
+  p.indices = {0, 2, 1, 0, 3, 2};
+  return p;
+}
+
+inline scene::Primitive cube_primitive() {
+  scene::Primitive p;
+  const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < 3; ++a)
+    for (const float s : {1.0f, -1.0f}) {
+      const glm::vec3 n = axes[a] * s;
+      const glm::vec3 u = axes[(a + 1) % 3], v = axes[(a + 2) % 3];
+      const auto base = static_cast<std::uint32_t>(p.positions.size());
+      for (const auto& [du, dv] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        p.positions.push_back(0.5f * n + 0.5f * static_cast<float>(du) * u + 0.5f * static_cast<float>(dv) * v);
+        p.normals.push_back(n);
+      }
+      if (s > 0)
+        p.indices.insert(p.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+      else
+        p.indices.insert(p.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+    }
+  return p;
+}
+
+inline scene::SceneData scene_data() {
+  scene::SceneData s;
+  s.name = "shadow-test";
+  s.meshes.push_back({"ground", {ground_primitive()}});
+  s.meshes.push_back({"cube", {cube_primitive()}});
+  return s;
+}
+
+struct Box {
+  glm::vec3 centre, size;
+};
+// A floating box (its shadow is detached: peter-panning shows as a wrong gap), a pillar standing
+// on the ground (contact shadow), a low wide slab.
+inline const std::vector<Box>& boxes() {
+  static const std::vector<Box> b = {{{0.0f, 1.6f, 0.0f}, {2.0f, 1.0f, 2.0f}},
+                                     {{3.5f, 1.25f, -2.5f}, {0.8f, 2.5f, 0.8f}},
+                                     {{-3.5f, 0.3f, 2.0f}, {2.5f, 0.6f, 1.2f}}};
+  return b;
+}
+
+inline render::CameraView camera(glm::vec3 eye, glm::vec3 target, std::uint32_t w = 160, std::uint32_t h = 90) {
+  render::CameraView c;
+  c.view = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+  c.vertical_fov_rad = 1.0f;
+  c.width = w;
+  c.height = h;
+  c.near_m = 0.1f;
+  c.far_m = 60.0f;
+  c.proj = glm::perspective(c.vertical_fov_rad, static_cast<float>(w) / static_cast<float>(h), c.near_m, c.far_m);
+  c.view_proj = c.proj * c.view;
+  c.inv_view_proj = glm::inverse(c.view_proj);
+  c.position_m = eye;
+  return c;
+}
+
+// The scene's draws and a camera looking at it; no lights.
+inline render::FrameView frame_view() {
+  render::FrameView v;
+  v.camera = camera({-6.0f, 7.0f, 11.0f}, {0.0f, 0.5f, 0.0f});
+  v.draws.mesh.push_back(0);
+  v.draws.world.push_back(glm::mat4(1.0f));
+  for (const Box& b : boxes()) {
+    v.draws.mesh.push_back(1);
+    v.draws.world.push_back(glm::scale(glm::translate(glm::mat4(1.0f), b.centre), b.size));
+  }
+  return v;
+}
+
+inline scene::LightShadow shadow_on(std::uint32_t res) { return {true, res}; }
+
+inline void add_point(render::FrameView& v, glm::vec3 p, std::uint32_t res, float range = 0.0f) {
+  v.point_lights.position_m.push_back(p);
+  v.point_lights.intensity_w_per_sr.push_back(glm::vec3(10.0f));
+  v.point_lights.range_m.push_back(range);
+  v.point_lights.shadow.push_back(shadow_on(res));
+}
+
+inline void add_spot(render::FrameView& v, glm::vec3 p, glm::vec3 dir, float outer_rad, std::uint32_t res) {
+  v.spot_lights.position_m.push_back(p);
+  v.spot_lights.direction.push_back(glm::normalize(dir));
+  v.spot_lights.intensity_w_per_sr.push_back(glm::vec3(10.0f));
+  v.spot_lights.range_m.push_back(0.0f);
+  v.spot_lights.cos_inner.push_back(std::cos(0.5f * outer_rad));
+  v.spot_lights.cos_outer.push_back(std::cos(outer_rad));
+  v.spot_lights.shadow.push_back(shadow_on(res));
+}
+
+inline void add_directional(render::FrameView& v, glm::vec3 dir, std::uint32_t res) {
+  v.directional_lights.direction.push_back(glm::normalize(dir));
+  v.directional_lights.irradiance_w_per_m2.push_back(glm::vec3(3.0f));
+  v.directional_lights.angular_radius_rad.push_back(0.0f);
+  v.directional_lights.shadow.push_back(shadow_on(res));
+}
+
+// Möller-Trumbore over every triangle of the view's draws (world space).
+class RayCaster {
+ public:
+  RayCaster(const scene::SceneData& s, const render::FrameView& v) {
+    for (std::size_t d = 0; d < v.draws.size(); ++d)
+      for (const scene::Primitive& p : s.meshes[v.draws.mesh[d]].primitives)
+        for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
+          std::array<glm::dvec3, 3> t{};
+          for (std::size_t k = 0; k < 3; ++k)
+            t[k] = glm::dvec3(v.draws.world[d] * glm::vec4(p.positions[p.indices[i + k]], 1.0f));
+          tris_.push_back(t);
+        }
+  }
+  // True when a triangle crosses the open segment (origin, origin + t dir) for t in (eps, t_max).
+  [[nodiscard]] bool occluded(glm::dvec3 o, glm::dvec3 dir, double t_max) const {
+    for (const auto& t : tris_) {
+      const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+      const glm::dvec3 pv = glm::cross(dir, e2);
+      const double det = glm::dot(e1, pv);
+      if (std::abs(det) < 1e-14) continue;
+      const double inv = 1.0 / det;
+      const glm::dvec3 tv = o - t[0];
+      const double u = glm::dot(tv, pv) * inv;
+      if (u < 0.0 || u > 1.0) continue;
+      const glm::dvec3 qv = glm::cross(tv, e1);
+      const double w = glm::dot(dir, qv) * inv;
+      if (w < 0.0 || u + w > 1.0) continue;
+      const double dist = glm::dot(e2, qv) * inv;
+      if (dist > 1e-6 && dist < t_max) return true;
+    }
+    return false;
+  }
+  // Whether the light reaches p: a segment to a point light, a ray towards a directional one.
+  [[nodiscard]] bool lit(const render::ShadowRecord& r, glm::dvec3 p) const {
+    if (r.info.y == BRUME_SHADOW_DIRECTIONAL) return !occluded(p, glm::dvec3(glm::vec3(r.light)), 1e9);
+    const glm::dvec3 to = glm::dvec3(glm::vec3(r.light)) - p;
+    const double len = glm::length(to);
+    return !occluded(p, to / len, len * (1.0 - 1e-9));
+  }
+
+ private:
+  std::vector<std::array<glm::dvec3, 3>> tris_;
+};
+
+// Receivers: points on the ground and on the boxes' tops and sides, with their normals.
+struct Receiver {
+  glm::vec3 p, n;
+};
+inline std::vector<Receiver> receivers(float step = 0.125f, float half = 7.0f) {
+  std::vector<Receiver> out;
+  for (float z = -half; z <= half; z += step)
+    for (float x = -half; x <= half; x += step) {
+      bool inside = false;
+      for (const Box& b : boxes())
+        inside |= std::abs(x - b.centre.x) <= 0.5f * b.size.x + 1e-3f && std::abs(z - b.centre.z) <= 0.5f * b.size.z + 1e-3f &&
+                  b.centre.y - 0.5f * b.size.y < 1e-3f;
+      if (!inside) out.push_back({{x, 0.0f, z}, {0, 1, 0}});
+    }
+  for (const Box& b : boxes()) {
+    const glm::vec3 h = 0.5f * b.size;
+    for (float u = -h.x + 0.05f; u < h.x; u += step)
+      for (float w = -h.z + 0.05f; w < h.z; w += step) out.push_back({b.centre + glm::vec3(u, h.y, w), {0, 1, 0}});
+    for (float u = -h.x + 0.05f; u < h.x; u += step)
+      for (float y = -h.y + 0.05f; y < h.y; y += step) {
+        out.push_back({b.centre + glm::vec3(u, y, h.z), {0, 0, 1}});
+        out.push_back({b.centre + glm::vec3(u, y, -h.z), {0, 0, -1}});
+      }
+  }
+  return out;
+}
+
+// The shadow maps of one frame as read back: depth texels (layer-major, rows from the bottom).
+struct ShadowFrame {
+  std::vector<float> depth;
+  std::vector<render::ShadowRecord> records;
+  std::uint32_t size = 0, layers = 0;
+  std::vector<std::string> passes_run;  // execution order
+  bool published = false;
+};
+
+// Compiles and executes a graph holding only the shadow passes and a reader of ShadowMaps (when
+// `read` is set), then reads the array back.
+inline ShadowFrame render_shadows(rhi::Device& device, jobs::JobSystem* jobs, const render::GpuScene& gpu,
+                                  const render::FrameView& view, bool read = true, render::ShadowBias bias = {}) {
+  ShadowFrame out;
+  render::RhiFrameBackend backend(device);
+  graph::FrameGraph graph(backend);
+  render::FramebufferCache framebuffers(device);
+  auto passes = render::ShadowPasses::create(device, gpu);
+  REQUIRE(passes.ok());
+  (*passes)->set_bias(bias);
+  for (int frame = 0; frame < 2; ++frame) {  // the second frame reuses pooled resources and framebuffers
+    graph.reset();
+    framebuffers.new_frame();
+    const Status added = (*passes)->add(graph, view, framebuffers);
+    INFO((added.ok() ? std::string() : added.error().message));
+    REQUIRE(added.ok());
+    const render::ShadowMaps* maps = graph.blackboard().find<render::ShadowMaps>();
+    out.published = maps != nullptr;
+    struct ReadData {
+      graph::TextureHandle depth;
+    };
+    if (maps != nullptr && read) {
+      const render::ShadowMaps m = *maps;
+      graph.add_pass<ReadData>(
+          "test-shadow-reader",
+          [&](graph::PassBuilder& b, ReadData& d) {
+            d.depth = b.read(m.depth, graph::TextureUsage::sampled);
+            (void)b.read(m.records, graph::BufferUsage::storage_read);
+            b.side_effect();
+          },
+          [](const ReadData&, const graph::PassResources&, graph::ExecuteContext&) {});
+    }
+    const Status compiled = graph.compile();
+    INFO((compiled.ok() ? std::string() : compiled.error().message));
+    REQUIRE(compiled.ok());
+    REQUIRE(framebuffers.realize(graph, graph.frame()).ok());
+    backend.begin_frame(graph.frame(), static_cast<std::uint32_t>(graph.execution_order().size()));
+    graph.execute({.jobs = jobs, .sink = &backend, .gpu_timer = &backend});
+    const Status submitted = backend.take_submit_status();
+    INFO((submitted.ok() ? std::string() : submitted.error().message));
+    REQUIRE(submitted.ok());
+    out.passes_run.clear();
+    for (const std::uint32_t p : graph.execution_order()) out.passes_run.emplace_back(graph.pass(p).name);
+    if (maps != nullptr && read) {
+      out.records = maps->records_host;
+      out.size = maps->size;
+      out.layers = maps->layers;
+      const std::uint64_t id = graph.resource(maps->depth).backend_id;
+      auto bytes = device.read_texture(render::texture_of(id));
+      REQUIRE(bytes.ok());
+      out.depth.resize(bytes->size() / sizeof(float));
+      std::memcpy(out.depth.data(), bytes->data(), bytes->size());
+    }
+  }
+  return out;
+}
+
+// The maps as a KernelImage for rhi::sample_compare / render::shadow_visibility.
+inline rhi::KernelImage image_of(ShadowFrame& f) {
+  return {rhi::Format::depth32f, f.size, f.size, f.layers, std::as_writable_bytes(std::span(f.depth))};
+}
+
+inline rhi::SamplerDesc compare_sampler() {
+  return {.name = "shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal};
+}
+
+}  // namespace brume::shadow_test
