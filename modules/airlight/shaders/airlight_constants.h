@@ -7,6 +7,10 @@
 // Lights evaluated in one deferred pass (uniform array size).
 #define BRUME_AIRLIGHT_MAX_LIGHTS 16
 // H table: axis a = sqrt(u/(1+u)) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
+// Rows are graded toward b = 0 and b = 1 (h_axis_s in h_table.hpp): 1 + k finer there, 1 + k coarser at b = ½.
+// Measured worst exact-HG error over g ∈ [−0.95, 0.95] at 512² (brume-airlight-table-error h): table
+// lookups k = 1: 0.64%, k = 2: 0.43%, k = 3: 0.33% (uniform rows: 1.37%).
+#define BRUME_AIRLIGHT_H_ROW_GRADING 3.0
 #define BRUME_AIRLIGHT_H_SIZE_A 512
 #define BRUME_AIRLIGHT_H_SIZE_B 512
 // J tables: axis a = sqrt(T / T_max) (T = κt·d_sp), axis b = θ/π (θ ∈ [0, π]), layer l ↔ Phong exponent
@@ -38,5 +42,11 @@
 #define BRUME_AIRLIGHT_FALLBACK_EXPMAP 4.0
 // ... and when the decay length is shorter than the phase term's scale: κt h (1 + tan ξ0) above this.
 #define BRUME_AIRLIGHT_FALLBACK_EXPSCALE 0.5
+// Exact HG with |g| at or above this: the weak-decay fallback places its nodes by the map δ = w tan z
+// about the phase peak (w = (1 − |g|)/√|g|) instead of uniformly in ξ.
+#define BRUME_AIRLIGHT_FALLBACK_PEAK_G 0.5
+// ... when the ray comes within this angle (rad) of the peak; farther away the phase is smooth over the
+// ray and the uniform rule holds (the map's nodes near z = π/2 cost GL-vs-CPU agreement there: 1e-3).
+#define BRUME_AIRLIGHT_FALLBACK_PEAK_REACH 1.0
 
 #endif

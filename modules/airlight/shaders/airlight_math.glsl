@@ -35,6 +35,14 @@ float airlight_phase(AirlightPhaseGpu ph, float mu) {
   return kAlInv4Pi * (dot(ph.w_lo, vec4(p[0], p[1], p[2], p[3])) + dot(ph.w_hi, vec4(p[4], p[5], p[6], p[7])));
 }
 
+// Row coordinate of the H tables' b axis (h_axis_s in h_table.hpp): graded toward both phase peaks.
+float airlight_h_row(float b) {
+  const float k = BRUME_AIRLIGHT_H_ROW_GRADING;
+  float x = 2.0 * min(b, 1.0 - b);
+  float y = 0.5 * x * (1.0 + k) / (1.0 + k * x);
+  return b <= 0.5 ? y : 1.0 - y;
+}
+
 // Bilinear filtering done here with texelFetch, in the arithmetic of sample_h_table(): hardware
 // GL_LINEAR quantises the weights (8 bits on llvmpipe and most GPUs), which measured 3e-4 relative
 // on g = 0.9 Legendre sums; four fetches buy agreement with the CPU path to float rounding.
@@ -72,7 +80,45 @@ float airlight_fallback(AirlightPhaseGpu ph, float h, float t, float r, float kt
   }
   float pre = 2.0 * intensity * kt * exp(-kt * r) / h;
   float sum = 0.0;
-  if (c1_dw < BRUME_AIRLIGHT_FALLBACK_EXPMAP || c1 * (1.0 + w0) < BRUME_AIRLIGHT_FALLBACK_EXPSCALE) {
+  bool weak_decay = c1_dw < BRUME_AIRLIGHT_FALLBACK_EXPMAP || c1 * (1.0 + w0) < BRUME_AIRLIGHT_FALLBACK_EXPSCALE;
+  float abs_g = abs(ph.g);
+  if (weak_decay && ph.exact && abs_g >= BRUME_AIRLIGHT_FALLBACK_PEAK_G) {
+    bool back = ph.g < 0.0;
+    float delta_a = 2.0 * (back ? atan(1.0, w0) : atan(w0));
+    float delta_b = back ? 0.0 : kAlPi;
+    if (!inf_ray) {
+      float dt = ray_len - t;
+      float d_end = sqrt(h * h + dt * dt);
+      float back_d = dt > 0.0 ? 2.0 * atan(h, d_end + dt) : 2.0 * atan(d_end - dt, h);
+      delta_b = back ? back_d : kAlPi - back_d;
+    }
+    if (min(delta_a, delta_b) < BRUME_AIRLIGHT_FALLBACK_PEAK_REACH) {
+      // Nodes by δ = w tan z about the phase peak (fallback_float in airlight_tabulated.cpp).
+      float width = (1.0 - abs_g) / sqrt(abs_g);
+      float z_a = atan(delta_a / width);
+      float dz = atan(width * (back ? -dtheta : dtheta), width * width + delta_a * delta_b);
+      float cos_za = cos(z_a);
+      float cos_xi0 = back ? sin(0.5 * delta_a) : cos(0.5 * delta_a);
+      float one_m_g = 1.0 - abs_g;
+      for (int i = 0; i < 16; ++i) {
+        float x = i < 8 ? -kAlGlNode[7 - i] : kAlGlNode[i - 8];
+        float wgt = i < 8 ? kAlGlWeight[7 - i] : kAlGlWeight[i - 8];
+        float z_off = 0.5 * dz * (x + 1.0);
+        float z = z_a + z_off;
+        float cos_z = cos(z);
+        float delta = width * sin(z) / cos_z;
+        float off = 0.5 * width * sin(back ? -z_off : z_off) / (cos_z * cos_za);
+        float sh = sin(0.5 * delta);
+        float cos_xi = back ? sh : cos(0.5 * delta);
+        float dtan = sin(off) / max(cos_xi * cos_xi0, 1e-30);
+        float d = one_m_g * one_m_g + 4.0 * abs_g * sh * sh;
+        float p = (1.0 - abs_g * abs_g) * kAlInv4Pi / (d * sqrt(d));
+        sum += 0.5 * wgt * (0.5 * width / (cos_z * cos_z)) * exp(-c1 * dtan) * p;
+      }
+      return max(0.0, pre * abs(dz) * sum);
+    }
+  }
+  if (weak_decay) {
     float xi0 = atan(w0);
     float cos_xi0 = cos(xi0);
     float dxi = 0.5 * dtheta;
@@ -112,14 +158,14 @@ float airlight_la(sampler2D h_lo, sampler2D h_hi, AirlightPhaseGpu ph, float dsv
   float a = sqrt(u / (1.0 + u));  // h_axis_a in h_table.hpp
   float num0 = t > 0.0 ? h * h : r - t;
   float den0 = t > 0.0 ? h * (r + t) : h;
-  float b0 = atan((1.0 + u) * num0, den0) * (2.0 / kAlPi);
+  float b0 = airlight_h_row(atan((1.0 + u) * num0, den0) * (2.0 / kAlPi));
   float bd = 1.0;
   if (ray_len > 0.0 && ray_len < BRUME_AIRLIGHT_INF_LENGTH) {
     float dt = ray_len - t;
     float d_end = sqrt(h * h + dt * dt);
     float numd = dt > 0.0 ? d_end + dt : h * h;
     float dend = dt > 0.0 ? h : h * (d_end - dt);
-    bd = atan((1.0 + u) * numd, dend) * (2.0 / kAlPi);
+    bd = airlight_h_row(atan((1.0 + u) * numd, dend) * (2.0 / kAlPi));
   }
   ivec2 size = textureSize(h_lo, 0);
   vec4 g0_lo = airlight_bilerp(h_lo, vec2(a, b0), size);

@@ -166,13 +166,55 @@ double airlight_fallback(const AirlightRay& ray, const AirlightPhase& phase) {
     c1_dw = ray.kt * (d_end + ray.length - f.dsv);
   }
   const double pre = 2.0 * ray.intensity * ray.kt * std::exp(-ray.kt * f.dsv) / f.h;
+  // ξ1 − ξ0 = (θd − θ0)/2 from one atan2 (x1 − x0 = D/h exactly): no cancellation for short rays.
+  const double dtheta = std::isinf(ray.length) ? std::atan2(f.h, -f.t)
+                                               : std::atan2(f.h * ray.length, f.h * f.h - f.t * (ray.length - f.t));
+  const bool weak_decay = c1_dw < kFallbackExpMapThreshold || c1 * (1.0 + w0) < kFallbackExpMapScale;
+  const double abs_g = std::abs(phase.g);
+  if (weak_decay && phase.mode == PhaseMode::kExact && abs_g >= BRUME_AIRLIGHT_FALLBACK_PEAK_G) {
+    // δ: distance in θ from the phase peak (θ = 0 for g > 0, θ = π for g < 0) at the eye and at the
+    // ray's end, each from its own atan (π − θd: no cancellation); monotone along the ray.
+    const bool back = phase.g < 0.0;
+    const double delta_a = 2.0 * (back ? std::atan2(1.0, w0) : std::atan(w0));  // π − θ0 = 2 atan(1 / tan ξ0)
+    double delta_b = back ? 0.0 : kPi;
+    if (!std::isinf(ray.length)) {
+      const double dt = ray.length - f.t;
+      const double d_end = std::sqrt(f.h * f.h + dt * dt);
+      const double back_d = dt > 0.0 ? 2.0 * std::atan2(f.h, d_end + dt) : 2.0 * std::atan2(d_end - dt, f.h);
+      delta_b = back ? back_d : kPi - back_d;
+    }
+    if (std::min(delta_a, delta_b) < BRUME_AIRLIGHT_FALLBACK_PEAK_REACH) {
+      // A narrow HG peak within reach of the ray: with δ as above, 1 + g² − 2g cos θ = (1 − |g|)² +
+      // 4|g| sin²(δ/2), and δ = w tan z, w = (1 − |g|)/√|g|, makes the phase ≈ (1 − |g|)^{−3} cos³ z:
+      // smooth in z, so a fixed rule in z resolves the peak at any g.
+      const double width = (1.0 - abs_g) / std::sqrt(abs_g);
+      const double z_a = std::atan(delta_a / width);
+      // z_b − z_a = atan(w (δ_b − δ_a) / (w² + δ_a δ_b)) with δ_b − δ_a = ∓(θd − θ0) exact: short rays keep their digits.
+      const double dz = std::atan2(width * (back ? -dtheta : dtheta), width * width + delta_a * delta_b);
+      const double cos_xi0 = back ? std::sin(0.5 * delta_a) : std::cos(0.5 * delta_a);
+      const double one_m_g = 1.0 - abs_g;
+      double sum = 0.0;
+      for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+        const double z_off = 0.5 * dz * (rule.nodes[i] + 1.0);
+        const double z = z_a + z_off;
+        const double delta = width * std::tan(z);
+        // ξ − ξ0 = ±(δ − δ_a)/2 with tan z − tan z_a = sin(z − z_a)/(cos z cos z_a); cos ξ from δ directly.
+        const double off = 0.5 * width * std::sin(back ? -z_off : z_off) / (std::cos(z) * std::cos(z_a));
+        const double sh = std::sin(0.5 * delta);
+        const double cos_xi = back ? sh : std::cos(0.5 * delta);
+        const double dtan = std::sin(off) / std::max(cos_xi * cos_xi0, 1e-300);
+        const double d = one_m_g * one_m_g + 4.0 * abs_g * sh * sh;
+        const double p = (1.0 - abs_g * abs_g) * math::kInvFourPi / (d * std::sqrt(d));
+        const double jacobian = 0.5 * width / (std::cos(z) * std::cos(z));  // dξ/dz
+        sum += 0.5 * rule.weights[i] * jacobian * std::exp(-c1 * dtan) * p;
+      }
+      return std::max(0.0, pre * std::abs(dz) * sum);
+    }
+  }
   // The exponential map pays only where the decay length 1/C1 is shorter than q's scale (1 + w0).
-  if (c1_dw < kFallbackExpMapThreshold || c1 * (1.0 + w0) < kFallbackExpMapScale) {
+  if (weak_decay) {
     // The exponent changes little over the ray: uniform rule in ξ, where p(2ξ) is smooth and bounded.
-    // ξ1 − ξ0 = (θd − θ0)/2 from one atan2 (x1 − x0 = D/h exactly): no cancellation for short rays.
     const double xi0 = std::atan(w0);
-    const double dtheta = std::isinf(ray.length) ? std::atan2(f.h, -f.t)
-                                                 : std::atan2(f.h * ray.length, f.h * f.h - f.t * (ray.length - f.t));
     const double dxi = 0.5 * dtheta;
     double sum = 0.0;
     for (std::size_t i = 0; i < rule.nodes.size(); ++i) {

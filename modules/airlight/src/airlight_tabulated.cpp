@@ -20,6 +20,14 @@ constexpr std::array<float, 8> kGlWeight = {0.18945061f,  0.182603415f, 0.169156
 
 static_assert(kGlNode.size() * 2 == BRUME_AIRLIGHT_FALLBACK_NODES, "fallback rule size differs from the constant");
 
+// h_axis_s in float (the shader's airlight_h_row), operation for operation.
+float h_row(float b) {
+  const float k = static_cast<float>(BRUME_AIRLIGHT_H_ROW_GRADING);
+  const float x = 2.0f * std::min(b, 1.0f - b);
+  const float y = 0.5f * x * (1.0f + k) / (1.0f + k * x);
+  return b <= 0.5f ? y : 1.0f - y;
+}
+
 // Lengths a float cannot hold (or that are physically infinite) take the D = ∞ branch.
 bool is_infinite_length(double length) { return !(length < BRUME_AIRLIGHT_INF_LENGTH); }
 
@@ -59,8 +67,51 @@ float fallback_float(const AirlightPhase& ph, const PhaseWeights& pw, float h, f
   }
   const float pre = 2.0f * intensity * kt * std::exp(-kt * r) / h;
   float sum = 0.0f;
-  if (c1_dw < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPMAP) ||
-      c1 * (1.0f + w0) < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPSCALE)) {
+  const bool weak_decay = c1_dw < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPMAP) ||
+                          c1 * (1.0f + w0) < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_EXPSCALE);
+  const float abs_g = std::abs(static_cast<float>(ph.g));
+  if (weak_decay && pw.exact && abs_g >= static_cast<float>(BRUME_AIRLIGHT_FALLBACK_PEAK_G)) {
+    // δ = distance in θ from the phase peak (θ = 0 for g > 0, π for g < 0) at the eye and at the ray's
+    // end, each from its own atan (no π − θ cancellation); monotone along the ray.
+    const bool back = ph.g < 0.0;
+    const float delta_a = 2.0f * (back ? std::atan2(1.0f, w0) : std::atan(w0));  // π − θ0 = 2 atan(1 / tan ξ0)
+    float delta_b = back ? 0.0f : kPiF;
+    if (!inf_ray) {
+      const float dt = ray_len - t;
+      const float d_end = std::sqrt(h * h + dt * dt);
+      // π − θd = 2 atan(h / (d_end + dt)) = 2 atan((d_end − dt) / h).
+      const float back_d = dt > 0.0f ? 2.0f * std::atan2(h, d_end + dt) : 2.0f * std::atan2(d_end - dt, h);
+      delta_b = back ? back_d : kPiF - back_d;
+    }
+    if (std::min(delta_a, delta_b) < static_cast<float>(BRUME_AIRLIGHT_FALLBACK_PEAK_REACH)) {
+      // The double airlight_fallback's map δ = w tan z about the phase peak (its comment derives it).
+      const float width = (1.0f - abs_g) / std::sqrt(abs_g);
+      const float z_a = std::atan(delta_a / width);
+      // z_b − z_a = atan(w (δ_b − δ_a) / (w² + δ_a δ_b)), δ_b − δ_a = ∓(θd − θ0): a short ray keeps its digits.
+      const float dz = std::atan2(width * (back ? -dtheta : dtheta), width * width + delta_a * delta_b);
+      const float cos_za = std::cos(z_a);
+      const float cos_xi0 = back ? std::sin(0.5f * delta_a) : std::cos(0.5f * delta_a);
+      const float one_m_g = 1.0f - abs_g;
+      for (int i = 0; i < 16; ++i) {
+        const float x = i < 8 ? -kGlNode[static_cast<std::size_t>(7 - i)] : kGlNode[static_cast<std::size_t>(i - 8)];
+        const float wgt = i < 8 ? kGlWeight[static_cast<std::size_t>(7 - i)] : kGlWeight[static_cast<std::size_t>(i - 8)];
+        const float z_off = 0.5f * dz * (x + 1.0f);
+        const float z = z_a + z_off;
+        const float cos_z = std::cos(z);
+        const float delta = width * std::sin(z) / cos_z;
+        // ξ − ξ0 = ±(δ − δ_a)/2, tan z − tan z_a = sin(z − z_a)/(cos z cos z_a).
+        const float off = 0.5f * width * std::sin(back ? -z_off : z_off) / (cos_z * cos_za);
+        const float sh = std::sin(0.5f * delta);
+        const float cos_xi = back ? sh : std::cos(0.5f * delta);
+        const float dtan = std::sin(off) / std::max(cos_xi * cos_xi0, 1e-30f);
+        const float d = one_m_g * one_m_g + 4.0f * abs_g * sh * sh;
+        const float p = (1.0f - abs_g * abs_g) * 0.0795774715f / (d * std::sqrt(d));
+        sum += 0.5f * wgt * (0.5f * width / (cos_z * cos_z)) * std::exp(-c1 * dtan) * p;
+      }
+      return std::max(0.0f, pre * std::abs(dz) * sum);
+    }
+  }
+  if (weak_decay) {
     const float xi0 = std::atan(w0);
     const float cos_xi0 = std::cos(xi0);
     const float dxi = 0.5f * dtheta;
@@ -132,8 +183,8 @@ HLookup h_lookup(const RayGeometryF& g, float kt) {
   l.t = g.t;
   l.u = kt * l.h;
   l.a = std::sqrt(l.u / (1.0f + l.u));  // h_axis_a
-  l.b0 = std::atan2((1.0f + l.u) * g.num0, g.den0) * (2.0f / kPiF);
-  l.bd = g.infinite ? 1.0f : std::atan2((1.0f + l.u) * g.numd, g.dend) * (2.0f / kPiF);
+  l.b0 = h_row(std::atan2((1.0f + l.u) * g.num0, g.den0) * (2.0f / kPiF));
+  l.bd = g.infinite ? 1.0f : h_row(std::atan2((1.0f + l.u) * g.numd, g.dend) * (2.0f / kPiF));
   return l;
 }
 

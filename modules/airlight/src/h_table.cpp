@@ -84,7 +84,7 @@ HTable build_h_table(int size_a, int size_b, bool exact, double g, const Paralle
         for (std::size_t c = 0; c < nch; ++c) {
           // P_k(1) = 1; the exact table's channel 1 is isotropic.
           const double pf0 = exact && c == 0 ? math::hg_phase(g, 1.0) : math::kInvFourPi;
-          put(j, c, limit_row(static_cast<double>(j) / (size_b - 1), pf0));
+          put(j, c, limit_row(h_axis_b(static_cast<double>(j) / (size_b - 1)), pf0));
         }
       return;
     }
@@ -93,7 +93,7 @@ HTable build_h_table(int size_a, int size_b, bool exact, double g, const Paralle
     std::array<double, kCh> acc{};
     double xi_prev = 0.0;
     for (int j = 0; j < size_b; ++j) {
-      const double b = static_cast<double>(j) / (size_b - 1);
+      const double b = h_axis_b(static_cast<double>(j) / (size_b - 1));
       const double xi = j == size_b - 1 ? kHalfPi : std::atan(std::tan(kHalfPi * b) / (1.0 + u));
       if (xi > xi_prev) {
         const std::array<double, 2> br = {xi_prev, xi};
@@ -116,10 +116,10 @@ HTable build_h_table(int size_a, int size_b, bool exact, double g, const Paralle
   return t;
 }
 
-void sample_h_table(const HTable& t, float a, float b, std::span<float> out) {
+void sample_h_table(const HTable& t, float a, float s, std::span<float> out) {
   // GL_LINEAR on texcoord s = (a (A−1) + ½)/A samples at s·A − ½ = a (A−1): node space directly.
   const float pa = std::clamp(a, 0.0f, 1.0f) * static_cast<float>(t.size_a - 1);
-  const float pb = std::clamp(b, 0.0f, 1.0f) * static_cast<float>(t.size_b - 1);
+  const float pb = std::clamp(s, 0.0f, 1.0f) * static_cast<float>(t.size_b - 1);
   const int i0 = std::min(static_cast<int>(pa), t.size_a - 2);
   const int j0 = std::min(static_cast<int>(pb), t.size_b - 2);
   const float fa = pa - static_cast<float>(i0);

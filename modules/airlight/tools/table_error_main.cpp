@@ -116,6 +116,9 @@ int run_h(const std::vector<double>& gs, int size_a, int size_b) {
     const AirlightPhase ph{PhaseMode::kExact, g, 0};
     math::Rng rng(11);
     ErrorStats all, small, table_only, fallback;
+    AirlightRay worst_ray;
+    double worst_err = -1.0;
+    bool worst_fb = false;
     for (int i = 0; i < 3000; ++i) {
       const bool small_u = i % 3 == 2;
       const AirlightRay r = random_ray(rng, small_u);
@@ -124,12 +127,21 @@ int run_h(const std::vector<double>& gs, int size_a, int size_b) {
       bool fb = false;
       const double got = airlight_tabulated(r, ph, table, &fb);
       all.add(got, want);
+      if (all.e.back() > worst_err) {
+        worst_err = all.e.back();
+        worst_ray = r;
+        worst_fb = fb;
+      }
       if (small_u) small.add(got, want);
       (fb ? fallback : table_only).add(got, want);
     }
     std::printf("| %.2f | %zu | %.3g%% | %.3g%% | %.3g%% | %.3g%% | %.3g%% | %.3g%% (%zu) |\n", g, all.e.size(),
                 100 * all.mean(), 100 * all.quantile(0.99), 100 * all.worst(), 100 * small.worst(),
                 100 * table_only.worst(), 100 * fallback.worst(), fallback.e.size());
+    const HLookup wl = h_lookup(worst_ray);
+    std::fprintf(stderr, "g = %.2f worst %.3g%% (%s): dsv %.6g m, gamma %.6g, kt %.6g /m, D %.6g m; u %.3g, b0 %.6f, bd %.6f\n",
+                 g, 100 * worst_err, worst_fb ? "fallback" : "table", worst_ray.dsv, worst_ray.gamma, worst_ray.kt,
+                 worst_ray.length, static_cast<double>(wl.u), static_cast<double>(wl.b0), static_cast<double>(wl.bd));
     std::fflush(stdout);
   }
   return 0;

@@ -186,7 +186,7 @@ TEST_CASE("The double fallback equals the reference where the frame uses it", "[
     // Behind: any length. Ahead: the ray ends well before the closest approach.
     r.length = behind ? (rng.uniform() < 0.5 ? std::numeric_limits<double>::infinity() : rng.uniform(0.1, 30.0))
                       : rng.uniform(0.05, 0.7) * r.dsv * std::cos(r.gamma);
-    const double g = rng.uniform(-0.9, 0.9);
+    const double g = rng.uniform(-0.95, 0.95);
     const AirlightPhase ph{PhaseMode::kExact, g, 0};
     const double want = airlight_exact(r, ph);
     INFO("dsv " << r.dsv << " gamma " << r.gamma << " kt " << r.kt << " D " << r.length << " g " << g);
@@ -194,6 +194,39 @@ TEST_CASE("The double fallback equals the reference where the frame uses it", "[
     ++n;
   }
   CHECK(n == 200);
+}
+
+TEST_CASE("The double fallback resolves a narrow phase peak at the ray's end", "[null]") {
+  // Light behind the viewer, thin fog: the far end of the ray scatters at θ → π, where HG with
+  // g = −0.95 peaks over δ ~ (1 − |g|)/√|g| = 0.05 rad; viewer just before a light ahead: θ → 0, the
+  // g > 0 peak. Nodes uniform in ξ measured 0.68% (g = −0.95) on such rays; the map δ = w tan z
+  // resolves the peak. Reference airlight_exact; bound 2e-3 as above, at g = ±0.9, ±0.95.
+  brume::math::Rng rng(5);
+  double worst = 0.0;
+  for (const double g : {-0.95, -0.9, 0.9, 0.95}) {
+    const AirlightPhase ph{PhaseMode::kExact, g, 0};
+    for (int i = 0; i < 100; ++i) {
+      AirlightRay r;
+      r.dsv = std::exp(rng.uniform(std::log(0.05), std::log(20.0)));
+      r.kt = std::exp(rng.uniform(std::log(1e-3), std::log(0.05)));
+      r.intensity = 1.0;
+      if (g < 0.0) {
+        r.gamma = rng.uniform(brume::math::kHalfPi + 0.5, brume::math::kPi - 1e-3);
+        r.length = rng.uniform() < 0.5 ? std::numeric_limits<double>::infinity()
+                                       : std::exp(rng.uniform(std::log(1.0), std::log(100.0)));
+      } else {
+        r.gamma = rng.uniform(0.02, 0.3);
+        r.length = rng.uniform(0.3, 0.9) * r.dsv * std::cos(r.gamma);
+      }
+      if (r.dsv * std::sin(r.gamma) < 2.0 * BRUME_AIRLIGHT_MIN_DISTANCE) continue;  // no regularisation in play
+      const double want = airlight_exact(r, ph);
+      const double got = airlight_fallback(r, ph);
+      worst = std::max(worst, std::abs(got - want) / want);
+      INFO("dsv " << r.dsv << " gamma " << r.gamma << " kt " << r.kt << " D " << r.length << " g " << g);
+      CHECK(std::abs(got - want) <= 2e-3 * want);
+    }
+  }
+  WARN("narrow-peak fallback: worst relative error " << worst);
 }
 
 TEST_CASE("Degenerate geometry gives finite, sensible airlight", "[null]") {

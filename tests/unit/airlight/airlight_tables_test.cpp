@@ -22,7 +22,7 @@ TEST_CASE("H-table texels equal G_c = (1+u) H_c computed independently at their 
   const HTable t = build_h_table(33, 33, false, 0.0);
   for (int i = 0; i < 32; i += 5)
     for (int j = 0; j < 33; j += 4) {
-      const double a = i / 32.0, b = j / 32.0;
+      const double a = i / 32.0, b = h_axis_b(j / 32.0);  // row j holds s = j/32
       const double u = a * a / (1.0 - a * a);  // a = sqrt(u / (1 + u))
       const double tan_xi = j == 32 ? std::numeric_limits<double>::infinity() : std::tan(kHalfPi * b) / (1.0 + u);
       std::array<double, kLegendreChannels> want{};
@@ -37,12 +37,35 @@ TEST_CASE("The u → ∞ row of the H table is its closed form and the row just 
   // relative, so it must lie within 1% of it — a check that the closed-form row joins the table.
   const HTable t = build_h_table(512, 64, true, 0.5);
   for (int j = 0; j < 64; j += 7) {
-    const double b = j / 63.0;
+    const double b = h_axis_b(j / 63.0);
     const double p0 = (1 - 0.25) / (4 * kPi * std::pow(1 + 0.25 - 1.0, 1.5));
     const double want = j == 63 ? 2 * p0 : 2 * p0 * -std::expm1(-std::tan(kHalfPi * b));
     CHECK(t.at(511, j, 0) == Approx(want).epsilon(1e-6));
     CHECK(t.at(510, j, 0) == Approx(want).epsilon(1e-2).margin(1e-6));
   }
+}
+
+TEST_CASE("The H rows' grading is monotone, inverts exactly and is k + 1 times finer at both ends", "[null]") {
+  // s = h_axis_s(b): x (1 + k) / (1 + k x) / 2 on each half (x = 2 min(b, 1 − b)). Facts checked:
+  // s(0) = 0, s(½) = ½, s(1) = 1, h_axis_b inverts it, s increases, ds/db = 1 + k at b = 0 and 1 (rows
+  // finer where the phase peaks) and 1/(1 + k) on both sides of b = ½ (no kink in the row spacing).
+  constexpr double k = BRUME_AIRLIGHT_H_ROW_GRADING;
+  CHECK(h_axis_s(0.0) == 0.0);
+  CHECK(h_axis_s(0.5) == Approx(0.5).epsilon(1e-15));
+  CHECK(h_axis_s(1.0) == 1.0);
+  double prev = -1.0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double b = i / 1000.0;
+    const double s = h_axis_s(b);
+    CHECK(s > prev);
+    prev = s;
+    CHECK(h_axis_b(s) == Approx(b).margin(1e-14));
+  }
+  const double e = 1e-7;
+  CHECK(h_axis_s(e) / e == Approx(1.0 + k).epsilon(1e-5));
+  CHECK((1.0 - h_axis_s(1.0 - e)) / e == Approx(1.0 + k).epsilon(1e-5));
+  CHECK((h_axis_s(0.5) - h_axis_s(0.5 - e)) / e == Approx(1.0 / (1.0 + k)).epsilon(1e-5));
+  CHECK((h_axis_s(0.5 + e) - h_axis_s(0.5)) / e == Approx(1.0 / (1.0 + k)).epsilon(1e-5));
 }
 
 TEST_CASE("Table lookups return texels exactly on nodes and interpolate linearly between", "[null]") {

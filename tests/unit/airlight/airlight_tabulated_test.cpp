@@ -174,13 +174,14 @@ TEST_CASE("Exact-HG tables over random rays for g across (-1, 1), negative inclu
   // γ uniform in [0, π], κt log-uniform in [1e-3, 2] /m, D = ∞ with probability 1/3 else
   // log-uniform in [0.01, 100] m; every third ray has κt·h forced below 0.05, where G changes like
   // u ln u and the back-scatter peak of g < 0 sits at the ray's far end. Reference: airlight_exact on
-  // the frame's regularised ray. The 0.5% goal holds by measurement for g in [−0.6, 0.9] (worst
-  // 0.15%, 0.28% over the tool's 3000 rays); toward |g| = 0.95 the peak narrows below the 512² grid and the 16-node fallback:
-  // measured worst 0.65% (g = −0.9), 1.38% (−0.95), 0.94% (0.95); those are bounded at 1.5x the
-  // measurement so that a regression fails (the u/(1+u) axis this replaced gave 1.41% at −0.9).
-  const std::array<std::pair<double, double>, 9> cases = {{{-0.95, 2.1e-2}, {-0.9, 1.0e-2}, {-0.6, 5e-3}, {-0.3, 5e-3},
-                                                           {0.0, 5e-3}, {0.3, 5e-3}, {0.6, 5e-3}, {0.9, 5e-3},
-                                                           {0.95, 1.45e-2}}};
+  // the frame's regularised ray. Requirement: 0.5% for every g in [−0.95, 0.95]. Measured worst over
+  // the tool's 3000 rays 0.33% (g = 0.95), 0.30% (−0.95); uniform table rows and a fallback uniform
+  // in ξ gave 1.37% (−0.95) and 0.94% (0.95). At g = ±0.99 (not required) a looser bound keeps the
+  // measured 1.7% / 2.6% from regressing toward the 16–18% of the uniform rows.
+  const std::array<std::pair<double, double>, 14> cases = {{{-0.99, 4e-2}, {-0.95, 5e-3}, {-0.9, 5e-3}, {-0.8, 5e-3},
+                                                            {-0.6, 5e-3}, {-0.3, 5e-3}, {0.0, 5e-3}, {0.3, 5e-3},
+                                                            {0.5, 5e-3}, {0.6, 5e-3}, {0.8, 5e-3}, {0.9, 5e-3},
+                                                            {0.95, 5e-3}, {0.99, 4e-2}}};
   for (const auto& [g, bound] : cases) {
     const HTable table = build_h_table(BRUME_AIRLIGHT_H_SIZE_A, BRUME_AIRLIGHT_H_SIZE_B, true, g);
     const AirlightPhase ph{PhaseMode::kExact, g, 0};

@@ -33,7 +33,10 @@ struct AirlightExact {
 //   La = 2 I0 κt e^{−κt dsv} / h · ∫_{w0}^{w1} e^{−C1 (w − w0)} p(2 atan w) / (1 + w²) dw.
 // Fixed cost and float-friendly: the double twin of what the tabulated path and the shader use where
 // the table difference cancels. Accurate where the integrand has no peak inside the ray (light behind
-// the viewer or beyond the ray's end), which is where it is used.
+// the viewer or beyond the ray's end), which is where it is used. Exact HG with |g| >=
+// BRUME_AIRLIGHT_FALLBACK_PEAK_G and a ray reaching within BRUME_AIRLIGHT_FALLBACK_PEAK_REACH of the
+// phase peak (θ = π at the far end for g < 0, θ = 0 for g > 0): the weak-decay rule places its nodes
+// by δ = w tan z about the peak (w = (1 − |g|)/√|g|), which flattens HG's peak.
 [[nodiscard]] double airlight_fallback(const AirlightRay& ray, const AirlightPhase& phase);
 
 }  // namespace brume::airlight

@@ -34,7 +34,7 @@ struct RayGeometryF {
 
 // Table coordinates of one ray (shared by the CPU path, the shader and the tests).
 struct HLookup {
-  float a = 0, b0 = 0, bd = 0;  // u axis; ξ axis at the eye (θ0) and at the ray's end (θd)
+  float a = 0, b0 = 0, bd = 0;  // u axis; row coordinate h_axis_s(b) at the eye (θ0) and at the ray's end (θd)
   float h = 0, t = 0, u = 0;
 };
 [[nodiscard]] HLookup h_lookup(const RayGeometryF& g, float kt);
