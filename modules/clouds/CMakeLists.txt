@@ -1,9 +1,11 @@
-# brume_clouds: technique 4 (Max et al. 2004). So far its numerical core: the diffusion equation on
-# voxel grids (assembly, red-black Gauss-Seidel, multigrid) and the `diffusion` reference tool.
+# brume_clouds: technique 4 (Max et al. 2004): the diffusion equation on
+# voxel grids (assembly, red-black Gauss-Seidel, multigrid) and the `diffusion` reference tool; the
+# lighting pipeline after it: reduced incident radiance (96 bins), the bake, the final gather.
 brume_add_library(brume_clouds
   SOURCES src/diffusion_system.cpp src/red_black_gauss_seidel.cpp src/multigrid.cpp src/diffusion_solver.cpp
     src/box_problem.cpp src/cloud_diffusion.cpp
-  DEPS brume_jobs brume_base glm::glm)
+    src/cloud_medium.cpp src/direction_bins.cpp src/cloud_lighting.cpp src/incident_radiance.cpp src/cloud_bake.cpp
+  DEPS brume_jobs brume_scene brume_base glm::glm)
 
 # brume_clouds_reference: `brume-reference diffusion PROBLEM.json` as a function for the dispatcher.
 brume_add_library(brume_clouds_reference

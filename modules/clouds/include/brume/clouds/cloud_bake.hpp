@@ -1,0 +1,69 @@
+// The cloud bake (Max et al. 2004, steps 2-3): reduced incident radiance, then the diffusion
+// solve for I0 with those sources, and the diffuse flux for the gather. One colour channel.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "brume/base/error.hpp"
+#include "brume/clouds/cloud_diffusion.hpp"
+#include "brume/clouds/cloud_lighting.hpp"
+#include "brume/clouds/cloud_medium.hpp"
+#include "brume/clouds/diffusion_solver.hpp"
+#include "brume/clouds/incident_radiance.hpp"
+
+namespace brume::jobs {
+class JobSystem;
+}
+
+namespace brume::clouds {
+
+struct CloudBakeSettings {
+  IncidentRadianceSettings incident{};
+  // Voxels thinner than this optical depth across their smallest edge are clear air for the
+  // diffusion solve: the diffusion approximation needs many scatterings per voxel (the paper's
+  // density threshold T), and without it D spans decades across soft fringes and multigrid
+  // degrades (README, "The cloudscape solve").
+  double empty_optical_depth = 0.1;
+  DiffusionSolverSettings solver = default_solver();
+
+  static DiffusionSolverSettings default_solver() {
+    DiffusionSolverSettings s;
+    s.solve.tolerance = 1e-8;
+    s.solve.max_iterations = 100;
+    return s;
+  }
+};
+
+struct CloudBakeTimings {
+  double incident_ms = 0.0;
+  double assemble_ms = 0.0;
+  double solve_ms = 0.0;
+};
+
+struct CloudBake {
+  IncidentRadiance incident;
+  std::vector<float> i0;            // diffuse radiance, sphere average, per voxel (0 in clear air)
+  std::vector<glm::vec3> flux;      // J = I1 / 3 = -D grad I0 + 3 D Q1 per voxel (0 in clear air)
+  std::vector<std::uint8_t> dense;  // 1 where the voxel is a diffusion unknown
+  std::uint32_t cycles = 0;
+  std::vector<double> residual_history;
+  CloudBakeTimings timings;
+};
+
+// Errors: the settings (empty_optical_depth finite and >= 0, named) and every validate() below;
+// a solve that does not reach its tolerance is an error naming the residual.
+[[nodiscard]] Status validate(const CloudBakeSettings& s);
+
+// The diffusion problem of a medium and its sources: kappa, albedo, g, Q0, Q1 per voxel, the
+// clear-air threshold as empty_extinction.
+[[nodiscard]] CloudDiffusionInput diffusion_input(const CloudMedium& m, const IncidentRadiance& incident,
+                                                  const CloudBakeSettings& s);
+
+// jobs may be null (serial). Bit-identical for every thread count.
+[[nodiscard]] Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const CloudBakeSettings& s,
+                                           jobs::JobSystem* jobs = nullptr);
+
+}  // namespace brume::clouds
