@@ -6,7 +6,6 @@
 
 #include "brume/jobs/job_system.hpp"
 #include "brume/rhi/null/null_device.hpp"
-#include "shadow_sampling.hpp"
 #include "shadow_test_scene.hpp"
 
 using namespace brume;
@@ -28,58 +27,6 @@ struct NullRig {
 
 bool ran(const ShadowFrame& f, std::string_view name) {
   return std::find(f.passes_run.begin(), f.passes_run.end(), name) != f.passes_run.end();
-}
-
-// Map visibility (> 1/2 counts as lit) against the ray cast at every receiver. A mismatch is
-// excused only within `band_texels` texels of a shadow edge: where the ray cast changes within
-// that distance (in the map's texels at the receiver) on the receiver's surface.
-struct Agreement {
-  std::size_t samples = 0, mismatches = 0, outside_band = 0, shadowed = 0;
-};
-Agreement compare_with_ray_cast(ShadowFrame& f, const RayCaster& rc, int shadow_index, float band_texels) {
-  Agreement a;
-  const rhi::KernelImage img = image_of(f);
-  const rhi::SamplerDesc s = compare_sampler();
-  const render::ShadowRecord& r = f.records[static_cast<std::size_t>(shadow_index)];
-  for (const Receiver& x : receivers()) {
-    const glm::vec3 to_light = r.info.y == BRUME_SHADOW_DIRECTIONAL ? glm::vec3(r.light) : glm::normalize(glm::vec3(r.light) - x.p);
-    if (glm::dot(to_light, x.n) <= 0.05f) continue;  // facing away or grazing: unlit whatever the map says
-    if (r.info.y != BRUME_SHADOW_DIRECTIONAL && glm::length(glm::vec3(r.light) - x.p) < 1.5f * r.bias.z) continue;
-    const bool truth = rc.lit(r, glm::dvec3(x.p) + 1e-4 * glm::dvec3(x.n));
-    if (r.info.y == BRUME_SHADOW_SPOT && r.info.z == 1) {  // a spot map covers its cone; outside it the light is zero
-      const glm::vec4 c = r.view_proj[0] * glm::vec4(x.p, 1.0f);
-      if (c.w <= 0.0f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) continue;
-    }
-    const float vis = render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), img, s, shadow_index, x.p, x.n);
-    ++a.samples;
-    a.shadowed += truth ? 0 : 1;
-    if ((vis > 0.5f) == truth) continue;
-    ++a.mismatches;
-    // World size of one texel at x (the finest cascade holding it for directional lights).
-    float texel = r.texel_m.x;
-    if (r.info.y == BRUME_SHADOW_DIRECTIONAL) {
-      for (int c = r.info.z - 1; c >= 0; --c) {
-        const glm::vec4 clip = r.view_proj[c] * glm::vec4(x.p, 1.0f);
-        if (std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w) texel = r.texel_m[c];
-      }
-    } else {
-      const int face = r.info.z == BRUME_SHADOW_CUBE_FACES ? render::shadow_cube_face(x.p - glm::vec3(r.light)) : 0;
-      texel *= (r.view_proj[face] * glm::vec4(x.p, 1.0f)).w;
-    }
-    const float rho = band_texels * texel;
-    const glm::vec3 t = glm::normalize(glm::cross(x.n, std::abs(x.n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
-    const glm::vec3 b = glm::cross(x.n, t);
-    bool edge = false;
-    for (int k = 0; k < 16 && !edge; ++k) {
-      const float ang = 6.2831853f * static_cast<float>(k) / 16.0f;
-      for (const float frac : {0.5f, 1.0f}) {
-        const glm::vec3 q = x.p + frac * rho * (std::cos(ang) * t + std::sin(ang) * b);
-        edge |= rc.lit(r, glm::dvec3(q) + 1e-4 * glm::dvec3(x.n)) != truth;
-      }
-    }
-    if (!edge) ++a.outside_band;
-  }
-  return a;
 }
 
 }  // namespace
@@ -152,7 +99,8 @@ TEST_CASE("null-device shadow maps agree with ray casting the same meshes, excep
   for (Case& c : cases) {
     ShadowFrame f = render_shadows(*rig.device, &rig.jobs, rig.gpu, c.view);
     REQUIRE(f.records.size() == 1);
-    const Agreement a = compare_with_ray_cast(f, rc, 0, 3.0f);
+    const std::vector<Receiver> rs = receivers();
+    const Agreement a = agreement(f, rc, 0, rs, cpu_visibility(f, 0, rs), 3.0f);
     INFO(c.name << ": " << a.samples << " receivers, " << a.shadowed << " in shadow by ray cast, " << a.mismatches
                 << " mismatches (" << 100.0 * static_cast<double>(a.mismatches) / static_cast<double>(a.samples)
                 << "%), " << a.outside_band << " outside the edge band");

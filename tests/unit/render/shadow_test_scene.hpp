@@ -18,6 +18,7 @@
 #include "brume/render/shadow_maps.hpp"
 #include "brume/render/shadow_passes.hpp"
 #include "brume/scene/scene_data.hpp"
+#include "shadow_sampling.hpp"
 
 namespace brume::shadow_test {
 
@@ -270,6 +271,74 @@ inline rhi::KernelImage image_of(ShadowFrame& f) {
 
 inline rhi::SamplerDesc compare_sampler() {
   return {.name = "shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal};
+}
+
+// The receivers a light's map must get right: facing the light (not grazing), beyond the near
+// plane, and for a single-map spot light inside its cone (outside it the light is zero).
+inline bool eligible(const render::ShadowRecord& r, const Receiver& x) {
+  const glm::vec3 to_light = r.info.y == BRUME_SHADOW_DIRECTIONAL ? glm::vec3(r.light) : glm::normalize(glm::vec3(r.light) - x.p);
+  if (glm::dot(to_light, x.n) <= 0.05f) return false;
+  if (r.info.y != BRUME_SHADOW_DIRECTIONAL && glm::length(glm::vec3(r.light) - x.p) < 1.5f * r.bias.z) return false;
+  if (r.info.y == BRUME_SHADOW_SPOT && r.info.z == 1) {
+    const glm::vec4 c = r.view_proj[0] * glm::vec4(x.p, 1.0f);
+    if (c.w <= 0.0f || std::abs(c.x) > c.w || std::abs(c.y) > c.w) return false;
+  }
+  return true;
+}
+
+// render::shadow_visibility (the C++ twin of the GLSL lookup) at every receiver.
+inline std::vector<float> cpu_visibility(ShadowFrame& f, int shadow_index, const std::vector<Receiver>& rs) {
+  const rhi::KernelImage img = image_of(f);
+  const rhi::SamplerDesc s = compare_sampler();
+  std::vector<float> out;
+  for (const Receiver& x : rs)
+    out.push_back(render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), img, s, shadow_index, x.p, x.n));
+  return out;
+}
+
+// Map visibility (> 1/2 counts as lit) against the ray cast at every eligible receiver. A
+// mismatch is excused only within `band_texels` texels of a shadow edge: where the ray cast
+// changes within that distance (in the map's texels at the receiver) on the receiver's surface.
+struct Agreement {
+  std::size_t samples = 0, mismatches = 0, outside_band = 0, shadowed = 0;
+};
+inline Agreement agreement(const ShadowFrame& f, const RayCaster& rc, int shadow_index, const std::vector<Receiver>& rs,
+                           const std::vector<float>& visibility, float band_texels) {
+  Agreement a;
+  const render::ShadowRecord& r = f.records[static_cast<std::size_t>(shadow_index)];
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    const Receiver& x = rs[i];
+    if (!eligible(r, x)) continue;
+    const bool truth = rc.lit(r, glm::dvec3(x.p) + 1e-4 * glm::dvec3(x.n));
+    ++a.samples;
+    a.shadowed += truth ? 0 : 1;
+    if ((visibility[i] > 0.5f) == truth) continue;
+    ++a.mismatches;
+    // World size of one texel at x (the finest cascade holding it for directional lights).
+    float texel = r.texel_m.x;
+    if (r.info.y == BRUME_SHADOW_DIRECTIONAL) {
+      for (int c = r.info.z - 1; c >= 0; --c) {
+        const glm::vec4 clip = r.view_proj[c] * glm::vec4(x.p, 1.0f);
+        if (std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w) texel = r.texel_m[c];
+      }
+    } else {
+      const int face = r.info.z == BRUME_SHADOW_CUBE_FACES ? render::shadow_cube_face(x.p - glm::vec3(r.light)) : 0;
+      texel *= (r.view_proj[face] * glm::vec4(x.p, 1.0f)).w;
+    }
+    const float rho = band_texels * texel;
+    const glm::vec3 t = glm::normalize(glm::cross(x.n, std::abs(x.n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 b = glm::cross(x.n, t);
+    bool edge = false;
+    for (int k = 0; k < 16 && !edge; ++k) {
+      const float ang = 6.2831853f * static_cast<float>(k) / 16.0f;
+      for (const float frac : {0.5f, 1.0f}) {
+        const glm::vec3 q = x.p + frac * rho * (std::cos(ang) * t + std::sin(ang) * b);
+        edge |= rc.lit(r, glm::dvec3(q) + 1e-4 * glm::dvec3(x.n)) != truth;
+      }
+    }
+    if (!edge) ++a.outside_band;
+  }
+  return a;
 }
 
 }  // namespace brume::shadow_test
