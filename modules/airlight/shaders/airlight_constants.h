@@ -8,11 +8,13 @@
 #define BRUME_AIRLIGHT_MAX_LIGHTS 16
 // H table: axis a = sqrt(u/(1+u)) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
 // Rows are graded toward b = 0 and b = 1 (h_axis_s in h_table.hpp): 1 + k finer there, 1 + k coarser at b = ½.
-// Measured worst exact-HG error over g ∈ [−0.95, 0.95] at 512² (brume-airlight-table-error h): table
-// lookups k = 1: 0.64%, k = 2: 0.43%, k = 3: 0.33% (uniform rows: 1.37%).
-#define BRUME_AIRLIGHT_H_ROW_GRADING 3.0
+// Measured worst exact-HG error of the table lookups over g ∈ [−0.95, 0.95] (brume-airlight-table-error h),
+// with the bench scene's mean / p99 (brume_bench airlight/cpu calibration, g = 0.7):
+//   512 rows uniform: 1.37%, 1.73e-5 / 5.15e-5;  512 rows k = 3: 0.33%, 6.4e-5 / 3.1e-4 (the middle rows
+//   4x coarser cost the typical ray);  1024 rows k = 1: 0.32%, 1.0e-5 / 2.8e-5 (the default).
+#define BRUME_AIRLIGHT_H_ROW_GRADING 1.0
 #define BRUME_AIRLIGHT_H_SIZE_A 512
-#define BRUME_AIRLIGHT_H_SIZE_B 512
+#define BRUME_AIRLIGHT_H_SIZE_B 1024
 // J tables: axis a = sqrt(T / T_max) (T = κt·d_sp), axis b = θ/π (θ ∈ [0, π]), layer l ↔ Phong exponent
 // n = 2^(l / LAYERS_PER_OCTAVE), so 17 layers at 2 per octave cover n = 1..256.
 #define BRUME_AIRLIGHT_J_SIZE_A 64

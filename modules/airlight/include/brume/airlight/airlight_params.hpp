@@ -27,7 +27,7 @@ struct AirlightPhase {
 
 // Sizes of the scene-independent tables (defaults: the measured choices in airlight_constants.h).
 struct AirlightTablesDesc {
-  int h_size_a = 512, h_size_b = 512;               // H: a = sqrt(u/(1+u)), b = (2/π) atan((1+u) tan ξ)
+  int h_size_a = BRUME_AIRLIGHT_H_SIZE_A, h_size_b = BRUME_AIRLIGHT_H_SIZE_B;  // H: a = sqrt(u/(1+u)), rows h_axis_s(b)
   int j_size_a = BRUME_AIRLIGHT_J_SIZE_A, j_size_b = BRUME_AIRLIGHT_J_SIZE_B,
       j_layers = BRUME_AIRLIGHT_J_LAYERS;  // J: a = sqrt(T/T_max), b = θ/π, half-octaves in n
   bool legendre = true;                             // H_0..H_7 and J_0..J_7 (g changes per frame)
