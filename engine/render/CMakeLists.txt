@@ -6,3 +6,4 @@ brume_add_shaders(brume_render NAMESPACE brume::render::shaders HEADER brume/ren
   FILES shaders/render_common.glsl shaders/gbuffer_common.glsl shaders/gbuffer_inputs.glsl shaders/gbuffer.vert shaders/gbuffer.frag
         shaders/fullscreen.vert shaders/lighting.frag shaders/tonemap.frag shaders/lights.glsl)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shadows.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/lights.cmake)

@@ -19,6 +19,8 @@ layout(std430, binding = BRUME_SSBO_LIGHTS) readonly buffer BrumeLightBuffer {
   BrumeLight u_lights[];
 };
 
+// The cull pass, which writes the grid, declares it itself (BRUME_LIGHTS_NO_GRID).
+#ifndef BRUME_LIGHTS_NO_GRID
 layout(std430, binding = BRUME_SSBO_LIGHT_GRID) readonly buffer BrumeLightGridBuffer {
   uvec4 u_light_grid;        // tiles_x, tiles_y, tile_size_px, max_per_tile
   uint u_light_grid_data[];  // [2t] offset of tile t's list in this array, [2t + 1] its length; the lists
@@ -33,5 +35,7 @@ uint brume_light_tile(vec2 frag_xy) {
 uint brume_tile_light_count(uint tile) { return u_light_grid_data[2u * tile + 1u]; }
 
 int brume_tile_light(uint tile, uint k) { return int(u_light_grid_data[u_light_grid_data[2u * tile] + k]); }
+
+#endif
 
 int brume_first_directional() { return u_light_counts.y + u_light_counts.z; }

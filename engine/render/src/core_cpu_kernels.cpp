@@ -6,9 +6,11 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "brume/render/light_records.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/render/uniform_blocks.hpp"
 #include "brume/rhi/cpu_sampling.hpp"
+#include "shadow_sampling.hpp"
 
 namespace brume::render::core_cpu {
 
@@ -25,6 +27,41 @@ glm::vec3 world_from_depth(const CameraBlock& cam, float u, float v, float depth
   const glm::vec4 ndc(u * 2.0f - 1.0f, v * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
   const glm::vec4 w = cam.inv_view_proj * ndc;
   return glm::vec3(w) / w.w;
+}
+
+// render_common.glsl's brume_view_dir.
+glm::vec3 view_dir(const CameraBlock& cam, float u, float v) {
+  return normalize(world_from_depth(cam, u, v, 1.0f) - glm::vec3(cam.camera_pos));
+}
+
+// lighting.frag's sky_radiance, sky_irradiance and phong.
+glm::vec3 sky_radiance(const LightingBlock& block, const glm::vec3& dir) {
+  const glm::vec3 h(block.sky_horizon), z(block.sky_zenith);
+  const float t = std::max(dir.y, 0.0f);
+  return h * (1.0f - t) + z * t;  // GLSL's mix(h, z, t) by its definition
+}
+
+glm::vec3 sky_irradiance(const LightingBlock& block, const glm::vec3& n) {
+  constexpr float kPi = 3.14159265358979f;
+  const float c = std::clamp(n.y, -1.0f, 1.0f);
+  const float a = std::acos(c);
+  const float s = std::sqrt(std::max(1.0f - c * c, 0.0f));
+  const glm::vec3 h(block.sky_horizon), z(block.sky_zenith);
+  return kPi * h + (z - h) * ((2.0f / 3.0f) * ((kPi - a) * c + s));
+}
+
+glm::vec3 phong(const glm::vec3& l, const glm::vec3& n, const glm::vec3& r, const glm::vec3& kd, const glm::vec4& ks_n) {
+  const float cos_s = std::max(glm::dot(n, l), 0.0f);
+  const float cos_r = std::max(glm::dot(r, l), 0.0f);
+  return kd * cos_s + glm::vec3(ks_n) * std::pow(cos_r, std::max(ks_n.a, 1.0f));
+}
+
+glm::vec3 exp3(const glm::vec3& v) { return {std::exp(v.x), std::exp(v.y), std::exp(v.z)}; }
+
+// brume_shadow_visibility: 1 without a map (it needs no shadow bindings then).
+float shadow(const rhi::KernelBindings& b, const LightRecord& light, const glm::vec3& p, const glm::vec3& n) {
+  const int index = static_cast<int>(light.intensity_shadow.a);
+  return index < 0 ? 1.0f : shadow_visibility(b, index, p, n);
 }
 
 rhi::Float4 texture(const rhi::KernelBindings& b, int slot, const rhi::FragmentInput& in) {
@@ -70,13 +107,18 @@ rhi::CpuRasterStages gbuffer_stages() {
 
 rhi::CpuFragmentKernel lighting_fragment() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
+    const auto block = b.uniform<LightingBlock>(BRUME_UBO_PASS);
+    const auto cam = b.uniform<CameraBlock>(BRUME_UBO_CAMERA);
     const glm::vec4 n4 = vec(texture(b, BRUME_TEX_GBUFFER_NORMAL, in));
     if (n4.w < 0.5f) {
-      out.colors[0] = {0.0f, 0.0f, 0.0f, 1.0f};
+      const glm::vec3 sky = block.sky_zenith.w > 0.5f
+                                ? sky_radiance(block, view_dir(cam, in.varyings[0][0], in.varyings[0][1]))
+                                : glm::vec3(0.0f);
+      out.colors[0] = {sky.x, sky.y, sky.z, 1.0f};
       return;
     }
-    const auto cam = b.uniform<CameraBlock>(BRUME_UBO_CAMERA);
-    const auto lights = b.uniform<PointLightsBlock>(BRUME_UBO_LIGHTS);
+    const LightBufferView lights(b);
+    const LightGridView grid(b);
     const glm::vec3 p =
         world_from_depth(cam, in.varyings[0][0], in.varyings[0][1], texture(b, BRUME_TEX_GBUFFER_DEPTH, in)[0]);
     const glm::vec3 n = normalize(glm::vec3(n4));
@@ -86,13 +128,36 @@ rhi::CpuFragmentKernel lighting_fragment() {
     const glm::vec3 i = -to_eye;
     const glm::vec3 r = i - 2.0f * glm::dot(n, i) * n;  // reflect(-to_eye, n)
     glm::vec3 color = glm::vec3(vec(texture(b, BRUME_TEX_GBUFFER_EMISSION, in)));
-    for (int k = 0; k < lights.count.x; ++k) {
-      const glm::vec3 to_light = glm::vec3(lights.position[k]) - p;
+    if (block.sky_zenith.w > 0.5f) color += kd * sky_irradiance(block, n);
+    const std::uint32_t tile = grid.tile(in.x, in.y);
+    const std::uint32_t count = grid.count(tile);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const LightRecord light = lights.light(grid.light(tile, k));
+      const glm::vec3 to_light = glm::vec3(light.position_range) - p;
       const float d2 = std::max(glm::dot(to_light, to_light), 1e-8f);
-      const glm::vec3 l = to_light * (1.0f / std::sqrt(d2));
-      const float cos_s = std::max(glm::dot(n, l), 0.0f);
-      const float cos_r = std::max(glm::dot(r, l), 0.0f);
-      color += glm::vec3(lights.intensity[k]) / d2 * (kd * cos_s + glm::vec3(ks_n) * std::pow(cos_r, std::max(ks_n.a, 1.0f)));
+      const float inv_d = 1.0f / std::sqrt(d2);
+      const glm::vec3 l = to_light * inv_d;
+      float e = 1.0f / d2;
+      const float range = light.position_range.w;
+      if (range > 0.0f) {
+        const float q = d2 / (range * range);
+        const float w = std::clamp(1.0f - q * q, 0.0f, 1.0f);
+        e *= w * w;
+      }
+      if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_SPOT) {
+        const float cd = -glm::dot(l, glm::vec3(light.direction_type));
+        const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
+        e *= t * t;
+      }
+      e *= shadow(b, light, p, n);
+      const glm::vec3 att = block.extinction.w > 0.5f ? exp3(-glm::vec3(block.extinction) * (d2 * inv_d)) : glm::vec3(1.0f);
+      color += glm::vec3(light.intensity_shadow) * att * e * phong(l, n, r, kd, ks_n);
+    }
+    for (int k = lights.first_directional(); k < lights.total(); ++k) {
+      const LightRecord light = lights.light(k);
+      const glm::vec3 l = -glm::vec3(light.direction_type);
+      const float e = shadow(b, light, p, n);
+      color += glm::vec3(light.intensity_shadow) * e * phong(l, n, r, kd, ks_n);
     }
     out.colors[0] = {color.x, color.y, color.z, 1.0f};
   };

@@ -11,7 +11,8 @@ namespace brume::render::core_cpu {
 
 // gbuffer.vert + gbuffer.frag: world normal (facing the viewer), kd, ks/n, emission into 4 targets.
 [[nodiscard]] rhi::CpuRasterStages gbuffer_stages();
-// lighting.frag: clear-air Lambert + Phong of every point light over the G-buffer.
+// lighting.frag: Lambert + Phong of every light in the tile grid and every directional light, the
+// sky ambient term, and the sky radiance where nothing was drawn.
 [[nodiscard]] rhi::CpuFragmentKernel lighting_fragment();
 // tonemap.frag: exposure, ACES fit or Reinhard, sRGB encoding.
 [[nodiscard]] rhi::CpuFragmentKernel tonemap_fragment();

@@ -11,7 +11,9 @@
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/render_shaders.hpp"
 #include "brume/render/uniform_blocks.hpp"
+#include "brume/render/shadow_maps.hpp"
 #include "core_cpu_kernels.hpp"
+#include "light_passes.hpp"
 #include "brume/render/render_error.hpp"
 
 namespace brume::render {
@@ -41,6 +43,9 @@ struct GBufferData {
 
 struct LightingData {
   SceneGBuffer gbuffer;
+  graph::BufferHandle lights, grid;
+  graph::TextureHandle shadow_depth;  // invalid when no light casts a shadow
+  graph::BufferHandle shadow_records;
   graph::TextureHandle color;
   std::uint32_t framebuffer = 0;
 };
@@ -66,6 +71,8 @@ Renderer::~Renderer() {
   (void)device_.destroy(gbuffer_wire_pipeline_);
   (void)device_.destroy(gbuffer_shader_);
   destroy_fullscreen_pipeline(device_, lighting_);
+  destroy_light_cull_pipeline(device_, light_cull_);
+  (void)device_.destroy(shadow_compare_);
   destroy_fullscreen_pipeline(device_, tonemap_);
   (void)device_.destroy(linear_clamp_);
   (void)device_.destroy(nearest_clamp_);
@@ -78,6 +85,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(rhi::Device& device, jobs::Jo
     return make_error(RenderErrc::invalid_desc, "RendererDesc: size {}x{} out of range [1, 16384]", desc.width, desc.height);
   if (!(desc.exposure > 0.0f) || !std::isfinite(desc.exposure))
     return make_error(RenderErrc::invalid_desc, "RendererDesc.exposure: must be finite and > 0, got {}", desc.exposure);
+  if (Status s = validate(desc.light_cull); !s) return s.error().with_context("RendererDesc.light_cull");
   auto r = std::unique_ptr<Renderer>(new Renderer(device, jobs, scene, desc));
   BRUME_TRY(r->init_core());
   return r;
@@ -126,6 +134,13 @@ Status Renderer::init_core() {
                                              core_cpu::lighting_fragment());
   BRUME_TRY(lighting);
   lighting_ = *lighting;
+  auto cull = create_light_cull_pipeline(device_);
+  BRUME_TRY(cull);
+  light_cull_ = *cull;
+  // shadow_common.glsl's comparison sampler: less_equal, linear (GL's 2x2 PCF), clamp to edge.
+  auto compare = device_.create_sampler({.name = "shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal});
+  BRUME_TRY(compare);
+  shadow_compare_ = *compare;
   auto tonemap = create_fullscreen_pipeline(device_, "scene-tonemap",
                                             stage(shaders::tonemap_frag, shaders::tonemap_frag_files),
                                             core_cpu::tonemap_fragment());
@@ -238,27 +253,61 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
   (void)graph_->blackboard().add(SceneGBuffer{data.depth, data.normal, data.albedo, data.specular, data.emission});
 }
 
-void Renderer::add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights) {
+void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camera, bool media_active) {
+  const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
+  const ShadowMaps* shadows = graph_->blackboard().find<ShadowMaps>();
+  // Surfaces see the light attenuated between light and surface only when a media module draws
+  // the medium (it then attenuates towards the eye); without one the frame stays clear air.
+  const bool attenuate = view.medium.present && media_active;
+  LightRecordsDesc rd;
+  rd.cutoffs = desc_.light_cull;
+  rd.eye_m = view.camera.position_m;
+  rd.medium_glow = attenuate;
+  rd.medium = view.medium.medium;
+  rd.shadows = shadows != nullptr;
+  const LightBufferData records = build_light_records(view, rd);
+  const LightCullBlock cull_block =
+      light_cull_block(view.camera, static_cast<std::uint32_t>(records.local_lights()), attenuate);
+  const SceneLights lights = add_light_passes(*graph_, records, cull_block, gb.depth, light_cull_, nearest_clamp_);
+  (void)graph_->blackboard().add(lights);
+
+  LightingBlock block{};
+  block.extinction = glm::vec4(view.medium.medium.extinction_per_m, attenuate ? 1.0f : 0.0f);
+  block.sky_zenith = glm::vec4(view.sky.zenith_radiance_w_per_m2_sr, view.sky.present ? 1.0f : 0.0f);
+  block.sky_horizon = glm::vec4(view.sky.horizon_radiance_w_per_m2_sr, 0.0f);
   const auto pipeline = lighting_.pipeline;
   const auto sampler = nearest_clamp_;
+  const auto compare = shadow_compare_;
   const FramebufferCache* fbs = framebuffers_.get();
-  const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
   auto& data = graph_->add_pass<LightingData>(
       "scene-lighting",
       [&](graph::PassBuilder& b, LightingData& d) {
         d.gbuffer = read_gbuffer(b, gb);
+        d.lights = b.read(lights.lights, graph::BufferUsage::storage_read);
+        d.grid = b.read(lights.grid, graph::BufferUsage::storage_read);
+        if (shadows != nullptr) {
+          d.shadow_depth = b.read(shadows->depth, graph::TextureUsage::sampled);
+          d.shadow_records = b.read(shadows->records, graph::BufferUsage::storage_read);
+        }
         d.color = b.write(b.create_texture(
             "scene-color", target_desc(desc_.width, desc_.height, graph::TextureFormat::kRGBA16F)),
             graph::TextureUsage::color_target);
         d.framebuffer = framebuffers_->request({d.color});
       },
-      [pipeline, sampler, fbs, camera, lights](const LightingData& d, const graph::PassResources& res,
-                                                graph::ExecuteContext& ctx) {
+      [pipeline, sampler, compare, fbs, camera, block](const LightingData& d, const graph::PassResources& res,
+                                                        graph::ExecuteContext& ctx) {
         auto& cl = ctx.commands<rhi::CommandList>();
         begin_fullscreen(cl, fbs->get(d.framebuffer), pipeline);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
-        cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
+        cl.push_uniforms(BRUME_UBO_PASS, block);
         bind_gbuffer(cl, res, d.gbuffer, sampler);
+        cl.bind_storage_buffer(BRUME_SSBO_LIGHTS, buffer_of(res.buffer(d.lights)), 0, 0, rhi::StorageAccess::read_only);
+        cl.bind_storage_buffer(BRUME_SSBO_LIGHT_GRID, buffer_of(res.buffer(d.grid)), 0, 0, rhi::StorageAccess::read_only);
+        if (d.shadow_depth.valid()) {
+          cl.bind_texture(BRUME_TEX_SHADOW_MAPS, texture_of(res.texture(d.shadow_depth)), compare);
+          cl.bind_storage_buffer(BRUME_SSBO_SHADOW_RECORDS, buffer_of(res.buffer(d.shadow_records)), 0, 0,
+                                 rhi::StorageAccess::read_only);
+        }
         draw_fullscreen(cl);
       });
   (void)graph_->blackboard().add(SceneColor{data.color});
@@ -303,7 +352,8 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   PointLightsBlock lights{};
   const std::size_t n = std::min<std::size_t>(view.point_lights.size(), BRUME_MAX_POINT_LIGHTS);
   if (view.point_lights.size() > n && frames_ == 0)
-    BRUME_LOG_WARN("{} point lights in view; the core lighting pass uses the first {}", view.point_lights.size(), n);
+    BRUME_LOG_WARN("{} point lights in view; modules that read PointLightsBlock see the first {} (the core lighting and SceneLights hold all)",
+                   view.point_lights.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     lights.position[i] = glm::vec4(view.point_lights.position_m[i], 1.0f);
     lights.intensity[i] = glm::vec4(view.point_lights.intensity_w_per_sr[i], 0.0f);
@@ -323,7 +373,7 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   }
   // The composition order (engine/render/README.md): the core's direct lighting opens the surfaces
   // stage; each stage's modules run in the order they were added, each composing onto SceneColor.
-  add_lighting_pass(camera, lights);
+  add_lighting_pass(view, camera, media_active);
   for (const Stage stage : kStageOrder) {
     for (auto& m : modules_) {
       if (!m.enabled || (m.module->stages() & stage_bit(stage)) == 0) continue;

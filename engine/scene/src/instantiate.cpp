@@ -37,6 +37,10 @@ Result<InstantiatedScene> instantiate(const SceneData& scene, ecs::Registry& reg
     out.media.push_back(registry.create());
     registry.emplace<CloudVolume>(out.media.back(), c);
   }
+  if (scene.sky) {
+    out.sky = registry.create();
+    registry.emplace<Sky>(out.sky, *scene.sky);
+  }
   return out;
 }
 

@@ -60,10 +60,10 @@ NullFrame render_pavilion(std::uint32_t threads, bool fog, bool airlight_enabled
 TEST_CASE("A fogged frame is G-buffer, airlight resolve, tone map; clear air lights the G-buffer instead", "[null]") {
   CHECK(render_pavilion(1, true, true).passes ==
         std::vector<std::string>{"scene-gbuffer", "airlight-resolve", "scene-tonemap"});
-  CHECK(render_pavilion(1, false, true).passes ==
-        std::vector<std::string>{"scene-gbuffer", "scene-lighting", "scene-tonemap"});
-  CHECK(render_pavilion(1, true, false).passes ==
-        std::vector<std::string>{"scene-gbuffer", "scene-lighting", "scene-tonemap"});
+  const std::vector<std::string> clear_air{"scene-gbuffer", "scene-light-upload", "scene-light-cull", "scene-lighting",
+                                           "scene-tonemap"};
+  CHECK(render_pavilion(1, false, true).passes == clear_air);
+  CHECK(render_pavilion(1, true, false).passes == clear_air);
 }
 
 TEST_CASE("Three frames of the pavilion give the same null trace for 0, 1 and 2 worker threads", "[null]") {

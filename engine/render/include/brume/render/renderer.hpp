@@ -19,6 +19,7 @@
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/frame_view.hpp"
 #include "brume/render/gpu_scene.hpp"
+#include "brume/render/light_cull.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
 
@@ -30,6 +31,7 @@ struct RendererDesc {
   float exposure = 1.0f;
   bool aces = true;                 // filmic curve; false = Reinhard
   bool parallel_recording = true;   // record independent passes on the job system
+  LightCullDesc light_cull{};       // the cutoffs of the light tiles (light_cull.hpp)
 };
 
 class Renderer {
@@ -72,7 +74,8 @@ class Renderer {
   Renderer(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene, const RendererDesc& desc);
   Status init_core();
   void add_gbuffer_pass(const FrameView& view, const CameraBlock& camera);
-  void add_lighting_pass(const CameraBlock& camera, const PointLightsBlock& lights);
+  // `scene-light-upload`, `scene-light-cull` (SceneLights) and `scene-lighting` (SceneColor).
+  void add_lighting_pass(const FrameView& view, const CameraBlock& camera, bool media_active);
   void add_tonemap_pass();
 
   rhi::Device& device_;
@@ -94,6 +97,8 @@ class Renderer {
   bool wireframe_ = false;
   rhi::ShaderHandle gbuffer_shader_;
   FullscreenPipeline lighting_, tonemap_;
+  LightCullPipeline light_cull_;
+  rhi::SamplerHandle shadow_compare_;
   rhi::TextureHandle output_;
   std::uint64_t frames_ = 0;
 };

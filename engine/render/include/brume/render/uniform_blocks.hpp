@@ -33,6 +33,14 @@ struct PointLightsBlock {
 static_assert(sizeof(PointLightsBlock) == 32 * BRUME_MAX_POINT_LIGHTS + 16,
               "PointLightsBlock must match std140 in render_common.glsl");
 
+// `scene-lighting`'s pass block (lighting.frag).
+struct LightingBlock {
+  glm::vec4 extinction;   // xyz kt (1/m); w = 1: attenuate light between light and surface (medium + media module)
+  glm::vec4 sky_zenith;   // rgb W/(m^2 sr); w = 1 when the scene has a Sky
+  glm::vec4 sky_horizon;  // rgb W/(m^2 sr)
+};
+static_assert(sizeof(LightingBlock) == 48, "LightingBlock must match std140 in lighting.frag");
+
 struct TonemapBlock {
   glm::vec4 params;  // x = exposure (multiplier), y = 1 for the ACES curve else Reinhard
 };

@@ -13,7 +13,7 @@ namespace brume::scene {
 struct DirectionalLight {
   glm::vec3 irradiance_w_per_m2{0.0f};  // on a surface facing the light, linear RGB
   float angular_radius_rad = 0.0f;      // 0 = a true point at infinity; the sun is ~0.00465
-  LightShadow shadow;  // off by default
+  LightShadow shadow{};  // off by default
 };
 
 // Irradiance finite and >= 0, angular radius in [0, pi/2), shadow as validate(LightShadow).

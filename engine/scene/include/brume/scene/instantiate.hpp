@@ -26,11 +26,12 @@ struct SceneNode {
 struct InstantiatedScene {
   std::vector<ecs::Entity> nodes;  // same order as SceneData::nodes
   std::vector<ecs::Entity> media;  // participating media, then LPV volumes, then cloud volumes
+  ecs::Entity sky;                 // the Sky's own entity; invalid when the scene has none
 };
 
 // Components: Transform + SceneNode on every node; MeshRenderer, Camera, PointLight, SpotLight
-// or DirectionalLight where the node has them; ParticipatingMedium, LpvVolume, CloudVolume on
-// their own entities.
+// or DirectionalLight where the node has them; ParticipatingMedium, LpvVolume, CloudVolume and
+// the Sky on their own entities.
 [[nodiscard]] Result<InstantiatedScene> instantiate(const SceneData& scene, ecs::Registry& registry);
 
 }  // namespace brume::scene

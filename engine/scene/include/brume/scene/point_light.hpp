@@ -14,7 +14,7 @@ namespace brume::scene {
 struct PointLight {
   glm::vec3 intensity_w_per_sr{0.0f};  // radiant intensity, linear RGB
   float range_m = 0.0f;                // 0 = unbounded (inverse-square falloff everywhere)
-  LightShadow shadow;  // off by default
+  LightShadow shadow{};  // off by default
 };
 
 // Intensity finite and >= 0 per channel, range finite and >= 0, shadow as validate(LightShadow).

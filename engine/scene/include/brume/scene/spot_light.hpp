@@ -13,7 +13,7 @@ struct SpotLight {
   float range_m = 0.0f;                // 0 = unbounded
   float inner_cone_rad = 0.0f;         // full intensity inside this half-angle
   float outer_cone_rad = 0.7853982f;   // zero outside this half-angle (pi/4, glTF's default)
-  LightShadow shadow;  // off by default
+  LightShadow shadow{};  // off by default
 };
 
 // As PointLight, plus 0 <= inner < outer <= pi/2.
