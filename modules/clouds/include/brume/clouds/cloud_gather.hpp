@@ -1,0 +1,48 @@
+// The final gather on the CPU (Max et al. 2004, step 5, dense part): per pixel, a ray march over
+// the voxels that adds, with the view ray's exact transmittance,
+//   single scattering of the attenuated sun with the true phase: a kappa p_HG(omega_s . omega) E T_s
+//   the diffusion's in-scattering:  a kappa int p (I0 + I1 . omega') d omega' = a kappa (I0 + 3 g J . omega)
+// (omega: the direction the light travels, towards the camera) and the sky behind, attenuated.
+// I0 and J are interpolated trilinearly between dense voxel centres (weights renormalised over the
+// dense ones), only inside dense voxels; T_s trilinearly between all voxel centres. Each voxel
+// segment is split into `substeps` pieces whose transmittance is exact; the source is taken at
+// each piece's midpoint.
+//
+// Not here yet: the low-density (Poisson / i-fold HG convolution) segments and the clear-air
+// iteration; a voxel below the bake's threshold gets single scattering only.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "brume/base/error.hpp"
+#include "brume/clouds/cloud_bake.hpp"
+#include "brume/clouds/cloud_camera.hpp"
+#include "brume/clouds/cloud_lighting.hpp"
+#include "brume/clouds/cloud_medium.hpp"
+#include "brume/jobs/parallel_for.hpp"
+
+namespace brume::clouds {
+
+struct GatherSettings {
+  bool single_scattering = true;
+  bool diffusion = true;
+  bool sky_background = true;
+  std::uint32_t substeps = 4;  // per voxel segment, [1, 64]
+};
+
+struct CloudImage {
+  std::uint32_t width = 0, height = 0;
+  std::vector<float> radiance;       // W m^-2 sr^-1, row 0 at the top
+  std::vector<float> transmittance;  // of the view ray through the whole box
+};
+
+[[nodiscard]] Status validate(const GatherSettings& s);
+
+// The bake must be of this medium (its arrays sized to it). Rows in parallel; every pixel is one
+// serial march, so the image is bit-identical for every thread count.
+[[nodiscard]] Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, const CloudBake& bake,
+                                              const CloudCamera& camera, const GatherSettings& s,
+                                              const jobs::ParallelFor& parallel = {});
+
+}  // namespace brume::clouds
