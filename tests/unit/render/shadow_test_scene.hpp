@@ -1,4 +1,4 @@
-// Shadow test kit: a ground with floating and standing boxes, a brute-force ray caster over the same triangles, and a frame that renders only the shadow maps.
+// Shadow test scene: a ground with floating and standing boxes, receivers on them, and the ray-cast agreement rule of the shadow tests.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include "brume/render/shadow_maps.hpp"
 #include "brume/render/shadow_passes.hpp"
 #include "brume/scene/scene_data.hpp"
+#include "shadow_frame_kit.hpp"
 #include "shadow_sampling.hpp"
 
 namespace brume::shadow_test {
@@ -126,49 +127,14 @@ inline void add_directional(render::FrameView& v, glm::vec3 dir, std::uint32_t r
   v.directional_lights.shadow.push_back(shadow_on(res));
 }
 
-// Möller-Trumbore over every triangle of the view's draws (world space).
-class RayCaster {
- public:
-  RayCaster(const scene::SceneData& s, const render::FrameView& v) {
-    for (std::size_t d = 0; d < v.draws.size(); ++d)
-      for (const scene::Primitive& p : s.meshes[v.draws.mesh[d]].primitives)
-        for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
-          std::array<glm::dvec3, 3> t{};
-          for (std::size_t k = 0; k < 3; ++k)
-            t[k] = glm::dvec3(v.draws.world[d] * glm::vec4(p.positions[p.indices[i + k]], 1.0f));
-          tris_.push_back(t);
-        }
-  }
-  // True when a triangle crosses the open segment (origin, origin + t dir) for t in (eps, t_max).
-  [[nodiscard]] bool occluded(glm::dvec3 o, glm::dvec3 dir, double t_max) const {
-    for (const auto& t : tris_) {
-      const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-      const glm::dvec3 pv = glm::cross(dir, e2);
-      const double det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-14) continue;
-      const double inv = 1.0 / det;
-      const glm::dvec3 tv = o - t[0];
-      const double u = glm::dot(tv, pv) * inv;
-      if (u < 0.0 || u > 1.0) continue;
-      const glm::dvec3 qv = glm::cross(tv, e1);
-      const double w = glm::dot(dir, qv) * inv;
-      if (w < 0.0 || u + w > 1.0) continue;
-      const double dist = glm::dot(e2, qv) * inv;
-      if (dist > 1e-6 && dist < t_max) return true;
-    }
-    return false;
-  }
-  // Whether the light reaches p: a segment to a point light, a ray towards a directional one.
-  [[nodiscard]] bool lit(const render::ShadowRecord& r, glm::dvec3 p) const {
-    if (r.info.y == BRUME_SHADOW_DIRECTIONAL) return !occluded(p, glm::dvec3(glm::vec3(r.light)), 1e9);
-    const glm::dvec3 to = glm::dvec3(glm::vec3(r.light)) - p;
-    const double len = glm::length(to);
-    return !occluded(p, to / len, len * (1.0 - 1e-9));
-  }
-
- private:
-  std::vector<std::array<glm::dvec3, 3>> tris_;
-};
+// try_render_shadows for tests: a failure ends the test case with the error's message.
+inline ShadowFrame render_shadows(rhi::Device& device, jobs::JobSystem* jobs, const render::GpuScene& gpu,
+                                  const render::FrameView& view, bool read = true, render::ShadowBias bias = {}) {
+  auto f = try_render_shadows(device, jobs, gpu, view, read, bias);
+  INFO((f.ok() ? std::string() : f.error().message));
+  REQUIRE(f.ok());
+  return std::move(*f);
+}
 
 // Receivers: points on the ground and on the boxes' tops and sides, with their normals.
 struct Receiver {
@@ -195,82 +161,6 @@ inline std::vector<Receiver> receivers(float step = 0.125f, float half = 7.0f) {
       }
   }
   return out;
-}
-
-// The shadow maps of one frame as read back: depth texels (layer-major, rows from the bottom).
-struct ShadowFrame {
-  std::vector<float> depth;
-  std::vector<render::ShadowRecord> records;
-  std::uint32_t size = 0, layers = 0;
-  std::vector<std::string> passes_run;  // execution order
-  bool published = false;
-};
-
-// Compiles and executes a graph holding only the shadow passes and a reader of ShadowMaps (when
-// `read` is set), then reads the array back.
-inline ShadowFrame render_shadows(rhi::Device& device, jobs::JobSystem* jobs, const render::GpuScene& gpu,
-                                  const render::FrameView& view, bool read = true, render::ShadowBias bias = {}) {
-  ShadowFrame out;
-  render::RhiFrameBackend backend(device);
-  graph::FrameGraph graph(backend);
-  render::FramebufferCache framebuffers(device);
-  auto passes = render::ShadowPasses::create(device, gpu);
-  REQUIRE(passes.ok());
-  (*passes)->set_bias(bias);
-  for (int frame = 0; frame < 2; ++frame) {  // the second frame reuses pooled resources and framebuffers
-    graph.reset();
-    framebuffers.new_frame();
-    const Status added = (*passes)->add(graph, view, framebuffers);
-    INFO((added.ok() ? std::string() : added.error().message));
-    REQUIRE(added.ok());
-    const render::ShadowMaps* maps = graph.blackboard().find<render::ShadowMaps>();
-    out.published = maps != nullptr;
-    struct ReadData {
-      graph::TextureHandle depth;
-    };
-    if (maps != nullptr && read) {
-      const render::ShadowMaps m = *maps;
-      graph.add_pass<ReadData>(
-          "test-shadow-reader",
-          [&](graph::PassBuilder& b, ReadData& d) {
-            d.depth = b.read(m.depth, graph::TextureUsage::sampled);
-            (void)b.read(m.records, graph::BufferUsage::storage_read);
-            b.side_effect();
-          },
-          [](const ReadData&, const graph::PassResources&, graph::ExecuteContext&) {});
-    }
-    const Status compiled = graph.compile();
-    INFO((compiled.ok() ? std::string() : compiled.error().message));
-    REQUIRE(compiled.ok());
-    REQUIRE(framebuffers.realize(graph, graph.frame()).ok());
-    backend.begin_frame(graph.frame(), static_cast<std::uint32_t>(graph.execution_order().size()));
-    graph.execute({.jobs = jobs, .sink = &backend, .gpu_timer = &backend});
-    const Status submitted = backend.take_submit_status();
-    INFO((submitted.ok() ? std::string() : submitted.error().message));
-    REQUIRE(submitted.ok());
-    out.passes_run.clear();
-    for (const std::uint32_t p : graph.execution_order()) out.passes_run.emplace_back(graph.pass(p).name);
-    if (maps != nullptr && read) {
-      out.records = maps->records_host;
-      out.size = maps->size;
-      out.layers = maps->layers;
-      const std::uint64_t id = graph.resource(maps->depth).backend_id;
-      auto bytes = device.read_texture(render::texture_of(id));
-      REQUIRE(bytes.ok());
-      out.depth.resize(bytes->size() / sizeof(float));
-      std::memcpy(out.depth.data(), bytes->data(), bytes->size());
-    }
-  }
-  return out;
-}
-
-// The maps as a KernelImage for rhi::sample_compare / render::shadow_visibility.
-inline rhi::KernelImage image_of(ShadowFrame& f) {
-  return {rhi::Format::depth32f, f.size, f.size, f.layers, std::as_writable_bytes(std::span(f.depth))};
-}
-
-inline rhi::SamplerDesc compare_sampler() {
-  return {.name = "shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal};
 }
 
 // The receivers a light's map must get right: facing the light (not grazing), beyond the near
