@@ -11,8 +11,8 @@
 //   peter-panning: the ray cast says shadowed by an occluder within 4 texels of the receiver (a
 //                  contact shadow), the lookup says lit, and the ray cast does not change within 1
 //                  texel (the PCF footprint).
-// Writes DIR/shadow_bias.md (the table, the pick: fewest acne + panning over both scenes counting
-// each offset's grid neighbours too, ties to the smaller offsets) and pictures DIR/shadow_bias_<scene>_<offsets>.png (grey: lit by
+// Writes DIR/shadow_bias.md (the table, the pick: fewest acne + panning over both scenes averaged
+// with each offset's grid neighbours, ties to the smaller offsets) and pictures DIR/shadow_bias_<scene>_<offsets>.png (grey: lit by
 // n.l x visibility; red: acne; blue: peter-panning) at no offset, the pick and a large one.
 #include <algorithm>
 #include <charconv>
@@ -250,11 +250,12 @@ int main(int argc, char** argv) {
     for (const SceneRun& r : runs) t += r.counts[g].acne + r.counts[g].panning;
     return t;
   };
-  // The pick must hold for views the tool did not see: score each offset by its own count plus its
-  // grid neighbours' (one step in either offset), so it sits inside the error-free region rather
-  // than on its edge; ties keep the smaller offsets (the grid runs from small to large).
+  // The pick must hold for views the tool did not see: score each offset by the mean count over
+  // it and its grid neighbours (one step in either offset), so it sits inside the error-free
+  // region rather than on its edge; ties keep the smaller offsets (the grid runs from small to large).
   const auto score = [&](std::size_t g) {
-    std::size_t t = 0;
+    double t = 0.0;
+    int n = 0;
     for (std::size_t o = 0; o < grid.size(); ++o) {
       const auto step = [](const std::vector<float>& axis, float v) {
         return static_cast<int>(std::find(axis.begin(), axis.end(), v) - axis.begin());
@@ -262,9 +263,12 @@ int main(int argc, char** argv) {
       static const std::vector<float> normals{0.0f, 0.5f, 1.0f, 1.5f, 2.0f, 3.0f}, lights{0.0f, 0.5f, 1.0f, 2.0f};
       const int dn = std::abs(step(normals, grid[o].normal) - step(normals, grid[g].normal));
       const int dl = std::abs(step(lights, grid[o].light) - step(lights, grid[g].light));
-      if (dn <= 1 && dl <= 1) t += total(o);
+      if (dn <= 1 && dl <= 1) {
+        t += static_cast<double>(total(o));
+        ++n;
+      }
     }
-    return t;
+    return t / n;
   };
   for (std::size_t g = 1; g < grid.size(); ++g)
     if (score(g) < score(best)) best = g;
@@ -281,7 +285,7 @@ int main(int argc, char** argv) {
         "shadows (occluder within 4 texels) outside the 1-texel PCF footprint.\n\n";
   md << "| normal | light |";
   for (const SceneRun& r : runs) md << " " << r.name << " acne | " << r.name << " panning |";
-  md << " total | with grid neighbours |\n|---|---|";
+  md << " total | mean with grid neighbours |\n|---|---|";
   for (std::size_t i = 0; i < runs.size(); ++i) md << "---|---|";
   md << "---|---|\n";
   for (std::size_t g = 0; g < grid.size(); ++g) {
@@ -292,7 +296,7 @@ int main(int argc, char** argv) {
   md << "\nFacing (pixel, light) pairs:";
   for (const SceneRun& r : runs) md << " " << r.name << " " << r.counts[0].facing << " (" << r.lights << " shadowed lights);";
   md << "\n\nPick: normal " << grid[best].normal << ", light " << grid[best].light
-     << " texels (fewest acne + panning over both scenes, counting each offset's grid neighbours too). Pictures (grey n.l x visibility, red acne, blue "
+     << " texels (fewest acne + panning over both scenes, averaged with each offset's grid neighbours). Pictures (grey n.l x visibility, red acne, blue "
         "peter-panning):\n\n";
   for (std::size_t s = 0; s < runs.size(); ++s)
     for (const std::size_t g : {std::size_t{0}, best, large}) {

@@ -80,7 +80,7 @@ TEST_CASE("shadow indices follow FrameView order (points, spots, directionals) o
 TEST_CASE("null-device shadow maps agree with ray casting the same meshes, except near shadow edges", "[null][shadow]") {
   // Per light type: the map's visibility (PCF through the C++ twin of the GLSL lookup) at ground
   // and box receivers against a ray cast to the light. Mismatches are allowed only within 3
-  // texels of a shadow edge (PCF spans 1.5 texels, the bias 1.5 more); elsewhere there are none.
+  // texels of a shadow edge (PCF reaches 1.5 texels, the receiver offsets about 1.5 more); elsewhere there are none.
   NullRig rig(2);
   const RayCaster rc(rig.data, frame_view());
   struct Case {
@@ -165,4 +165,41 @@ TEST_CASE("a map texel holds the window depth of the nearest caster along its li
     CHECK(stored == Approx(c.z / c.w * 0.5f + 0.5f).margin(1e-5));
     CHECK(stored < expected);  // nearer the light than the ground below
   }
+}
+
+TEST_CASE("more shadow layers than the device allows is an error naming the counts", "[null][shadow]") {
+  rhi::Capabilities caps;
+  caps.max_array_layers = 8;
+  auto device = rhi::create_null_device({.capabilities = caps, .record_trace = false});
+  scene::SceneData data = scene_data();
+  render::GpuScene gpu;
+  REQUIRE(gpu.upload(*device, data).ok());
+  render::FrameView v = frame_view();
+  add_point(v, {0, 5, 0}, 128);
+  add_point(v, {2, 5, 0}, 128);  // 12 layers
+  auto f = try_render_shadows(*device, nullptr, gpu, v);
+  REQUIRE_FALSE(f.ok());
+  CHECK(f.error().message.find("2 shadowed lights need 12 array layers, the device allows 8") != std::string::npos);
+  gpu.release(*device);
+}
+
+TEST_CASE("a frame with shadowed lights and nothing to draw: maps at the far plane, every receiver lit", "[null][shadow]") {
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  v.draws.mesh.clear();
+  v.draws.world.clear();
+  add_point(v, {0, 5, 0}, 64);
+  add_spot(v, {0, 5, 0}, {0, -1, 0}, 1.5707963f, 64);  // a hemisphere: the cube path
+  add_directional(v, {0, -1, 0}, 64);
+  ShadowFrame f = render_shadows(*rig.device, nullptr, rig.gpu, v);
+  REQUIRE(f.records.size() == 3);
+  CHECK(f.records[1].info.z == BRUME_SHADOW_CUBE_FACES);
+  CHECK(std::all_of(f.depth.begin(), f.depth.end(), [](float d) { return d == 1.0f; }));
+  for (int k = 0; k < 3; ++k)
+    for (const Receiver& x : receivers(1.0f))
+      CHECK(render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), image_of(f), compare_sampler(), k,
+                                      x.p, x.n) == 1.0f);
+  // And a shadow index of -1 is always lit.
+  CHECK(render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), image_of(f), compare_sampler(), -1,
+                                  {0, 0, 0}, {0, 1, 0}) == 1.0f);
 }

@@ -22,9 +22,13 @@
 
 namespace brume::render {
 
-// Receiver offsets of the lookup (ShadowRecord::bias.xy), in texels of the receiver's face.
+// Receiver offsets of the lookup (ShadowRecord::bias.xy), in texels of the receiver's face. The
+// defaults are measured (docs/render/shadow_bias.md, brume-shadow-bias): on the cathedral and
+// atrium no offset along the normal gives acne on most lit surfaces facing the light, half a
+// texel removes it, and from 1.5 texels on thin pillars start to self-shadow; 1 and 1 sits in the
+// middle of the clean region, with one peter-panning pixel of 125k lit pairs.
 struct ShadowBias {
-  float normal_texels = 1.5f;  // along the surface normal
+  float normal_texels = 1.0f;  // along the surface normal
   float light_texels = 1.0f;   // towards the light
 };
 
