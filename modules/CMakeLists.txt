@@ -5,7 +5,7 @@ foreach(m airlight light_volumes sslpv clouds translucent_brdf)
   endif()
 endforeach()
 
-# The airlight module's frame-graph side (AirlightModule, airlight-resolve, airlight-raymarch), a
+# The airlight module's frame-graph side (AirlightModule, airlight-surface, airlight-resolve, airlight-raymarch), a
 # library of its own so the CPU reference (brume_airlight: math, tables, GLSL sources) stays free of
 # the render layer for tools and tests that only need the physics.
 if(TARGET brume_airlight AND TARGET brume_render)
@@ -14,7 +14,8 @@ if(TARGET brume_airlight AND TARGET brume_render)
     DEPS brume_airlight brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
     HEADER brume/airlight/airlight_passes_shaders.hpp
-    FILES airlight/shaders/airlight_pass_inputs.glsl airlight/shaders/airlight_resolve.frag airlight/shaders/airlight_raymarch.frag
+    FILES airlight/shaders/airlight_pass_inputs.glsl airlight/shaders/airlight_surface.frag airlight/shaders/airlight_resolve.frag
+    airlight/shaders/airlight_raymarch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
 endif()
 # Public airlight headers include the constants shared with GLSL: install them beside the headers.

@@ -1,6 +1,7 @@
 #version 450 core
-// airlight-raymarch: the reference the analytic pass is measured against. La by the midpoint rule
-// along each view ray with N samples (exact HG phase), the surface term as in airlight-resolve.
+// airlight-raymarch (media stage): the reference airlight-resolve is measured against, composed the
+// same way: SceneColor <- T SceneColor + La, La by the midpoint rule along each view ray with N samples
+// (exact HG phase); the surfaces stage's airlight-surface is the same pass for both methods.
 #include "render_common.glsl"
 // Hardware bilinear/trilinear table filtering: 3e-4 relative (measured; modules/airlight/README.md).
 #define BRUME_AIRLIGHT_HARDWARE_FILTER 1
@@ -8,6 +9,8 @@
 
 #include "gbuffer_inputs.glsl"
 #include "airlight_pass_inputs.glsl"
+
+layout(binding = BRUME_TEX_SCENE_COLOR) uniform sampler2D t_scene_color;
 
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
@@ -22,24 +25,17 @@ void main() {
   bool hit = n4.w > 0.5;
   vec3 eye = u_camera_pos.xyz;
   vec3 dir = brume_view_dir(v_uv);
-  vec3 p = eye;
   float kt_min = max(min(u_kt.r, min(u_kt.g, u_kt.b)), 1e-6);
   // To infinity: march until e^{-kt t} < 1e-4 (beyond, the integrand is below the analytic error).
   float d_vp = min(9.21 / kt_min, 1000.0);
   if (hit) {
-    p = brume_world_from_depth(v_uv, texture(t_depth, v_uv).r);
-    d_vp = length(p - eye);
+    d_vp = length(brume_world_from_depth(v_uv, texture(t_depth, v_uv).r) - eye);
   }
   int n_samples = int(u_params.z);
   float dt = d_vp / float(n_samples);
-  vec3 n = normalize(n4.xyz);
-  vec3 kd = texture(t_albedo, v_uv).rgb;
-  vec4 ks_n = texture(t_specular, v_uv);
-  vec3 r = reflect(dir, n);
-  AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
-  bool surface = hit && u_params.w < 0.5;
-  vec3 transmittance = surface ? exp(-u_kt.rgb * d_vp) : vec3(0.0);
-  vec3 color = surface ? transmittance * texture(t_emission, v_uv).rgb : vec3(0.0);
+  // The sky is a surface at infinite distance, as in airlight-resolve.
+  vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(equal(u_kt.rgb, vec3(0.0)));
+  vec3 color = u_params.w > 0.5 ? vec3(0.0) : transmittance * texture(t_scene_color, v_uv).rgb;
   for (int i = 0; i < u_light_count.x; ++i) {
     vec3 lpos = u_light_position[i].xyz;
     vec3 I = u_light_intensity[i].rgb;
@@ -54,19 +50,7 @@ void main() {
       float mu = dot(to_x / d, -dir);
       la += exp(-u_kt.rgb * (d + t)) / d2 * hg(u_params.x, mu);
     }
-    la *= u_albedo.rgb * u_kt.rgb * I * dt;
-    vec3 lp = vec3(0.0);
-    if (surface) {
-      vec3 to_light = lpos - p;
-      float d_sp = length(to_light);
-      vec3 l = to_light / max(d_sp, 1e-6);
-      float cos_s = dot(n, l), cos_r = dot(r, l);
-      for (int c = 0; c < 3; ++c) {
-        lp[c] = airlight_surface_direct(d_sp, cos_s, cos_r, kd[c], ks_n[c], ks_n.a, u_kt[c], I[c]) +
-                u_albedo[c] * airlight_surface_la(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, kd[c], ks_n[c], ks_n.a, u_kt[c], I[c]);
-      }
-    }
-    color += transmittance * lp + la;
+    color += la * u_albedo.rgb * u_kt.rgb * I * dt;
   }
   o_color = vec4(color, 1.0);
 }

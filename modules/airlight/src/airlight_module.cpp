@@ -68,7 +68,8 @@ struct AirlightModule::Gpu {
   std::optional<double> exact_g;
   // What the null device's CPU twin evaluates: the arrays behind the textures above.
   std::shared_ptr<AirlightKernelTables> cpu_tables = std::make_shared<AirlightKernelTables>();
-  render::DeferredPass pass;
+  render::DeferredPass surface_pass;  // airlight-surface (surfaces stage)
+  render::DeferredPass pass;          // airlight-resolve or airlight-raymarch (media stage)
   AirlightMethod pass_method = AirlightMethod::analytic;
 
   ~Gpu() {
@@ -131,8 +132,20 @@ Status AirlightModule::create_pass(render::ModuleContext& ctx) {
   // The ray march is the GL reference of the analytic pass; on the null device it is recorded only.
   if (!march) d.cpu_fragment = airlight_resolve_kernel(gpu_->cpu_tables);
   d.output_name = "airlight-scene-color";
+  d.compose = render::DeferredCompose::over_scene_color;
+  d.output_format = graph::TextureFormat::kRGBA32F;
   auto pass = render::DeferredPass::create(ctx.device, d);
   BRUME_TRY(pass);
+  if (!gpu_->surface_pass.valid()) {
+    render::DeferredPassDesc sd;
+    sd.name = "airlight-surface";
+    sd.fragment = rhi::StageSource{shaders::airlight_surface_frag, shaders::airlight_surface_frag_files};
+    sd.cpu_fragment = airlight_surface_kernel(gpu_->cpu_tables);
+    sd.compose = render::DeferredCompose::add_to_scene_color;
+    auto surface = render::DeferredPass::create(ctx.device, sd);
+    BRUME_TRY(surface);
+    gpu_->surface_pass = std::move(*surface);
+  }
   gpu_->pass = std::move(*pass);
   gpu_->pass_method = desc_.method;
   return {};
@@ -165,8 +178,8 @@ Status AirlightModule::ensure_exact_tables(render::ModuleContext& ctx, double g)
 
 Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
                                   render::Stage stage) {
-  if (stage != render::Stage::media) return {};
-  // Clear air (no medium, or κt = 0 everywhere): the core lighting is the same result, cheaper.
+  if (stage != render::Stage::surfaces && stage != render::Stage::media) return {};
+  // Clear air (no medium, or κt = 0 everywhere): the core lighting alone is the same result.
   if (!view.medium.present) return {};
   const scene::ParticipatingMedium& m = view.medium.medium;
   BRUME_TRY(scene::validate(m));
@@ -205,10 +218,15 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
                                           {"airlight-h-hi", t.h_hi, ctx.linear_clamp},
                                           {"airlight-j-lo", t.j_lo, ctx.linear_clamp},
                                           {"airlight-j-hi", t.j_hi, ctx.linear_clamp}};
+  if (stage == render::Stage::surfaces) {
+    // albedo Lp,a onto the core's SceneColor (which already holds Lp,d, attenuated light to surface).
+    auto out = gpu_->surface_pass.add(graph, view, ctx, inputs, block);
+    BRUME_TRY(out);
+    return {};
+  }
+  // T SceneColor + albedo La; the pass republishes SceneColor.
   auto out = gpu_->pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
-  // The pass still computes the whole lit image through the medium, so it takes SceneColor's place.
-  BRUME_TRY(graph.blackboard().replace(render::SceneColor{out->color}));
   BRUME_TRY(graph.blackboard().add(AirlightLuts{out->inputs[0], out->inputs[1], out->inputs[2], out->inputs[3], exact}));
   return {};
 }

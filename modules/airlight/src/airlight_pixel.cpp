@@ -113,4 +113,42 @@ std::array<float, 3> pixel_radiance_tabulated(const PixelInput& px, const Medium
   return out;
 }
 
+std::array<float, 3> pixel_surface_airlight_tabulated(const PixelInput& px, const Medium& m,
+                                                      std::span<const PointLightSample> lights,
+                                                      const AirlightTables& tables) {
+  std::array<float, 3> out{};
+  if (!px.hit) return out;
+  const bool exact = m.phase.mode == PhaseMode::kExact;
+  const JTable& j = exact ? tables.j_exact : tables.j_legendre;
+  const PhaseWeights pw = phase_weights(m.phase);
+  for (const auto& light : lights) {
+    const LightGeometry base = geometry(px, light);
+    const SurfaceGeometryF surf = surface_geometry(base.surf);
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      const auto intensity = static_cast<float>(light.intensity[ch]);
+      const auto kd = static_cast<float>(px.kd[ch]), ks = static_cast<float>(px.ks[ch]);
+      const auto terms = surface_airlight_terms(surf, static_cast<float>(m.kt[ch]), intensity, pw, j);
+      out[ch] += static_cast<float>(m.albedo[ch]) * std::max(0.0f, kd * terms[0] + ks * terms[1]);
+    }
+  }
+  return out;
+}
+
+std::array<float, 3> pixel_inscatter_tabulated(const PixelInput& px, const Medium& m,
+                                               std::span<const PointLightSample> lights,
+                                               const AirlightTables& tables) {
+  const bool exact = m.phase.mode == PhaseMode::kExact;
+  const HTable& h = exact ? tables.h_exact : tables.h_legendre;
+  const PhaseWeights pw = phase_weights(m.phase);
+  std::array<float, 3> out{};
+  for (const auto& light : lights) {
+    const RayGeometryF ray = ray_geometry(geometry(px, light).ray);
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      out[ch] += static_cast<float>(m.albedo[ch]) *
+                 airlight_tabulated(ray, static_cast<float>(m.kt[ch]), static_cast<float>(light.intensity[ch]), m.phase,
+                                    pw, h);
+  }
+  return out;
+}
+
 }  // namespace brume::airlight

@@ -1,4 +1,5 @@
-// airlight-resolve on the CPU: G-buffer decode and view ray in float as the GLSL does, the pixel by pixel_radiance_tabulated.
+// airlight-surface and airlight-resolve on the CPU: G-buffer decode and view ray in float as the GLSL does,
+// the pixel's contributions by pixel_surface_airlight_tabulated / pixel_inscatter_tabulated.
 #include "airlight_resolve_kernel.hpp"
 
 #include <glm/geometric.hpp>
@@ -33,63 +34,84 @@ int order_of(const AirlightPassBlock& b) {
   return order;
 }
 
+// What both passes decode from their bindings: the pixel, the medium, the lights, the tables.
+struct KernelPixel {
+  PixelInput px;
+  Medium medium;
+  std::array<PointLightSample, BRUME_MAX_POINT_LIGHTS> lights{};
+  std::size_t light_count = 0;
+  const AirlightTables* tables = nullptr;
+  float d_vp = 0.0f;
+  bool la_only = false;
+  [[nodiscard]] std::span<const PointLightSample> light_span() const { return {lights.data(), light_count}; }
+};
+
+KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings& b, const rhi::FragmentInput& in) {
+  KernelPixel k;
+  const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
+  const auto lights = b.uniform<render::PointLightsBlock>(BRUME_UBO_LIGHTS);
+  const auto block = b.uniform<AirlightPassBlock>(BRUME_UBO_PASS);
+  const float u = in.varyings[0][0], v = in.varyings[0][1];
+
+  const rhi::Float4 n4 = rhi::sample(b, BRUME_TEX_GBUFFER_NORMAL, u, v);
+  const bool hit = n4[3] > 0.5f;
+  const glm::vec3 eye(camera.camera_pos);
+  const glm::vec3 dir = glm::normalize(world_from_depth(camera.inv_view_proj, u, v, 1.0f) - eye);
+  if (hit) {
+    const float depth = rhi::sample(b, BRUME_TEX_GBUFFER_DEPTH, u, v)[0];
+    k.d_vp = glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye);
+  }
+  k.la_only = block.params.w > 0.5f;
+  k.px.eye = math::DVec3(eye);
+  k.px.view_dir = math::DVec3(dir);
+  k.px.hit = hit;
+  k.px.depth = k.d_vp;
+  if (hit) {
+    k.px.normal = math::DVec3(glm::normalize(glm::vec3(n4[0], n4[1], n4[2])));
+    const rhi::Float4 kd = rhi::sample(b, BRUME_TEX_GBUFFER_ALBEDO, u, v);
+    const rhi::Float4 ks_n = rhi::sample(b, BRUME_TEX_GBUFFER_SPECULAR, u, v);
+    k.px.kd = {kd[0], kd[1], kd[2]};
+    k.px.ks = {ks_n[0], ks_n[1], ks_n[2]};
+    k.px.phong_n = ks_n[3];
+  }
+  k.medium.kt = {block.kt.x, block.kt.y, block.kt.z};
+  k.medium.albedo = {block.albedo.x, block.albedo.y, block.albedo.z};
+  const bool exact = block.params.y > 0.5f;
+  k.medium.phase = {exact ? PhaseMode::kExact : PhaseMode::kLegendre, block.params.x, order_of(block)};
+  k.tables = exact ? tables.exact.get() : tables.legendre.get();
+  BRUME_ASSERT(k.tables != nullptr, "airlight kernel: no tables for the block's phase mode");
+  k.light_count = static_cast<std::size_t>(std::clamp(lights.count.x, 0, BRUME_MAX_POINT_LIGHTS));
+  for (std::size_t i = 0; i < k.light_count; ++i)
+    k.lights[i] = {math::DVec3(glm::vec3(lights.position[i])),
+                   {lights.intensity[i].x, lights.intensity[i].y, lights.intensity[i].z}};
+  return k;
+}
+
 }  // namespace
+
+rhi::CpuFragmentKernel airlight_surface_kernel(std::shared_ptr<const AirlightKernelTables> tables) {
+  return [tables = std::move(tables)](const rhi::KernelBindings& b, const rhi::FragmentInput& in,
+                                      rhi::FragmentOutput& out) {
+    const KernelPixel k = decode(*tables, b, in);
+    std::array<float, 3> add{};
+    if (k.px.hit && !k.la_only) add = pixel_surface_airlight_tabulated(k.px, k.medium, k.light_span(), *k.tables);
+    for (std::size_t c = 0; c < 3; ++c) out.colors[0][c] = add[c];
+    out.colors[0][3] = 0.0f;  // added onto SceneColor: its alpha stays
+  };
+}
 
 rhi::CpuFragmentKernel airlight_resolve_kernel(std::shared_ptr<const AirlightKernelTables> tables) {
   return [tables = std::move(tables)](const rhi::KernelBindings& b, const rhi::FragmentInput& in,
                                       rhi::FragmentOutput& out) {
-    const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
-    const auto lights = b.uniform<render::PointLightsBlock>(BRUME_UBO_LIGHTS);
-    const auto block = b.uniform<AirlightPassBlock>(BRUME_UBO_PASS);
+    const KernelPixel k = decode(*tables, b, in);
     const float u = in.varyings[0][0], v = in.varyings[0][1];
-
-    const rhi::Float4 n4 = rhi::sample(b, BRUME_TEX_GBUFFER_NORMAL, u, v);
-    const bool hit = n4[3] > 0.5f;
-    const glm::vec3 eye(camera.camera_pos);
-    const glm::vec3 dir = glm::normalize(world_from_depth(camera.inv_view_proj, u, v, 1.0f) - eye);
-    float d_vp = 0.0f;
-    if (hit) {
-      const float depth = rhi::sample(b, BRUME_TEX_GBUFFER_DEPTH, u, v)[0];
-      d_vp = glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye);
-    }
-    const bool surface = hit && block.params.w < 0.5f;
-
-    PixelInput px;
-    px.eye = math::DVec3(eye);
-    px.view_dir = math::DVec3(dir);
-    px.hit = hit;
-    px.depth = d_vp;
-    if (hit) px.normal = math::DVec3(glm::normalize(glm::vec3(n4[0], n4[1], n4[2])));
-    glm::vec3 emission(0.0f);
-    if (surface) {
-      // The debug view (La only) keeps the ray's end at the surface but drops the surface's light.
-      const rhi::Float4 kd = rhi::sample(b, BRUME_TEX_GBUFFER_ALBEDO, u, v);
-      const rhi::Float4 ks_n = rhi::sample(b, BRUME_TEX_GBUFFER_SPECULAR, u, v);
-      const rhi::Float4 e = rhi::sample(b, BRUME_TEX_GBUFFER_EMISSION, u, v);
-      px.kd = {kd[0], kd[1], kd[2]};
-      px.ks = {ks_n[0], ks_n[1], ks_n[2]};
-      px.phong_n = ks_n[3];
-      emission = glm::vec3(e[0], e[1], e[2]);
-    }
-
-    Medium m;
-    m.kt = {block.kt.x, block.kt.y, block.kt.z};
-    m.albedo = {block.albedo.x, block.albedo.y, block.albedo.z};
-    const bool exact = block.params.y > 0.5f;
-    m.phase = {exact ? PhaseMode::kExact : PhaseMode::kLegendre, block.params.x, order_of(block)};
-    const AirlightTables* t = exact ? tables->exact.get() : tables->legendre.get();
-    BRUME_ASSERT(t != nullptr, "airlight-resolve kernel: no tables for the block's phase mode");
-
-    std::array<PointLightSample, BRUME_MAX_POINT_LIGHTS> ls{};
-    const auto count = static_cast<std::size_t>(std::clamp(lights.count.x, 0, BRUME_MAX_POINT_LIGHTS));
-    for (std::size_t k = 0; k < count; ++k)
-      ls[k] = {math::DVec3(glm::vec3(lights.position[k])),
-               {lights.intensity[k].x, lights.intensity[k].y, lights.intensity[k].z}};
-    const std::array<float, 3> radiance =
-        pixel_radiance_tabulated(px, m, std::span<const PointLightSample>(ls.data(), count), *t);
-    for (int c = 0; c < 3; ++c) {
-      const float transmittance = surface ? std::exp(-block.kt[c] * d_vp) : 0.0f;
-      out.colors[0][static_cast<std::size_t>(c)] = transmittance * emission[c] + radiance[static_cast<std::size_t>(c)];
+    const rhi::Float4 scene = rhi::sample(b, BRUME_TEX_SCENE_COLOR, u, v);
+    const std::array<float, 3> la = pixel_inscatter_tabulated(k.px, k.medium, k.light_span(), *k.tables);
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto kt = static_cast<float>(k.medium.kt[c]);
+      // The sky is a surface at infinite distance: T = 0 where kt > 0.
+      const float transmittance = k.px.hit ? std::exp(-kt * k.d_vp) : (kt == 0.0f ? 1.0f : 0.0f);
+      out.colors[0][c] = (k.la_only ? 0.0f : transmittance * scene[c]) + la[c];
     }
     out.colors[0][3] = 1.0f;
   };

@@ -1,8 +1,10 @@
-// The CPU twin of airlight_resolve.frag, for the null device: the same pixel from the same bindings.
+// The CPU twins of airlight_surface.frag and airlight_resolve.frag, for the null device: the same
+// pixel from the same bindings.
 //
-// It reads what the shader reads (camera and lights blocks, the AirlightPassBlock, the G-buffer
-// with its nearest sampler) and evaluates the pixel with pixel_radiance_tabulated(): the float
-// table path the shader mirrors, over the tables in host memory. The tables are the arrays the
+// They read what the shaders read (camera and lights blocks, the AirlightPassBlock, the G-buffer
+// with its nearest sampler, SceneColor for the resolve) and evaluate the pixel's contribution with
+// pixel_surface_airlight_tabulated() / pixel_inscatter_tabulated(): the float table path the
+// shaders mirror, over the tables in host memory. The tables are the arrays the
 // module uploaded as t_h_* / t_j_*; the kernel takes them from `tables` instead of filtering the
 // bound textures, so a null frame is the module's CPU reference per pixel.
 #pragma once
@@ -32,6 +34,9 @@ struct AirlightKernelTables {
   std::shared_ptr<const AirlightTables> exact;     // h_exact, j_exact for the current g (may be null)
 };
 
+// airlight-surface: albedo Lp,a, added onto SceneColor (alpha 0).
+[[nodiscard]] rhi::CpuFragmentKernel airlight_surface_kernel(std::shared_ptr<const AirlightKernelTables> tables);
+// airlight-resolve: T(d_vp) SceneColor + albedo La (the sky: a surface at infinite distance).
 [[nodiscard]] rhi::CpuFragmentKernel airlight_resolve_kernel(std::shared_ptr<const AirlightKernelTables> tables);
 
 }  // namespace brume::airlight

@@ -34,9 +34,14 @@ TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[g
         }
       REQUIRE(peak > 0.0);
 
-      // Against the float CPU path, every pixel. Budget: hardware filtering of the tables (3e-4
-      // relative, measured; modules/airlight/README.md) plus half-float storage of the result
-      // (4.9e-4); pixels under 1% of the frame's peak are held to 1% of the peak in absolute terms.
+      // Against the float CPU path, every pixel: the composed frame (core Lp,d, + albedo Lp,a in the
+      // surfaces stage, T SceneColor + albedo La in the media stage) is the reference's
+      // e^{-kt d} (Lp,d + albedo Lp,a) + albedo La term for term. Budget: hardware filtering of the
+      // tables (3e-4 relative, measured; modules/airlight/README.md) plus rgba16f storage: SceneColor
+      // is rgba16f between the stages, rounded after scene-lighting and after the additive
+      // airlight-surface (2^-11 = 4.9e-4 each), the media pass writes rgba32f. The single-pass frame
+      // rounded once (bound 2e-3, measured 1.89e-3); one more rounding: 2.5e-3 (measured 1.96e-3 to
+      // 2.19e-3). Pixels under 1% of the frame's peak are held to 1% of the peak in absolute terms.
       double worst_tab = 0.0;
       for (std::uint32_t y = 0; y < kH; ++y)
         for (std::uint32_t x = 0; x < kW; ++x)
@@ -47,7 +52,7 @@ TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[g
             worst_tab = std::max(worst_tab, std::abs(gl - r) / std::max(r, 0.01 * peak));
           }
       INFO("worst relative error against the tabulated CPU path " << worst_tab);
-      CHECK(worst_tab < 2e-3);
+      CHECK(worst_tab < 2.5e-3);
       WARN(c.name << ": GL vs tabulated CPU, worst relative " << worst_tab);
 
       // Against the double-precision reference on an 8x6 grid of pixels (both sides of the horizon).

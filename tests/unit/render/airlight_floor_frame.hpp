@@ -3,6 +3,8 @@
 // references of each of its pixels (the ray through the pixel centre meets the plane y = 0).
 #pragma once
 
+#include <cstring>
+
 #include <catch2/catch.hpp>
 #include <array>
 #include <cmath>
@@ -119,9 +121,13 @@ class FloorFrame {
     const std::uint64_t id = renderer_->graph().resource(color->color).backend_id;
     auto bytes = device_.read_texture(render::texture_of(id));
     REQUIRE(bytes.ok());
+    std::vector<float> out(std::size_t{kFloorW} * kFloorH * 4);
+    if (bytes->size() == out.size() * sizeof(float)) {  // rgba32f
+      std::memcpy(out.data(), bytes->data(), bytes->size());
+      return out;
+    }
     REQUIRE(bytes->size() == std::size_t{kFloorW} * kFloorH * 8);  // rgba16f
     const auto* half = reinterpret_cast<const std::uint16_t*>(bytes->data());
-    std::vector<float> out(std::size_t{kFloorW} * kFloorH * 4);
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = rhi::half_to_float(half[i]);
     return out;
   }

@@ -57,9 +57,10 @@ NullFrame render_pavilion(std::uint32_t threads, bool fog, bool airlight_enabled
 
 }  // namespace
 
-TEST_CASE("A fogged frame is G-buffer, airlight resolve, tone map; clear air lights the G-buffer instead", "[null]") {
+TEST_CASE("A fogged frame composes the core lighting, airlight's surface and media passes, tone map; clear air lights the G-buffer only", "[null]") {
   CHECK(render_pavilion(1, true, true).passes ==
-        std::vector<std::string>{"scene-gbuffer", "airlight-resolve", "scene-tonemap"});
+        std::vector<std::string>{"scene-gbuffer", "scene-light-upload", "scene-light-cull", "scene-lighting",
+                                 "airlight-surface", "airlight-resolve", "scene-tonemap"});
   const std::vector<std::string> clear_air{"scene-gbuffer", "scene-light-upload", "scene-light-cull", "scene-lighting",
                                            "scene-tonemap"};
   CHECK(render_pavilion(1, false, true).passes == clear_air);

@@ -1,9 +1,11 @@
-// AirlightModule: technique 1 in the frame: tables at init, one deferred `airlight-resolve` pass per frame.
+// AirlightModule: technique 1 in the frame: tables at init, two deferred passes per frame.
 //
-// The pass reads the core G-buffer and the H_k / J_k tables, evaluates for every pixel and every
-// point light L = e^{−κt d_vp} (Lp,d + Lp,a) + La (Hong et al. Eq. 2), and publishes the result as
-// SceneColor (so the core clear-air lighting is skipped) and the tables as AirlightLuts (for the
-// light-volume technique, which needs the same antiderivative per light). κt and g change between
+// The pixel of Hong et al. Eq. 2, L = e^{−κt d_vp} (Lp,d + albedo Lp,a) + albedo La, composed in the
+// frame's order (engine/render/README.md): the core's scene-lighting writes Lp,d (attenuated light to
+// surface) into SceneColor; in the surfaces stage `airlight-surface` adds albedo Lp,a (J tables); in
+// the media stage `airlight-resolve` writes e^{−κt d_vp} SceneColor + albedo La (H tables) as the new
+// SceneColor, and publishes the tables as AirlightLuts (for the light-volume technique, which needs
+// the same antiderivative per light). κt and g change between
 // frames at no cost in `legendre` mode; `exact` mode rebuilds its tables when g changes. On the
 // null device the pass runs its CPU twin (the module's float table path), so null frames have pixels.
 #pragma once
@@ -61,7 +63,9 @@ class AirlightModule final : public render::RenderModule, public render::Paramet
 
   [[nodiscard]] std::string_view name() const override { return "airlight"; }
   Status init(render::ModuleContext& ctx) override;
-  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::media); }
+  [[nodiscard]] render::StageMask stages() const override {
+    return render::stage_bit(render::Stage::surfaces) | render::stage_bit(render::Stage::media);
+  }
   Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
                     render::Stage stage) override;
   render::ParameterSet* parameters() override { return this; }

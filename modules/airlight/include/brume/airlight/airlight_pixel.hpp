@@ -41,4 +41,16 @@ struct Medium {
                                                             std::span<const PointLightSample> lights,
                                                             const AirlightTables& tables);
 
+// The frame's two contributions of the same model, in the same float arithmetic, as the composition
+// order splits it (pixel_radiance_tabulated = e^{−κt d_vp} (Lp,d + surface) + in-scatter, with Lp,d
+// from the core's lighting):
+// albedo · Lp,a summed over lights (the surfaces stage; 0 where nothing was hit).
+[[nodiscard]] std::array<float, 3> pixel_surface_airlight_tabulated(const PixelInput& px, const Medium& m,
+                                                                    std::span<const PointLightSample> lights,
+                                                                    const AirlightTables& tables);
+// albedo · La summed over lights along the view ray (the media stage's in-scatter).
+[[nodiscard]] std::array<float, 3> pixel_inscatter_tabulated(const PixelInput& px, const Medium& m,
+                                                             std::span<const PointLightSample> lights,
+                                                             const AirlightTables& tables);
+
 }  // namespace brume::airlight
