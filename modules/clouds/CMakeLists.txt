@@ -15,6 +15,10 @@ brume_add_library(brume_clouds_reference
 brume_add_executable(brume-clouds-reference SOURCES tools/brume_clouds_reference_main.cpp
   DEPS brume_clouds_reference)
 
+# brume-clouds-mc: the Monte Carlo ground truth and the pipeline's per-stage comparison against it.
+brume_add_executable(brume-clouds-mc SOURCES tools/brume_clouds_mc_main.cpp
+  DEPS brume_clouds brume_jobs brume_figure_kit nlohmann_json::nlohmann_json)
+
 if(BRUME_BUILD_TESTS)
   # The tool on committed problems: the Dirichlet slab's exact 3-point solution, second-order
   # convergence to the continuum slab and point source, and bad input.
@@ -24,4 +28,9 @@ if(BRUME_BUILD_TESTS)
       --problems ${CMAKE_CURRENT_SOURCE_DIR}/tools/problems
       --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/diffusion.json)
   set_tests_properties(clouds/brume-clouds-reference/diffusion PROPERTIES LABELS null)
+  # The ground-truth tool on its tiny scene (a few seconds): determinism over threads, sane images,
+  # every comparison stage, bad input.
+  add_test(NAME clouds/brume-clouds-mc/tiny
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mc_tool.py --tool $<TARGET_FILE:brume-clouds-mc>)
+  set_tests_properties(clouds/brume-clouds-mc/tiny PROPERTIES LABELS null)
 endif()

@@ -66,7 +66,8 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
   BRUME_TRY(validate(camera));
   BRUME_TRY(validate(s));
   const std::size_t n = m.voxel_count();
-  if (bake.i0.size() != n || bake.flux.size() != n || bake.dense.size() != n || bake.incident.sun_transmittance.size() != n)
+  if (bake.i0.size() != n || bake.flux.size() != n || bake.dense.size() != n || bake.incident.sun_transmittance.size() != n ||
+      bake.incident.sky_mean.size() != n || bake.incident.sky_flux.size() != n)
     return make_error(code(CloudsErrc::invalid_settings), "cloud gather: the bake has {} voxels, the medium {}", bake.i0.size(), n);
   CloudImage img;
   img.width = camera.width;
@@ -94,14 +95,21 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
               interpolate(m, p, [](std::size_t) { return true; },
                           [&](std::size_t i) { return static_cast<double>(bake.incident.sun_transmittance[i]); }, Ts);
               J += phase_sun * l.sun_irradiance * Ts;
+              double R0 = 0.0;
+              glm::dvec3 R1(0.0);
+              auto all = [](std::size_t) { return true; };
+              interpolate(m, p, all, [&](std::size_t i) { return static_cast<double>(bake.incident.sky_mean[i]); }, R0);
+              interpolate(m, p, all, [&](std::size_t i) { return glm::dvec3(bake.incident.sky_flux[i]); }, R1);
+              J += std::max(0.0, R0 + 3.0 * m.g * glm::dot(R1, towards_camera));
             }
             if (s.diffusion && bake.dense[v]) {
               double I0 = 0.0;
               glm::dvec3 flux(0.0);
               auto dense = [&](std::size_t i) { return bake.dense[i] != 0; };
               interpolate(m, p, dense, [&](std::size_t i) { return static_cast<double>(bake.i0[i]); }, I0);
-              interpolate(m, p, dense, [&](std::size_t i) { return glm::dvec3(bake.flux[i]); }, flux);
-              J += I0 + 3.0 * m.g * glm::dot(flux, towards_camera);
+              if (s.diffusion_first_moment)
+                interpolate(m, p, dense, [&](std::size_t i) { return glm::dvec3(bake.flux[i]); }, flux);
+              J += std::max(0.0, I0 + 3.0 * m.g * glm::dot(flux, towards_camera));
             }
             // a kappa J integrated against the transmittance over the piece: a J T (1 - e^{-kappa dt}).
             L += m.albedo * J * T * (1.0 - piece);

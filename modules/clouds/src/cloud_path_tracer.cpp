@@ -40,7 +40,7 @@ glm::dvec3 rotate_about(const glm::dvec3& d, double mu, double u) {
 }
 
 struct Sample {
-  double background = 0.0, single_sun = 0.0, multiple = 0.0;
+  double background = 0.0, single = 0.0, multiple = 0.0;
 };
 
 Sample trace(const CloudMedium& m, const CloudLighting& l, double kappa_max, glm::dvec3 p, glm::dvec3 d,
@@ -66,7 +66,7 @@ Sample trace(const CloudMedium& m, const CloudLighting& l, double kappa_max, glm
     }
     if (!collided) {
       const double sky = w * sky_radiance(l, d);
-      (collisions == 0 ? out.background : out.multiple) += sky;
+      (collisions == 0 ? out.background : (collisions == 1 ? out.single : out.multiple)) += sky;
       return out;
     }
     ++collisions;
@@ -75,7 +75,7 @@ Sample trace(const CloudMedium& m, const CloudLighting& l, double kappa_max, glm
     if (l.sun_irradiance > 0.0) {
       const double Ts = std::exp(-optical_depth(m, p, -l.sun_travel, 1e12));
       const double sun = w * hg_phase(m.g, glm::dot(l.sun_travel, -d)) * l.sun_irradiance * Ts;
-      (collisions == 1 ? out.single_sun : out.multiple) += sun;
+      (collisions == 1 ? out.single : out.multiple) += sun;
     }
     if (w < kRouletteWeight) {
       if (rng.uniform_double() * kRouletteWeight >= w) return out;
@@ -90,7 +90,7 @@ Sample trace(const CloudMedium& m, const CloudLighting& l, double kappa_max, glm
 
 std::vector<float> PathTracedImage::total() const {
   std::vector<float> t(background.size());
-  for (std::size_t i = 0; i < t.size(); ++i) t[i] = background[i] + single_sun[i] + multiple[i];
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = background[i] + single[i] + multiple[i];
   return t;
 }
 
@@ -114,7 +114,7 @@ Result<PathTracedImage> path_trace_cloud(const CloudMedium& m, const CloudLighti
   img.samples_per_pixel = s.samples_per_pixel;
   const std::size_t np = static_cast<std::size_t>(camera.width) * camera.height;
   img.background.assign(np, 0.0f);
-  img.single_sun.assign(np, 0.0f);
+  img.single.assign(np, 0.0f);
   img.multiple.assign(np, 0.0f);
   img.variance.assign(np, 0.0f);
   parallel(camera.height, 1, [&](std::uint32_t y0, std::uint32_t y1) {
@@ -128,14 +128,14 @@ Result<PathTracedImage> path_trace_cloud(const CloudMedium& m, const CloudLighti
           const glm::dvec3 d = pixel_direction(camera, x + rng.uniform_double() - 0.5, y + rng.uniform_double() - 0.5);
           const Sample smp = trace(m, l, kappa_max, camera.position_m, d, rng);
           b += smp.background;
-          ss += smp.single_sun;
+          ss += smp.single;
           ms += smp.multiple;
-          const double tot = smp.background + smp.single_sun + smp.multiple;
+          const double tot = smp.background + smp.single + smp.multiple;
           sq += tot * tot;
         }
         const double n = s.samples_per_pixel;
         img.background[px] = static_cast<float>(b / n);
-        img.single_sun[px] = static_cast<float>(ss / n);
+        img.single[px] = static_cast<float>(ss / n);
         img.multiple[px] = static_cast<float>(ms / n);
         const double mean = (b + ss + ms) / n;
         img.variance[px] = static_cast<float>(std::max(0.0, sq / n - mean * mean) * n / std::max(1.0, n - 1.0));

@@ -109,6 +109,8 @@ Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const C
   const std::size_t n = m.voxel_count();
   std::vector<double> q0(n, 0.0);
   std::vector<glm::dvec3> q1(n, glm::dvec3(0.0));
+  std::vector<double> sky0(n, 0.0);
+  std::vector<glm::dvec3> sky1(n, glm::dvec3(0.0));
   IncidentRadiance out;
   out.sun_transmittance.assign(n, 0.0f);
   std::vector<std::vector<double>> batch(kBatch);
@@ -127,16 +129,25 @@ Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const C
       }
       if (L.sun) {
         for (std::size_t i = 0; i < n; ++i) out.sun_transmittance[i] = static_cast<float>(T[i]);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
+          sky0[i] += L.power * T[i];
+          sky1[i] += L.moment * T[i];
+        }
       }
     }
   }
   out.q0.resize(n);
   out.q1.resize(n);
+  out.sky_mean.resize(n);
+  out.sky_flux.resize(n);
   const double scale = m.albedo / (4.0 * std::numbers::pi);
   for (std::size_t i = 0; i < n; ++i) {
     const double k = scale * static_cast<double>(m.extinction[i]);
     out.q0[i] = static_cast<float>(k * q0[i]);
     out.q1[i] = glm::vec3(k * m.g * q1[i]);
+    out.sky_mean[i] = static_cast<float>(sky0[i] / (4.0 * std::numbers::pi));
+    out.sky_flux[i] = glm::vec3(sky1[i] / (4.0 * std::numbers::pi));
   }
   return out;
 }

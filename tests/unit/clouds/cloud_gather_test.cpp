@@ -151,3 +151,42 @@ TEST_CASE("Gather: bit-identical for 0, 1 and 3 workers; bad input named", "[nul
   REQUIRE_FALSE(r4.ok());
   CHECK_THAT(r4.error().message, Catch::Contains("bake"));
 }
+
+TEST_CASE("Gather: a thick conservative cloud in a uniform sky stays near the sky's radiance (furnace)", "[null]") {
+  // Albedo 1 in a uniform radiance L: the exact radiance is L everywhere, so every pixel through
+  // the cloud must see L. The pipeline reaches it only as far as the diffusion approximation of
+  // the scattered part (L minus the reduced sky) holds: this test measures how far, and bounds it.
+  // (Voxels 2 optical depths thick, g 0.85: the face voxel averages a steep gradient.)
+  CloudMedium m;
+  m.size = {16, 16, 16};
+  m.spacing_m = glm::dvec3(1.0);
+  m.extinction.assign(m.voxel_count(), 2.0f);  // 32 optical depths across
+  m.albedo = 1.0;
+  m.g = 0.85;
+  CloudLighting sky;
+  sky.sky_zenith = 1.0;
+  sky.sky_horizon = 1.0;
+  const CloudBake bake = baked(m, sky);
+  const CloudCamera cam = front_camera(m, 12, 12);
+  for (const bool moment : {false, true}) {
+    GatherSettings s;
+    s.diffusion_first_moment = moment;
+    auto img = gather_cloud(m, sky, bake, cam, s);
+    REQUIRE(img.ok());
+    double lo = 1e9, hi = 0.0;
+    for (std::size_t i = 0; i < img->radiance.size(); ++i) {
+      if (img->transmittance[i] > 0.01f) continue;
+      lo = std::min(lo, static_cast<double>(img->radiance[i]));
+      hi = std::max(hi, static_cast<double>(img->radiance[i]));
+    }
+    std::printf("gather furnace (first moment %s): cloud pixels between %.4f and %.4f of the sky's 1\n", moment ? "on" : "off", lo, hi);
+    // Measured 0.847 .. 0.868 without the first moment (the default) and 0.487 .. 0.536 with it:
+    // the bounds hold the default to its measured accuracy and record that the moment hurts.
+    if (!moment) {
+      CHECK(lo > 0.82);
+      CHECK(hi < 1.1);
+    } else {
+      CHECK(hi < 0.82);
+    }
+  }
+}

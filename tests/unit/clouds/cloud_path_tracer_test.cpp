@@ -106,7 +106,7 @@ TEST_CASE("Path tracer: single scattering of a normal sun matches the closed for
   const double expect = m.albedo * hg_phase(m.g, 0.0) * 2.0 * std::exp(-kappa * 2.0) * -std::expm1(-kappa * 6.0);
   // The estimator is the constant a p E e^{-kappa d} times a collision indicator of probability
   // P = 1 - e^{-kappa l} = 0.78: relative standard error sqrt((1 - P) / (P n)) = 0.38%.
-  const double rel = img->single_sun[0] / expect - 1.0;
+  const double rel = img->single[0] / expect - 1.0;  // no sky: single is the sun alone
   std::printf("path tracer, single scattering: relative error %.3e (standard error 3.8e-3)\n", rel);
   CHECK(std::abs(rel) < 0.015);
 }

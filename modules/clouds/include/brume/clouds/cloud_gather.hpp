@@ -1,8 +1,13 @@
 // The final gather on the CPU (Max et al. 2004, step 5, dense part): per pixel, a ray march over
 // the voxels that adds, with the view ray's exact transmittance,
 //   single scattering of the attenuated sun with the true phase: a kappa p_HG(omega_s . omega) E T_s
+//   single scattering of the reduced sky, from its first two moments: a kappa (R0 + 3 g R1 . omega)
+//   (the sky is smooth, so its P1 part is what HG's convolution keeps; clamped at 0)
 //   the diffusion's in-scattering:  a kappa int p (I0 + I1 . omega') d omega' = a kappa (I0 + 3 g J . omega)
+//                                    (the J term optional, see GatherSettings)
 // (omega: the direction the light travels, towards the camera) and the sky behind, attenuated.
+// The diffusion's I0 covers all orders from the first on, so its in-scattering is orders 2 and
+// up, and the reduced light (sun and sky) scattered once completes the picture.
 // I0 and J are interpolated trilinearly between dense voxel centres (weights renormalised over the
 // dense ones), only inside dense voxels; T_s trilinearly between all voxel centres. Each voxel
 // segment is split into `substeps` pieces whose transmittance is exact; the source is taken at
@@ -25,8 +30,15 @@
 namespace brume::clouds {
 
 struct GatherSettings {
-  bool single_scattering = true;
+  bool single_scattering = true;  // of the sun and of the sky
   bool diffusion = true;
+  // The diffusion's anisotropic part 3 g J . omega (clamped: I0 + I1 . omega goes negative where
+  // the flux is strong against I0). Off by default, by measurement: with g = 0.85 the first-
+  // scattered light near a face is so forward-peaked that J points into the cloud there, and
+  // seen from outside the term darkens the face (the uniform-sky furnace, exact answer 1: 0.49 ..
+  // 0.54 with it, 0.85 .. 0.87 without; against the Monte Carlo ground truth a bias of -50% with
+  // it, -16% without; cloud_gather_test.cpp, docs/clouds/README.md).
+  bool diffusion_first_moment = false;
   bool sky_background = true;
   std::uint32_t substeps = 4;  // per voxel segment, [1, 64]
 };

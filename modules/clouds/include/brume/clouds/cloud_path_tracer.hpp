@@ -32,8 +32,8 @@ struct PathTracedImage {
   std::uint32_t width = 0, height = 0, samples_per_pixel = 0;
   // Per pixel, mean over its samples, W m^-2 sr^-1, row 0 at the top:
   std::vector<float> background;  // sky reached with no collision (the attenuated sky behind)
-  std::vector<float> single_sun;  // the sun scattered once
-  std::vector<float> multiple;    // everything else: sun after 2+ collisions, sky after 1+
+  std::vector<float> single;      // light scattered once: the sun at the first collision, the sky after one
+  std::vector<float> multiple;    // everything else: sun after 2+ collisions, sky after 2+
   std::vector<float> variance;    // of one sample's total, per pixel (the mean's is this / spp)
   [[nodiscard]] std::vector<float> total() const;
 };

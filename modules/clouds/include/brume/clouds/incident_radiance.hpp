@@ -41,6 +41,11 @@ struct IncidentRadiance {
   std::vector<float> q0;                 // W m^-3 sr^-1 per voxel
   std::vector<glm::vec3> q1;             // W m^-3 sr^-1 per voxel
   std::vector<float> sun_transmittance;  // voxel-average transmittance of the sunlight; direct sun = E T
+  // The reduced sky radiance's moments, for the gather's single scattering of the sky:
+  // R0 = sum_j L_j W_j T_j / (4 pi) (its sphere average) and R1 = sum_j L_j T_j m_j / (4 pi), so
+  // the reduced sky is about R0 + 3 R1 . omega and its in-scattering a kappa (R0 + 3 g R1 . omega).
+  std::vector<float> sky_mean;
+  std::vector<glm::vec3> sky_flux;
 };
 
 // Errors: rays_per_voxel not finite or < 1.5 (named), and validate(medium), validate(lighting).
