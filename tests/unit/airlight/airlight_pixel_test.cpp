@@ -112,3 +112,55 @@ TEST_CASE("A scattering albedo scales the in-scattered terms and leaves the dire
   CHECK(l[1] > l[0]);
   CHECK(l[2] - l[1] == Approx(l[1] - l[0]).epsilon(1e-12));
 }
+
+TEST_CASE("The frame's stages sum to the single-pass pixel: T (Lp,d + surface airlight) + in-scatter", "[null]") {
+  // The composed frame writes Lp,d (core lighting, attenuated light to surface), adds albedo Lp,a
+  // (pixel_surface_airlight_tabulated, surfaces stage), then T(d) SceneColor + albedo La
+  // (pixel_inscatter_tabulated, media stage). Composed here with Lp,d written out by hand from
+  // Eq. 10 (I e^{-kt d_sp} / d_sp^2 (kd cos θs + ks cos^n θs')), it must equal
+  // pixel_radiance_tabulated for surfaces and sky (T = 0, no surface) alike, coloured media, both
+  // phase modes: float rounding only (1e-5 relative).
+  brume::math::Rng rng(31);
+  const std::vector<PointLightSample> lights = {
+      {DVec3(2, 3, 1), {1, 2, 3}}, {DVec3(-1, 2, -2), {4, 4, 4}}, {DVec3(0.5, 0.8, -6), {2, 1, 0.5}}};
+  const AirlightTables& t = tables();  // Legendre and exact (g = 0.6) tables
+  for (const bool exact : {true, false}) {
+    Medium m;
+    m.kt = {0.05, 0.12, 0.3};
+    m.albedo = {0.9, 0.7, 0.5};
+    m.phase = exact ? AirlightPhase{PhaseMode::kExact, 0.6, 0} : AirlightPhase{PhaseMode::kLegendre, 0.6, 7};
+    int sky = 0;
+    for (int i = 0; i < 200; ++i) {
+      PixelInput px = floor_pixel(DVec3(rng.uniform(-1, 1), rng.uniform(-1, -0.05), rng.uniform(-1, 1)),
+                                  rng.uniform(0.5, 20.0));
+      if (i % 4 == 3) {
+        px.hit = false;  // sky: the ray runs to infinity
+        ++sky;
+      }
+      const auto whole = pixel_radiance_tabulated(px, m, lights, t);
+      const auto surface = pixel_surface_airlight_tabulated(px, m, lights, t);
+      const auto inscatter = pixel_inscatter_tabulated(px, m, lights, t);
+      for (std::size_t c = 0; c < 3; ++c) {
+        double direct = 0.0;
+        if (px.hit) {
+          const DVec3 p = px.eye + px.depth * px.view_dir;
+          const DVec3 r = glm::reflect(px.view_dir, px.normal);
+          for (const auto& l : lights) {
+            const DVec3 to_l = l.position - p;
+            const double dsp = glm::length(to_l);
+            const DVec3 ld = to_l / dsp;
+            direct += l.intensity[c] * std::exp(-m.kt[c] * dsp) / (dsp * dsp) *
+                      (px.kd[c] * std::max(0.0, glm::dot(px.normal, ld)) +
+                       px.ks[c] * std::pow(std::max(0.0, glm::dot(r, ld)), px.phong_n));
+          }
+        }
+        const double transmittance = px.hit ? std::exp(-m.kt[c] * px.depth) : 0.0;
+        const double composed = transmittance * (direct + surface[c]) + inscatter[c];
+        INFO("exact " << exact << " pixel " << i << " channel " << c << " hit " << px.hit);
+        CHECK(composed == Approx(whole[c]).epsilon(1e-5).margin(1e-12));
+        if (!px.hit) CHECK(surface[c] == 0.0f);
+      }
+    }
+    CHECK(sky == 50);
+  }
+}
