@@ -13,8 +13,8 @@ struct BrumeShadowRecord {
   vec4 splits;   // directional: view depth (m) where cascade i ends
   vec4 texel_m;  // texel size: per cascade, metres (ortho); x for every face, metres per metre of clip w (perspective)
   vec4 bias;     // x normal offset, y offset towards the light (texels); z, w near/far (m)
-  vec4 extent;   // x resolution r, y r / array size, z 1 / array size
-  ivec4 info;    // x light index, y type, z face count, w first layer
+  vec4 extent;   // x resolution r, y r / array size, z 1 / array size, w first layer of r's tiles
+  ivec4 info;    // x light index, y type, z face count, w first tile (faces take consecutive tiles)
 };
 
 layout(std430, binding = BRUME_SSBO_SHADOW_RECORDS) readonly buffer BrumeShadowRecords {
@@ -30,22 +30,34 @@ int brume_shadow_cube_face(vec3 d) {
   return d.z >= 0.0 ? 4 : 5;
 }
 
+// Where face `face` of a map lies: maps of resolution r share layers as a grid of (size / r)^2
+// tiles, filled row by row from layer extent.w on; a face is tile info.w + face of that grid.
+// Returns the layer, and the tile's lower-left corner in uv.
+float brume_shadow_tile(vec4 extent, int first_tile, int face, out vec2 origin) {
+  int per_row = int(1.0 / extent.y + 0.5);
+  int tile = first_tile + face;
+  int in_layer = tile % (per_row * per_row);
+  origin = vec2(float(in_layer % per_row), float(in_layer / per_row)) * extent.y;
+  return extent.w + float(tile / (per_row * per_row));
+}
+
 // PCF of face `face` at clip position `clip`: (2R+1)^2 hardware 2x2 comparisons one texel apart,
-// each tap clamped to the texel centres of this map's square in the layer. Outside the map's
-// frustum (beyond its sides or far plane) the point is lit.
+// each tap clamped to the texel centres of the face's tile. Outside the map's frustum (beyond its
+// sides or far plane) the point is lit.
 float brume_shadow_pcf(int shadow_index, int face, vec4 clip) {
   vec3 ndc = clip.xyz / clip.w;
   if (clip.w <= 0.0 || abs(ndc.x) > 1.0 || abs(ndc.y) > 1.0 || ndc.z > 1.0) return 1.0;
   vec4 extent = brume_shadow_records[shadow_index].extent;
-  vec2 uv = (ndc.xy * 0.5 + 0.5) * extent.y;
+  vec2 origin;
+  float layer = brume_shadow_tile(extent, brume_shadow_records[shadow_index].info.w, face, origin);
+  vec2 uv = origin + (ndc.xy * 0.5 + 0.5) * extent.y;
   float reference = ndc.z * 0.5 + 0.5;
-  float lo = 0.5 * extent.z;
-  float hi = (extent.x - 0.5) * extent.z;
-  float layer = float(brume_shadow_records[shadow_index].info.w + face);
+  vec2 lo = origin + vec2(0.5 * extent.z);
+  vec2 hi = origin + vec2((extent.x - 0.5) * extent.z);
   float sum = 0.0;
   for (int dy = -BRUME_SHADOW_PCF_RADIUS; dy <= BRUME_SHADOW_PCF_RADIUS; ++dy) {
     for (int dx = -BRUME_SHADOW_PCF_RADIUS; dx <= BRUME_SHADOW_PCF_RADIUS; ++dx) {
-      vec2 t = clamp(uv + vec2(float(dx), float(dy)) * extent.z, vec2(lo), vec2(hi));
+      vec2 t = clamp(uv + vec2(float(dx), float(dy)) * extent.z, lo, hi);
       sum += texture(brume_shadow_maps, vec4(t, layer, reference));
     }
   }

@@ -11,6 +11,7 @@
 #include "brume/render/shader_bindings.h"
 #include "brume/render/shadow_shaders.hpp"
 #include "shadow_cpu_kernels.hpp"
+#include "shadow_sampling.hpp"
 
 namespace brume::render {
 namespace {
@@ -23,7 +24,8 @@ struct ShadowDraw {
 
 struct ShadowFace {
   ShadowFaceBlock block;
-  std::uint32_t resolution = 0;
+  rhi::Viewport viewport;  // the face's tile
+  bool clear = false;      // the first face drawn into its layer this frame clears the layer
   std::uint32_t framebuffer = 0;
 };
 
@@ -103,11 +105,20 @@ ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, con
     out.records.push_back(r);
   }
   for (const ShadowRecord& r : out.records) out.size = std::max(out.size, static_cast<std::uint32_t>(r.extent.x));
-  for (ShadowRecord& r : out.records) {
-    r.info.w = static_cast<int>(out.layers);
-    out.layers += static_cast<std::uint32_t>(r.info.z);
-    r.extent.y = r.extent.x / static_cast<float>(out.size);
-    r.extent.z = 1.0f / static_cast<float>(out.size);
+  // Faces of resolution r tile (size / r)^2 to a layer; each resolution gets its own layers,
+  // largest first, and its maps take consecutive tiles in FrameView order.
+  for (std::uint32_t res = out.size; res > 0; res /= 2) {
+    int tiles = 0;
+    for (ShadowRecord& r : out.records) {
+      if (static_cast<std::uint32_t>(r.extent.x) != res) continue;
+      r.info.w = tiles;
+      tiles += r.info.z;
+      r.extent.y = r.extent.x / static_cast<float>(out.size);
+      r.extent.z = 1.0f / static_cast<float>(out.size);
+      r.extent.w = static_cast<float>(out.layers);
+    }
+    const std::uint32_t per_layer = (out.size / res) * (out.size / res);
+    out.layers += (static_cast<std::uint32_t>(tiles) + per_layer - 1) / per_layer;
   }
   return out;
 }
@@ -190,6 +201,16 @@ WorldBounds ShadowPasses::scene_bounds(const FrameView& view) const {
 }
 
 Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, FramebufferCache& framebuffers) const {
+  // A host engine may fill the FrameView itself: the tiling needs validated resolutions.
+  const auto check = [](const std::vector<scene::LightShadow>& column, const char* kind) -> Status {
+    for (std::size_t i = 0; i < column.size(); ++i)
+      if (column[i].enabled)
+        if (Status s = scene::validate(column[i], kind); !s) return s.error().with_context(fmt::format("{} {}", kind, i));
+    return {};
+  };
+  BRUME_TRY(check(view.point_lights.shadow, "PointLight"));
+  BRUME_TRY(check(view.spot_lights.shadow, "SpotLight"));
+  BRUME_TRY(check(view.directional_lights.shadow, "DirectionalLight"));
   const ShadowLayout layout = layout_shadows(view, scene_bounds(view), bias_);
   if (layout.records.empty()) return {};
   if (layout.layers > device_.capabilities().max_array_layers)
@@ -212,6 +233,7 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
 
   graph::TextureHandle depth;
   graph::BufferHandle records;
+  std::vector<bool> layer_cleared(layout.layers, false);
   for (const int type : {BRUME_SHADOW_POINT, BRUME_SHADOW_SPOT, BRUME_SHADOW_DIRECTIONAL}) {
     const bool any = std::any_of(layout.records.begin(), layout.records.end(),
                                  [&](const ShadowRecord& r) { return r.info.y == type; });
@@ -237,10 +259,15 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
           for (const ShadowRecord& r : layout.records) {
             if (r.info.y != type) continue;
             for (int f = 0; f < r.info.z; ++f) {
+              const ShadowTile tile = shadow_tile(r, f);
+              const auto res = static_cast<std::uint32_t>(r.extent.x);
               ShadowFace face;
               face.block.view_proj = r.view_proj[f];
-              face.resolution = static_cast<std::uint32_t>(r.extent.x);
-              face.framebuffer = framebuffers.request_layers({}, {d.depth, static_cast<std::uint32_t>(r.info.w + f)});
+              face.viewport = {static_cast<std::int32_t>(tile.origin_texel.x), static_cast<std::int32_t>(tile.origin_texel.y),
+                               res, res};
+              face.clear = !layer_cleared[tile.layer];
+              layer_cleared[tile.layer] = true;
+              face.framebuffer = framebuffers.request_layers({}, {d.depth, tile.layer});
               d.faces.push_back(face);
             }
           }
@@ -252,9 +279,9 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
           for (const ShadowFace& face : d.faces) {
             rhi::RenderPassDesc rp;
             rp.framebuffer = fbs->get(face.framebuffer);
-            rp.depth_op = rhi::LoadOp::clear;
+            rp.depth_op = face.clear ? rhi::LoadOp::clear : rhi::LoadOp::load;
             rp.clear_depth = 1.0f;
-            rp.viewport = {0, 0, face.resolution, face.resolution};
+            rp.viewport = face.viewport;
             cl.begin_render_pass(rp);
             cl.bind_pipeline(pipeline);
             cl.push_uniforms(BRUME_UBO_PASS, face.block);

@@ -18,21 +18,35 @@ int shadow_cube_face(glm::vec3 d) {
   return d.z >= 0.0f ? 4 : 5;
 }
 
+ShadowTile shadow_tile(const ShadowRecord& record, int face) {
+  const glm::vec4 extent = record.extent;
+  const int per_row = static_cast<int>(1.0f / extent.y + 0.5f);
+  const int tile = record.info.w + face;
+  const int in_layer = tile % (per_row * per_row);
+  ShadowTile t;
+  t.origin_uv = glm::vec2(static_cast<float>(in_layer % per_row), static_cast<float>(in_layer / per_row)) * extent.y;
+  t.layer = static_cast<std::uint32_t>(extent.w + static_cast<float>(tile / (per_row * per_row)));
+  const auto r = static_cast<std::uint32_t>(extent.x);
+  t.origin_texel = glm::uvec2(static_cast<std::uint32_t>(in_layer % per_row) * r, static_cast<std::uint32_t>(in_layer / per_row) * r);
+  return t;
+}
+
 float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps, const rhi::SamplerDesc& sampler, int face,
                  glm::vec4 clip) {
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   if (clip.w <= 0.0f || std::abs(ndc.x) > 1.0f || std::abs(ndc.y) > 1.0f || ndc.z > 1.0f) return 1.0f;
   const glm::vec4 extent = record.extent;
-  const glm::vec2 uv = (glm::vec2(ndc) * 0.5f + 0.5f) * extent.y;
+  const ShadowTile tile = shadow_tile(record, face);
+  const glm::vec2 origin = tile.origin_uv;
+  const auto layer = tile.layer;
+  const glm::vec2 uv = origin + (glm::vec2(ndc) * 0.5f + 0.5f) * extent.y;
   const float reference = ndc.z * 0.5f + 0.5f;
-  const float lo = 0.5f * extent.z;
-  const float hi = (extent.x - 0.5f) * extent.z;
-  const auto layer = static_cast<std::uint32_t>(record.info.w + face);
+  const glm::vec2 lo = origin + glm::vec2(0.5f * extent.z);
+  const glm::vec2 hi = origin + glm::vec2((extent.x - 0.5f) * extent.z);
   float sum = 0.0f;
   for (int dy = -BRUME_SHADOW_PCF_RADIUS; dy <= BRUME_SHADOW_PCF_RADIUS; ++dy) {
     for (int dx = -BRUME_SHADOW_PCF_RADIUS; dx <= BRUME_SHADOW_PCF_RADIUS; ++dx) {
-      const glm::vec2 t = glm::clamp(uv + glm::vec2(static_cast<float>(dx), static_cast<float>(dy)) * extent.z,
-                                     glm::vec2(lo), glm::vec2(hi));
+      const glm::vec2 t = glm::clamp(uv + glm::vec2(static_cast<float>(dx), static_cast<float>(dy)) * extent.z, lo, hi);
       sum += rhi::sample_compare(maps, sampler, t.x, t.y, layer, reference);
     }
   }

@@ -2,11 +2,13 @@
 //
 // Reads the ShadowRecord array at storage slot BRUME_SSBO_SHADOW_RECORDS and the depth array
 // with its comparison sampler at texture slot BRUME_TEX_SHADOW_MAPS, exactly as the GLSL does:
-// the same offsets, cube-face rule, cascade choice, clamp and (2R+1)^2 taps of rhi::sample_compare
+// the same offsets, cube-face rule, cascade choice, tile, clamp and (2R+1)^2 taps of rhi::sample_compare
 // (GL's 2x2 comparison filter), in the same order.
 #pragma once
 
+#include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
@@ -18,6 +20,14 @@ namespace brume::render {
 
 // brume_shadow_cube_face: the major axis of d, ties to x before y before z (+X -X +Y -Y +Z -Z).
 [[nodiscard]] int shadow_cube_face(glm::vec3 d);
+
+// brume_shadow_tile: where face `face` of a map lies in the array (ShadowRecord::info.w, extent.w).
+struct ShadowTile {
+  std::uint32_t layer = 0;
+  glm::vec2 origin_uv{0.0f};    // lower-left corner of the tile in uv
+  glm::uvec2 origin_texel{0};  // the same in texels (the viewport the face is drawn into)
+};
+[[nodiscard]] ShadowTile shadow_tile(const ShadowRecord& record, int face);
 
 // brume_shadow_pcf over an explicit record and depth image (the comparison sampler's settings).
 [[nodiscard]] float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps,

@@ -128,6 +128,12 @@ std::vector<Case> light_cases() {
   add_spot(cases.back().view, {0.5f, 4.0f, -0.5f}, {0.0f, -1.0f, 0.0f}, 1.3f, 256);
   cases.push_back({"directional", frame_view()});
   add_directional(cases.back().view, {0.45f, -1.0f, -0.3f}, 1024);
+  // All four at four resolutions in one frame: the smaller faces are tiles of shared layers.
+  cases.push_back({"four lights, tiled", frame_view()});
+  add_point(cases.back().view, {1.0f, 5.0f, 1.5f}, 256);
+  add_spot(cases.back().view, {-2.0f, 6.0f, 3.0f}, {0.25f, -1.0f, -0.4f}, 0.8f, 512);
+  add_spot(cases.back().view, {0.5f, 4.0f, -0.5f}, {0.0f, -1.0f, 0.0f}, 1.3f, 128);
+  add_directional(cases.back().view, {0.45f, -1.0f, -0.3f}, 1024);
   return cases;
 }
 
@@ -223,27 +229,29 @@ TEST_CASE("the GLSL lookup on llvmpipe's maps agrees with ray casting, except ne
   }
   for (Case& c : light_cases()) {
     ShadowFrame f = render_shadows(*rig.gl, nullptr, rig.gl_scene, c.view);
-    REQUIRE(f.records.size() == 1);
-    const std::vector<float> gl =
-        run_probe(*rig.gl, stage(shaders::shadow_probe_comp, shaders::shadow_probe_comp_files), bytes_of(probes),
-                  static_cast<std::uint32_t>(rs.size()), f.depth, f.size, f.layers, bytes_of(f.records), 0,
-                  compare_sampler());
-    const Agreement a = agreement(f, rc, 0, rs, gl, 3.0f);
-    // The C++ twin on the same maps: the same formulas, so the same answer up to float rounding
-    // where a reference lands within rounding of a stored depth.
-    const std::vector<float> cpu = cpu_visibility(f, 0, rs);
-    std::size_t twin_differs = 0;
-    for (std::size_t i = 0; i < rs.size(); ++i) twin_differs += std::abs(gl[i] - cpu[i]) > 1e-4f ? 1 : 0;
-    INFO(c.name << ": " << a.samples << " receivers, " << a.shadowed << " shadowed by ray cast, " << a.mismatches
-                << " mismatches, " << a.outside_band << " outside the 3-texel edge band; GLSL vs C++ twin differ at "
-                << twin_differs);
-    CHECK(a.samples > 5000);
-    CHECK(a.shadowed > 200);
-    CHECK(a.outside_band == 0);
-    CHECK(static_cast<double>(a.mismatches) < 0.03 * static_cast<double>(a.samples));
-    CHECK(static_cast<double>(twin_differs) < 0.002 * static_cast<double>(rs.size()));
-    WARN(c.name << ": GLSL lookup on GL maps: " << a.mismatches << " of " << a.samples
-                << " receivers differ from the ray cast (all within 3 texels of an edge); GLSL vs C++ twin differ at "
-                << twin_differs);
+    REQUIRE(!f.records.empty());
+    for (int k = 0; k < static_cast<int>(f.records.size()); ++k) {
+      const std::vector<float> gl =
+          run_probe(*rig.gl, stage(shaders::shadow_probe_comp, shaders::shadow_probe_comp_files), bytes_of(probes),
+                    static_cast<std::uint32_t>(rs.size()), f.depth, f.size, f.layers, bytes_of(f.records), k,
+                    compare_sampler());
+      const Agreement a = agreement(f, rc, k, rs, gl, 3.0f);
+      // The C++ twin on the same maps: the same formulas, so the same answer up to float rounding
+      // where a reference lands within rounding of a stored depth.
+      const std::vector<float> cpu = cpu_visibility(f, k, rs);
+      std::size_t twin_differs = 0;
+      for (std::size_t i = 0; i < rs.size(); ++i) twin_differs += std::abs(gl[i] - cpu[i]) > 1e-4f ? 1 : 0;
+      INFO(c.name << " shadow " << k << ": " << a.samples << " receivers, " << a.shadowed << " shadowed by ray cast, " << a.mismatches
+                  << " mismatches, " << a.outside_band << " outside the 3-texel edge band; GLSL vs C++ twin differ at "
+                  << twin_differs);
+      CHECK(a.samples > 5000);
+      CHECK(a.shadowed > 200);
+      CHECK(a.outside_band == 0);
+      CHECK(static_cast<double>(a.mismatches) < 0.03 * static_cast<double>(a.samples));
+      CHECK(static_cast<double>(twin_differs) < 0.002 * static_cast<double>(rs.size()));
+      WARN(c.name << " shadow " << k << ": GLSL lookup on GL maps: " << a.mismatches << " of " << a.samples
+                  << " receivers differ from the ray cast (all within 3 texels of an edge); GLSL vs C++ twin differ at "
+                  << twin_differs);
+    }
   }
 }

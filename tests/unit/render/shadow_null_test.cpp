@@ -67,14 +67,23 @@ TEST_CASE("shadow indices follow FrameView order (points, spots, directionals) o
   CHECK(render::shadow_indices(v) == std::vector<int>{-1, 0, 1, 2});
   const render::ShadowLayout l = render::layout_shadows(v, render::WorldBounds{}, {});
   REQUIRE(l.records.size() == 3);
-  CHECK(l.records[0].info == glm::ivec4(1, BRUME_SHADOW_POINT, 6, 0));  // light 1 of its column, layers 0-5
-  CHECK(l.records[1].info == glm::ivec4(0, BRUME_SHADOW_SPOT, 1, 6));
-  CHECK(l.records[2].info == glm::ivec4(0, BRUME_SHADOW_DIRECTIONAL, BRUME_SHADOW_CASCADES, 7));
-  CHECK(l.layers == 7 + BRUME_SHADOW_CASCADES);
-  CHECK(l.size == 512);  // the largest resolution; the others use a corner of their layers
-  CHECK(l.records[0].extent.y == 0.25f);
-  CHECK(l.records[1].extent.y == 0.5f);
-  CHECK(l.records[2].extent.y == 1.0f);
+  // Layers of 512 texels (the largest map): the 512 cascades take one layer each (0-3), the 256
+  // spot face one tile of a 2x2 layer (4), the six 128 point faces tiles 0-5 of a 4x4 layer (5).
+  CHECK(l.size == 512);
+  CHECK(l.layers == BRUME_SHADOW_CASCADES + 2);
+  CHECK(l.records[0].info == glm::ivec4(1, BRUME_SHADOW_POINT, 6, 0));  // light 1 of its column, tiles 0-5
+  CHECK(l.records[1].info == glm::ivec4(0, BRUME_SHADOW_SPOT, 1, 0));
+  CHECK(l.records[2].info == glm::ivec4(0, BRUME_SHADOW_DIRECTIONAL, BRUME_SHADOW_CASCADES, 0));
+  CHECK(l.records[0].extent == glm::vec4(128.0f, 0.25f, 1.0f / 512.0f, 5.0f));
+  CHECK(l.records[1].extent == glm::vec4(256.0f, 0.5f, 1.0f / 512.0f, 4.0f));
+  CHECK(l.records[2].extent == glm::vec4(512.0f, 1.0f, 1.0f / 512.0f, 0.0f));
+  // Point face 5 is the second tile of the 4x4 grid's second row: texels (128, 128) of layer 5.
+  const render::ShadowTile t = render::shadow_tile(l.records[0], 5);
+  CHECK(t.layer == 5);
+  CHECK(t.origin_texel == glm::uvec2(128, 128));
+  CHECK(t.origin_uv == glm::vec2(0.25f, 0.25f));
+  CHECK(render::shadow_tile(l.records[2], 3).layer == 3);
+  CHECK(render::shadow_tile(l.records[2], 3).origin_texel == glm::uvec2(0, 0));
 }
 
 TEST_CASE("null-device shadow maps agree with ray casting the same meshes, except near shadow edges", "[null][shadow]") {
@@ -143,10 +152,11 @@ TEST_CASE("a map texel holds the window depth of the nearest caster along its li
   const render::ShadowRecord& r = f.records[0];
   const auto depth_at = [&](glm::vec3 p, int cascade) {
     const glm::vec4 c = r.view_proj[cascade] * glm::vec4(p, 1.0f);
-    const glm::vec2 uv = (glm::vec2(c) / c.w * 0.5f + 0.5f) * r.extent.y;
+    const render::ShadowTile tile = render::shadow_tile(r, cascade);
+    const glm::vec2 uv = tile.origin_uv + (glm::vec2(c) / c.w * 0.5f + 0.5f) * r.extent.y;
     const auto x = static_cast<std::uint32_t>(uv.x * static_cast<float>(f.size));
     const auto y = static_cast<std::uint32_t>(uv.y * static_cast<float>(f.size));
-    const auto layer = static_cast<std::uint32_t>(r.info.w + cascade);
+    const std::uint32_t layer = tile.layer;
     return std::pair{f.depth[(std::size_t{layer} * f.size + y) * f.size + x], c.z / c.w * 0.5f + 0.5f};
   };
   for (int cascade = 0; cascade < r.info.z; ++cascade) {
@@ -202,4 +212,32 @@ TEST_CASE("a frame with shadowed lights and nothing to draw: maps at the far pla
   // And a shadow index of -1 is always lit.
   CHECK(render::shadow_visibility(std::span<const render::ShadowRecord>(f.records), image_of(f), compare_sampler(), -1,
                                   {0, 0, 0}, {0, 1, 0}) == 1.0f);
+}
+
+TEST_CASE("maps of different resolutions share the array as tiles and each still agrees with ray casting",
+          "[null][shadow]") {
+  // One frame, four lights at four resolutions: the 1024 cascades fill layers, the 512 spot face,
+  // the six 256 point faces and the six 128 wide-spot faces are tiles of shared layers. Each map
+  // must agree with the ray cast as when it is alone (same band, same bound).
+  NullRig rig(2);
+  const RayCaster rc(rig.data, frame_view());
+  render::FrameView v = frame_view();
+  add_point(v, {1.0f, 5.0f, 1.5f}, 256);
+  add_spot(v, {-2.0f, 6.0f, 3.0f}, {0.25f, -1.0f, -0.4f}, 0.8f, 512);
+  add_spot(v, {0.5f, 4.0f, -0.5f}, {0.0f, -1.0f, 0.0f}, 1.3f, 128);
+  add_directional(v, {0.45f, -1.0f, -0.3f}, 1024);
+  ShadowFrame f = render_shadows(*rig.device, &rig.jobs, rig.gpu, v);
+  REQUIRE(f.records.size() == 4);
+  CHECK(f.size == 1024);
+  CHECK(f.layers == BRUME_SHADOW_CASCADES + 3);  // 4 cascade layers, then one layer each for 512, 256, 128
+  const std::vector<Receiver> rs = receivers();
+  for (int k = 0; k < 4; ++k) {
+    const Agreement a = agreement(f, rc, k, rs, cpu_visibility(f, k, rs), 3.0f);
+    INFO("shadow " << k << ": " << a.samples << " receivers, " << a.mismatches << " mismatches, " << a.outside_band
+                   << " outside the edge band");
+    CHECK(a.samples > 5000);
+    CHECK(a.shadowed > 200);
+    CHECK(a.outside_band == 0);
+    CHECK(static_cast<double>(a.mismatches) < 0.03 * static_cast<double>(a.samples));
+  }
 }

@@ -5,11 +5,13 @@
 // lighting pass fills its light record's shadow index from shadow_indices().
 //
 // Storage: one depth32f 2-D array for the frame, `size` x `size` texels per layer, where `size`
-// is the largest resolution asked for. Each map is one layer per face or cascade (point light:
-// six layers, faces +X -X +Y -Y +Z -Z; spot light: one, or six when its cone is wider than a
-// perspective map covers well, see kSpotCubeCosOuter; directional light: BRUME_SHADOW_CASCADES
-// layers, near to far). A map of resolution r < size is drawn into texels [0, r)^2 of its layers;
-// the rest of those layers holds 1 (the far plane: lit). A texel holds the window depth in [0, 1]
+// is the largest resolution asked for. A map has one square face per cube face or cascade (point
+// light: six, +X -X +Y -Y +Z -Z; spot light: one, or six when its cone is wider than a
+// perspective map covers well, see kSpotCubeCosOuter; directional light: BRUME_SHADOW_CASCADES,
+// near to far). Faces of resolution r are tiles of a (size / r)^2 grid on layers of their own
+// (largest resolution first), filled row by row, bottom row first; unused tiles hold 1 (the far
+// plane: lit). shadow_tile() (shadow_sampling.hpp) and brume_shadow_tile() give a face's layer
+// and tile, face f of a map being tile info.w + f from layer extent.w on. A texel holds the window depth in [0, 1]
 // (GL's default depth range) of the nearest caster along the texel's light ray under that face's
 // view_proj: world point = inverse(view_proj) * (2 uv - 1, 2 depth - 1, 1), divided by w, with
 // uv = (texel + 0.5) / r. Perspective maps (point, spot) have near plane bias.z and far plane
@@ -43,11 +45,11 @@ struct ShadowRecord {
   // x = normal offset, y = offset towards the light (both in texels of the receiver's face),
   // z = near plane, w = far plane (m; perspective maps, else 0).
   glm::vec4 bias;
-  // x = resolution r (texels per side), y = r / array size (the lookup's uv scale),
-  // z = 1 / array size, w = 0.
+  // x = resolution r (texels per side), y = r / array size (a tile's uv size), z = 1 / array
+  // size, w = the first layer holding tiles of resolution r.
   glm::vec4 extent;
   // x = light index in its FrameView column, y = type (BRUME_SHADOW_*), z = face/cascade count,
-  // w = the array layer of face 0 (faces are consecutive layers).
+  // w = the tile of face 0 among resolution r's tiles (faces take consecutive tiles).
   glm::ivec4 info;
 };
 static_assert(sizeof(ShadowRecord) == 64 * BRUME_SHADOW_MAX_FACES + 6 * 16,
