@@ -9,6 +9,9 @@
 
 #include "gbuffer_inputs.glsl"
 #include "airlight_pass_inputs.glsl"
+// Every point light of the frame (SceneLights; records 0 .. u_light_counts.y - 1 are the points).
+#define BRUME_LIGHTS_NO_GRID 1
+#include "lights.glsl"
 
 layout(binding = BRUME_TEX_SCENE_COLOR) uniform sampler2D t_scene_color;
 
@@ -36,9 +39,9 @@ void main() {
   // The sky is a surface at infinite distance, as in airlight-resolve.
   vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(equal(u_kt.rgb, vec3(0.0)));
   vec3 color = u_params.w > 0.5 ? vec3(0.0) : transmittance * texture(t_scene_color, v_uv).rgb;
-  for (int i = 0; i < u_light_count.x; ++i) {
-    vec3 lpos = u_light_position[i].xyz;
-    vec3 I = u_light_intensity[i].rgb;
+  for (int i = 0; i < u_light_counts.y; ++i) {
+    vec3 lpos = u_lights[i].position_range.xyz;
+    vec3 I = u_lights[i].intensity_shadow.rgb;
     vec3 la = vec3(0.0);
     for (int k = 0; k < n_samples; ++k) {
       float t = (float(k) + 0.5) * dt;

@@ -11,6 +11,9 @@
 
 #include "gbuffer_inputs.glsl"
 #include "airlight_pass_inputs.glsl"
+// Every point light of the frame (SceneLights; records 0 .. u_light_counts.y - 1 are the points).
+#define BRUME_LIGHTS_NO_GRID 1
+#include "lights.glsl"
 
 layout(binding = BRUME_TEX_SCENE_COLOR) uniform sampler2D t_scene_color;
 
@@ -30,11 +33,11 @@ void main() {
   AirlightPhaseGpu ph = AirlightPhaseGpu(u_params.y > 0.5, u_params.x, u_w_lo, u_w_hi);
   // One channel serves all three when kt and albedo are grey (the common case): 1/3 of the lookups.
   int channels = u_kt.w > 0.5 ? 1 : 3;
-  for (int i = 0; i < u_light_count.x; ++i) {
-    vec3 s = u_light_position[i].xyz - eye;
+  for (int i = 0; i < u_light_counts.y; ++i) {
+    vec3 s = u_lights[i].position_range.xyz - eye;
     float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
     float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
-    vec3 I = u_light_intensity[i].rgb;
+    vec3 I = u_lights[i].intensity_shadow.rgb;
     vec3 la = vec3(0.0);
     for (int c = 0; c < channels; ++c) {
       float ic = channels == 1 ? 1.0 : I[c];

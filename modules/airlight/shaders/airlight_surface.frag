@@ -10,6 +10,9 @@
 
 #include "gbuffer_inputs.glsl"
 #include "airlight_pass_inputs.glsl"
+// Every point light of the frame (SceneLights; records 0 .. u_light_counts.y - 1 are the points).
+#define BRUME_LIGHTS_NO_GRID 1
+#include "lights.glsl"
 
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 o_color;
@@ -32,13 +35,13 @@ void main() {
   // J lookups serves every channel (the clamp of a negative Legendre sum is applied per channel).
   int channels = u_kt.w > 0.5 ? 1 : 3;
   vec3 color = vec3(0.0);
-  for (int i = 0; i < u_light_count.x; ++i) {
-    vec3 to_light = u_light_position[i].xyz - p;
+  for (int i = 0; i < u_light_counts.y; ++i) {
+    vec3 to_light = u_lights[i].position_range.xyz - p;
     float d_sp = length(to_light);
     vec3 l = to_light / max(d_sp, 1e-6);
     float cos_s = dot(n, l);
     float cos_r = dot(r, l);
-    vec3 I = u_light_intensity[i].rgb;
+    vec3 I = u_lights[i].intensity_shadow.rgb;
     for (int c = 0; c < channels; ++c) {
       float ic = channels == 1 ? 1.0 : I[c];
       vec2 j = airlight_surface_la_terms(t_j_lo, t_j_hi, ph, d_sp, cos_s, cos_r, ks_n.a, u_kt[c], ic);

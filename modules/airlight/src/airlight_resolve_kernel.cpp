@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <vector>
 
 #include "brume/airlight/airlight_pixel.hpp"
 #include "brume/base/assert.hpp"
 #include "brume/render/shader_bindings.h"
+#include "brume/render/light_records.hpp"
 #include "brume/render/uniform_blocks.hpp"
 #include "brume/rhi/cpu_sampling.hpp"
 
@@ -38,18 +40,17 @@ int order_of(const AirlightPassBlock& b) {
 struct KernelPixel {
   PixelInput px;
   Medium medium;
-  std::array<PointLightSample, BRUME_MAX_POINT_LIGHTS> lights{};
-  std::size_t light_count = 0;
+  std::vector<PointLightSample> lights;  // every point light of the light buffer
   const AirlightTables* tables = nullptr;
   float d_vp = 0.0f;
   bool la_only = false;
-  [[nodiscard]] std::span<const PointLightSample> light_span() const { return {lights.data(), light_count}; }
+  [[nodiscard]] std::span<const PointLightSample> light_span() const { return lights; }
 };
 
 KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings& b, const rhi::FragmentInput& in) {
   KernelPixel k;
   const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
-  const auto lights = b.uniform<render::PointLightsBlock>(BRUME_UBO_LIGHTS);
+  const render::LightBufferView lights(b);
   const auto block = b.uniform<AirlightPassBlock>(BRUME_UBO_PASS);
   const float u = in.varyings[0][0], v = in.varyings[0][1];
 
@@ -80,10 +81,12 @@ KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings
   k.medium.phase = {exact ? PhaseMode::kExact : PhaseMode::kLegendre, block.params.x, order_of(block)};
   k.tables = exact ? tables.exact.get() : tables.legendre.get();
   BRUME_ASSERT(k.tables != nullptr, "airlight kernel: no tables for the block's phase mode");
-  k.light_count = static_cast<std::size_t>(std::clamp(lights.count.x, 0, BRUME_MAX_POINT_LIGHTS));
-  for (std::size_t i = 0; i < k.light_count; ++i)
-    k.lights[i] = {math::DVec3(glm::vec3(lights.position[i])),
-                   {lights.intensity[i].x, lights.intensity[i].y, lights.intensity[i].z}};
+  // Points are the first records (light_records.hpp); spots and directionals carry no airlight here.
+  k.lights.resize(static_cast<std::size_t>(std::max(lights.points(), 0)));
+  for (std::size_t i = 0; i < k.lights.size(); ++i) {
+    const render::LightRecord r = lights.light(static_cast<int>(i));
+    k.lights[i] = {math::DVec3(glm::vec3(r.position_range)), {r.intensity_shadow.x, r.intensity_shadow.y, r.intensity_shadow.z}};
+  }
   return k;
 }
 

@@ -1,7 +1,7 @@
 // The CPU twins of airlight_surface.frag and airlight_resolve.frag, for the null device: the same
 // pixel from the same bindings.
 //
-// They read what the shaders read (camera and lights blocks, the AirlightPassBlock, the G-buffer
+// They read what the shaders read (camera block, the light buffer's point lights, the AirlightPassBlock, the G-buffer
 // with its nearest sampler, SceneColor for the resolve) and evaluate the pixel's contribution with
 // pixel_surface_airlight_tabulated() / pixel_inscatter_tabulated(): the float table path the
 // shaders mirror, over the tables in host memory. The tables are the arrays the

@@ -48,7 +48,9 @@ inline const FloorCase kFloorCases[] = {
     {"grey, exact HG g=0.8", glm::vec3(0.1f), glm::vec3(1.0f), 0.8f, scene::PhaseMode::exact, 7},
 };
 
-inline scene::SceneData floor_scene() {
+// `extra_lights` more point lights on a ring 8..20 m ahead, 1..3 m up (frames with more lights than one
+// uniform block held).
+inline scene::SceneData floor_scene(int extra_lights = 0) {
   scene::SceneData s;
   scene::Material m;
   m.name = "floor";
@@ -69,11 +71,14 @@ inline scene::SceneData floor_scene() {
   s.nodes.push_back(floor);
   const glm::vec3 pos[2] = {{1.0f, 1.5f, -6.0f}, {-3.0f, 3.0f, -15.0f}};
   const glm::vec3 inten[2] = {{2.0f, 1.5f, 1.0f}, {5.0f, 5.0f, 5.0f}};
-  for (int i = 0; i < 2; ++i) {
-    s.lights.push_back({"l", scene::PointLight{inten[i], 0.0f, {}}});
+  for (int i = 0; i < 2 + extra_lights; ++i) {
+    const float a = 0.6f * static_cast<float>(i);
+    const glm::vec3 at = i < 2 ? pos[i] : glm::vec3(6.0f * std::sin(a), 1.0f + static_cast<float>(i % 3), -8.0f - 0.5f * static_cast<float>(i));
+    const glm::vec3 in = i < 2 ? inten[i] : glm::vec3(0.3f + 0.05f * static_cast<float>(i % 5), 0.4f, 0.5f);
+    s.lights.push_back({"l", scene::PointLight{in, 0.0f, {}}});
     scene::Node n;
     n.name = "light";
-    n.local.translation_m = pos[i];
+    n.local.translation_m = at;
     n.light = i;
     s.nodes.push_back(n);
   }
@@ -91,7 +96,8 @@ class FloorFrame {
  public:
   static constexpr glm::dvec3 kEye{0.0, 2.0, 0.0};
 
-  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs) : device_(device), scene_(floor_scene()) {
+  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs, int extra_lights = 0)
+      : device_(device), scene_(floor_scene(extra_lights)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());

@@ -93,3 +93,40 @@ TEST_CASE("The fogged null frame is bit-identical for 0, 1 and 3 worker threads"
   CHECK(frames[0] == frames[1]);
   CHECK(frames[0] == frames[2]);
 }
+
+TEST_CASE("Every point light of the frame reaches the airlight, beyond the 16 a uniform block held", "[null]") {
+  // 26 point lights: the airlight passes walk SceneLights' light buffer. The frame must equal
+  // pixel_radiance_tabulated summed over all 26 (bound as above, 5e-3); the first 16 alone
+  // leave out ten lights' La and Lp,a, which this floor shows at several percent of the peak.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::FloorFrame frame(*device, jobs, 24);
+  constexpr std::uint32_t kW = test::kFloorW, kH = test::kFloorH;
+  const test::FloorCase& c = test::kFloorCases[0];
+  const std::vector<float> img = frame.render(c);
+  const airlight::Medium medium = frame.medium(c);
+  const auto lights = frame.lights();
+  REQUIRE(lights.size() == 26);
+  const airlight::AirlightTables tables = test::FloorFrame::tables_for(c, jobs);
+  std::vector<std::array<float, 3>> all(std::size_t{kW} * kH), first16(std::size_t{kW} * kH);
+  double peak = 0.0;
+  for (std::uint32_t y = 0; y < kH; ++y)
+    for (std::uint32_t x = 0; x < kW; ++x) {
+      const airlight::PixelInput px = frame.pixel(x, y);
+      all[y * kW + x] = airlight::pixel_radiance_tabulated(px, medium, lights, tables);
+      first16[y * kW + x] = airlight::pixel_radiance_tabulated(
+          px, medium, std::span<const airlight::PointLightSample>(lights.data(), 16), tables);
+      for (float v : all[y * kW + x]) peak = std::max(peak, static_cast<double>(v));
+    }
+  double worst = 0.0, worst16 = 0.0;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      const double v = img[i * 4 + ch];
+      worst = std::max(worst, std::abs(v - all[i][ch]) / std::max<double>(all[i][ch], 0.01 * peak));
+      worst16 = std::max(worst16, std::abs(v - first16[i][ch]) / std::max<double>(first16[i][ch], 0.01 * peak));
+    }
+  INFO("worst against all 26 lights " << worst << ", against the first 16 " << worst16);
+  CHECK(worst < 5e-3);
+  CHECK(worst16 > 0.02);  // the test can tell a frame that dropped lights
+  WARN("26 point lights: null vs tabulated CPU, worst relative " << worst << " (first 16 only: " << worst16 << ")");
+}
