@@ -19,6 +19,10 @@ brume_add_executable(brume-clouds-reference SOURCES tools/brume_clouds_reference
 brume_add_executable(brume-clouds-mc SOURCES tools/brume_clouds_mc_main.cpp
   DEPS brume_clouds brume_jobs brume_figure_kit nlohmann_json::nlohmann_json)
 
+# brume-clouds-figures: the pipeline's pictures of the cloudscape into docs/clouds/.
+brume_add_executable(brume-clouds-figures SOURCES tools/brume_clouds_figures_main.cpp
+  DEPS brume_clouds brume_scene brume_jobs brume_figure_kit)
+
 if(BRUME_BUILD_TESTS)
   # The tool on committed problems: the Dirichlet slab's exact 3-point solution, second-order
   # convergence to the continuum slab and point source, and bad input.

@@ -20,18 +20,25 @@
 // run (rate_change: its relative change against the quarter before, small when asymptotic).
 #include <benchmark/benchmark.h>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <numbers>
+#include <variant>
 #include <vector>
 
+#include "brume/clouds/cloud_bake.hpp"
 #include "brume/clouds/cloud_diffusion.hpp"
+#include "brume/clouds/cloud_gather.hpp"
 #include "brume/clouds/multigrid.hpp"
 #include "brume/clouds/red_black_gauss_seidel.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/scene/cloudscape.hpp"
+#include "brume/scene/scene_data.hpp"
 
 namespace {
 
@@ -197,5 +204,60 @@ BENCHMARK(clouds_diffusion_gauss_seidel_serial)
     ->Name("clouds/diffusion/gauss_seidel/100x80x60/serial")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// clouds/pipeline/100x80x60/480x360: the whole CPU pipeline on the cloudscape for one colour
+// channel (green; the medium is grey, so each channel is the same work): the bake (incident
+// radiance over the sun and 96 sky bins, assembly, multigrid to 1e-8) and one gather at 480 x 360
+// from the scene's first camera keyframe. Counters: each stage's wall time (ms) and the cycles.
+void clouds_pipeline(benchmark::State& state) {
+  const brume::scene::SceneData scene = brume::scene::build_cloudscape(1);
+  auto medium = medium_from_scene(scene.cloud_volumes[0], scene.grids[0]);
+  if (!medium.ok() || !scene.sky) {
+    state.SkipWithError("the cloudscape has no valid cloud or sky");
+    return;
+  }
+  const brume::scene::Node* sun = nullptr;
+  const brume::scene::Node* cam = nullptr;
+  for (const auto& n : scene.nodes) {
+    if (n.light >= 0 && !sun) sun = &n;
+    if (n.camera >= 0 && !cam) cam = &n;
+  }
+  const auto* light = sun ? std::get_if<brume::scene::DirectionalLight>(&scene.lights[static_cast<std::size_t>(sun->light)].value) : nullptr;
+  if (!light || !cam) {
+    state.SkipWithError("the cloudscape has no directional sun or no camera");
+    return;
+  }
+  const glm::dvec3 travel = glm::normalize(glm::dvec3(sun->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
+  auto lighting = lighting_channel(*light, travel, *scene.sky, 1);
+  CloudCamera camera;
+  camera.position_m = glm::dvec3(cam->local.translation_m);
+  camera.forward = glm::normalize(glm::dvec3(cam->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
+  camera.vertical_fov_rad = scene.cameras[static_cast<std::size_t>(cam->camera)].vertical_fov_rad;
+  camera.width = 480;
+  camera.height = 360;
+  brume::jobs::JobSystem js({.worker_threads = 1});
+  double incident = 0.0, assemble = 0.0, solve = 0.0, gather = 0.0, cycles = 0.0;
+  for (auto _ : state) {
+    auto bake = bake_cloud(*medium, *lighting, CloudBakeSettings{}, &js);
+    if (!bake.ok()) {
+      state.SkipWithError(bake.error().message.c_str());
+      return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    auto img = gather_cloud(*medium, *lighting, *bake, camera, GatherSettings{}, brume::jobs::ParallelFor(js));
+    gather += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(img.ok());
+    incident += bake->timings.incident_ms;
+    assemble += bake->timings.assemble_ms;
+    solve += bake->timings.solve_ms;
+    cycles = bake->cycles;
+  }
+  state.counters["incident_ms"] = benchmark::Counter(incident, benchmark::Counter::kAvgIterations);
+  state.counters["assemble_ms"] = benchmark::Counter(assemble, benchmark::Counter::kAvgIterations);
+  state.counters["solve_ms"] = benchmark::Counter(solve, benchmark::Counter::kAvgIterations);
+  state.counters["gather_ms"] = benchmark::Counter(gather, benchmark::Counter::kAvgIterations);
+  state.counters["cycles"] = cycles;
+}
+BENCHMARK(clouds_pipeline)->Name("clouds/pipeline/100x80x60/480x360")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
