@@ -1,8 +1,9 @@
 // KHR_lights_punctual: photometric glTF units to Brume's radiometric ones, BRUME_light on
-// directional lights.
+// directional lights, extras.brume_shadow (gltf_light_shadow.hpp).
 #include <variant>
 
 #include "brume/assets/light_units.hpp"
+#include "gltf_light_shadow.hpp"
 #include "gltf_load_sections.hpp"
 #include "json_fields.hpp"
 
@@ -55,6 +56,7 @@ Status load_lights(const LoadContext& cx, SceneData& s) {
     } else {
       return make_error(jf::kInvalid, "{}.type = '{}': expected point, spot or directional", w, t);
     }
+    BRUME_TRY(std::visit([&](auto& x) { return read_light_shadow(lj, w, x.shadow); }, l.value));
     const Status v = std::visit([](const auto& x) { return validate(x); }, l.value);
     if (!v) return make_error(jf::kInvalid, "{}: {}", w, v.error().message);
     s.lights.push_back(std::move(l));

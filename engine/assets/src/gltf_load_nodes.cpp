@@ -4,7 +4,10 @@
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include <variant>
+
 #include "brume/base/log.hpp"
+#include "gltf_light_shadow.hpp"
 #include "gltf_load_sections.hpp"
 #include "json_fields.hpp"
 
@@ -129,6 +132,8 @@ Status load_nodes(const LoadContext& cx, SceneData& s) {
     if (!light) return light.error();
     if (*light >= 0) {
       BRUME_TRY(jf::check_index(*light, s.lights.size(), w + ".extensions.KHR_lights_punctual.light", "lights"));
+      BRUME_TRY(std::visit([&](auto& l) { return read_light_shadow(nj, w, l.shadow); },
+                           s.lights[static_cast<std::size_t>(*light)].value));
     }
     node.light = static_cast<std::int32_t>(*light);
     s.nodes.push_back(std::move(node));

@@ -18,6 +18,7 @@
 
 #include "brume/assets/asset_error.hpp"
 #include "brume/assets/light_units.hpp"
+#include "gltf_light_shadow.hpp"
 #include "glb_container.hpp"
 
 namespace brume::assets {
@@ -195,6 +196,8 @@ json write_light(const Light& l) {
     put(d.irradiance_w_per_m2);
     j["extensions"]["BRUME_light"] = {{"angularRadius", double(d.angular_radius_rad)}};
   }
+  const scene::LightShadow shadow = std::visit([](const auto& x) { return x.shadow; }, l.value);
+  if (shadow.enabled) j["extras"]["brume_shadow"] = gltf_load::light_shadow_json(shadow);
   return j;
 }
 

@@ -77,6 +77,9 @@ inline void check_same_scene(const scene::SceneData& a, const scene::SceneData& 
     INFO("light " << i);
     CHECK(a.lights[i].name == b.lights[i].name);
     REQUIRE(a.lights[i].value.index() == b.lights[i].value.index());
+    const auto shadow = [](const scene::Light& l) { return std::visit([](const auto& x) { return x.shadow; }, l.value); };
+    CHECK(shadow(a.lights[i]).enabled == shadow(b.lights[i]).enabled);
+    if (shadow(a.lights[i]).enabled) CHECK(shadow(a.lights[i]).resolution == shadow(b.lights[i]).resolution);
     if (const auto* p = std::get_if<PointLight>(&a.lights[i].value)) {
       const auto& q = std::get<PointLight>(b.lights[i].value);
       CHECK(p->intensity_w_per_sr == q.intensity_w_per_sr);
