@@ -79,7 +79,8 @@ struct GlWorld {
     tr.rotation = glm::quat(sample.orientation);
   }
 
-  // Renders one frame and waits for it; returns the airlight pass's GPU ms of an earlier frame.
+  // Renders one frame and waits for it; returns the GPU ms of the airlight passes of an earlier frame
+  // (airlight-surface and airlight-resolve or airlight-raymarch: the module's whole cost).
   double render_once() {
     (void)render::update_world_transforms(registry);
     (void)render::extract_frame(registry, {inst.camera, 320, 180, frame, 0.0}, view);
@@ -88,9 +89,14 @@ struct GlWorld {
     ++frame;
     const graph::FrameTimings* t = renderer->timings(renderer->graph().frame() - 2);
     if (t == nullptr) return -1.0;
+    double sum = 0.0;
+    int n = 0;
     for (const auto& p : t->passes)
-      if (p.name.rfind("airlight-", 0) == 0 && p.gpu_ms) return *p.gpu_ms;
-    return -1.0;
+      if (p.name.rfind("airlight-", 0) == 0 && p.gpu_ms) {
+        sum += *p.gpu_ms;
+        ++n;
+      }
+    return n == 2 ? sum : -1.0;
   }
 };
 
