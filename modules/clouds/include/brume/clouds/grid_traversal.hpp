@@ -47,32 +47,34 @@ void traverse_grid(const CloudMedium& m, const glm::dvec3& origin, const glm::dv
   const glm::dvec3 entry = origin + dir * (t + 1e-7 * (t_end - t));
   std::int64_t cell[3];
   std::int64_t step[3];
+  double t_plane[3];  // where the ray crosses the cell's next boundary along each axis
+  const std::int64_t stride[3] = {1, static_cast<std::int64_t>(m.size[0]),
+                                  static_cast<std::int64_t>(m.size[0]) * static_cast<std::int64_t>(m.size[1])};
+  auto next_plane = [&](int a) {
+    const double plane = m.origin_m[a] + static_cast<double>(cell[a] + (step[a] > 0 ? 1 : 0)) * m.spacing_m[a];
+    return (plane - origin[a]) / dir[a];
+  };
   for (int a = 0; a < 3; ++a) {
     const auto n = static_cast<std::int64_t>(m.size[static_cast<std::size_t>(a)]);
     const auto c = static_cast<std::int64_t>(std::floor((entry[a] - m.origin_m[a]) / m.spacing_m[a]));
     cell[a] = std::clamp<std::int64_t>(c, 0, n - 1);
     step[a] = dir[a] > 0.0 ? 1 : (dir[a] < 0.0 ? -1 : 0);
+    t_plane[a] = step[a] == 0 ? std::numeric_limits<double>::infinity() : next_plane(a);
   }
+  std::int64_t index = cell[0] + cell[1] * stride[1] + cell[2] * stride[2];
   for (;;) {
-    double t_next = std::numeric_limits<double>::infinity();
+    // The first axis with the smallest crossing (ties: the lowest axis).
     int axis = 0;
-    for (int a = 0; a < 3; ++a) {
-      if (step[a] == 0) continue;
-      const double plane = m.origin_m[a] + static_cast<double>(cell[a] + (step[a] > 0 ? 1 : 0)) * m.spacing_m[a];
-      const double ta = (plane - origin[a]) / dir[a];
-      if (ta < t_next) {
-        t_next = ta;
-        axis = a;
-      }
-    }
-    const double t_exit = std::min(std::max(t_next, t), t_end);
-    const std::size_t index = m.index(static_cast<std::uint32_t>(cell[0]), static_cast<std::uint32_t>(cell[1]),
-                                      static_cast<std::uint32_t>(cell[2]));
-    if (!visit(index, t, t_exit)) return;
+    if (t_plane[1] < t_plane[axis]) axis = 1;
+    if (t_plane[2] < t_plane[axis]) axis = 2;
+    const double t_exit = std::min(std::max(t_plane[axis], t), t_end);
+    if (!visit(static_cast<std::size_t>(index), t, t_exit)) return;
     if (t_exit >= t_end) return;
     t = t_exit;
     cell[axis] += step[axis];
     if (cell[axis] < 0 || cell[axis] >= static_cast<std::int64_t>(m.size[static_cast<std::size_t>(axis)])) return;
+    index += step[axis] * stride[axis];
+    t_plane[axis] = next_plane(axis);
   }
 }
 
