@@ -4,8 +4,6 @@
 
 // Highest Legendre order the tables hold; H_0..H_7 fill two RGBA32F textures.
 #define BRUME_AIRLIGHT_MAX_ORDER 7
-// Lights evaluated in one deferred pass (uniform array size).
-#define BRUME_AIRLIGHT_MAX_LIGHTS 16
 // H table: axis a = sqrt(u/(1+u)) (u = κt·h, all of [0, ∞)), axis b = (2/π) atan((1+u) tan ξ).
 // Rows are graded toward b = 0 and b = 1 (h_axis_s in h_table.hpp): 1 + k finer there, 1 + k coarser at b = ½.
 // Measured worst exact-HG error of the table lookups over g ∈ [−0.95, 0.95] (brume-airlight-table-error h),
