@@ -66,12 +66,13 @@ std::vector<int> shadow_indices(const FrameView& view) {
   return out;
 }
 
-ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, const ShadowBias& bias) {
+ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, const ShadowBias& bias,
+                            std::uint32_t max_resolution) {
   ShadowLayout out;
   const auto& pl = view.point_lights;
   for (std::size_t i = 0; i < pl.size(); ++i) {
     if (!pl.shadow[i].enabled) continue;
-    const std::uint32_t res = pl.shadow[i].resolution;
+    const std::uint32_t res = std::min(pl.shadow[i].resolution, max_resolution);
     const float far = shadow_far_m(pl.position_m[i], pl.range_m[i], scene);
     out.records.push_back(perspective_record(cube_shadow(pl.position_m[i], shadow_near_m(far), far, res),
                                              BRUME_SHADOW_POINT, static_cast<int>(i), pl.position_m[i], res, bias));
@@ -79,7 +80,7 @@ ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, con
   const auto& sl = view.spot_lights;
   for (std::size_t i = 0; i < sl.size(); ++i) {
     if (!sl.shadow[i].enabled) continue;
-    const std::uint32_t res = sl.shadow[i].resolution;
+    const std::uint32_t res = std::min(sl.shadow[i].resolution, max_resolution);
     const float far = shadow_far_m(sl.position_m[i], sl.range_m[i], scene);
     const float near = shadow_near_m(far);
     const PerspectiveShadow s = sl.cos_outer[i] < kSpotCubeCosOuter
@@ -90,7 +91,7 @@ ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, con
   const auto& dl = view.directional_lights;
   for (std::size_t i = 0; i < dl.size(); ++i) {
     if (!dl.shadow[i].enabled) continue;
-    const std::uint32_t res = dl.shadow[i].resolution;
+    const std::uint32_t res = std::min(dl.shadow[i].resolution, max_resolution);
     const glm::vec3 dir = glm::normalize(dl.direction[i]);
     const CascadeShadow c = directional_cascades(view.camera, dir, scene, res, BRUME_SHADOW_CASCADES, kCascadeLambda);
     ShadowRecord r{};
@@ -183,6 +184,12 @@ Result<std::unique_ptr<ShadowPasses>> ShadowPasses::create(rhi::Device& device, 
   return p;
 }
 
+Status ShadowPasses::set_max_resolution(std::uint32_t texels) {
+  BRUME_TRY(scene::validate(scene::LightShadow{true, texels}, "ShadowPasses::set_max_resolution"));
+  max_resolution_ = texels;
+  return {};
+}
+
 ShadowPasses::~ShadowPasses() {
   (void)device_.destroy(pipeline_);
   (void)device_.destroy(shader_);
@@ -211,7 +218,7 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
   BRUME_TRY(check(view.point_lights.shadow, "PointLight"));
   BRUME_TRY(check(view.spot_lights.shadow, "SpotLight"));
   BRUME_TRY(check(view.directional_lights.shadow, "DirectionalLight"));
-  const ShadowLayout layout = layout_shadows(view, scene_bounds(view), bias_);
+  const ShadowLayout layout = layout_shadows(view, scene_bounds(view), bias_, max_resolution_);
   if (layout.records.empty()) return {};
   if (layout.layers > device_.capabilities().max_array_layers)
     return make_error(RenderErrc::invalid_desc, "shadow maps: {} shadowed lights need {} array layers, the device allows {}",

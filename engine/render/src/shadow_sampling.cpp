@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "brume/render/shader_bindings.h"
 #include "brume/rhi/cpu_sampling.hpp"
@@ -29,6 +30,14 @@ ShadowTile shadow_tile(const ShadowRecord& record, int face) {
   const auto r = static_cast<std::uint32_t>(extent.x);
   t.origin_texel = glm::uvec2(static_cast<std::uint32_t>(in_layer % per_row) * r, static_cast<std::uint32_t>(in_layer / per_row) * r);
   return t;
+}
+
+glm::vec3 shadow_texel_world(const ShadowRecord& record, int face, glm::uvec2 texel, float depth) {
+  const float r = record.extent.x;
+  const glm::vec2 uv = (glm::vec2(texel) + 0.5f) / r;
+  const glm::vec4 ndc(uv * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
+  const glm::vec4 w = glm::inverse(record.view_proj[face]) * ndc;
+  return glm::vec3(w) / w.w;
 }
 
 float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps, const rhi::SamplerDesc& sampler, int face,

@@ -29,6 +29,11 @@ struct ShadowTile {
 };
 [[nodiscard]] ShadowTile shadow_tile(const ShadowRecord& record, int face);
 
+// The world point a texel of face `face` stores: texel (x, y) of the face's tile (0 .. r - 1,
+// rows from the bottom) at window depth `depth`, through the inverse of the face's view_proj.
+// What a pass that rebuilds the lit region (light volumes) reads from the maps.
+[[nodiscard]] glm::vec3 shadow_texel_world(const ShadowRecord& record, int face, glm::uvec2 texel, float depth);
+
 // brume_shadow_pcf over an explicit record and depth image (the comparison sampler's settings).
 [[nodiscard]] float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps,
                                const rhi::SamplerDesc& sampler, int face, glm::vec4 clip);

@@ -241,3 +241,75 @@ TEST_CASE("maps of different resolutions share the array as tiles and each still
     CHECK(static_cast<double>(a.mismatches) < 0.03 * static_cast<double>(a.samples));
   }
 }
+
+TEST_CASE("every covered texel's depth rebuilds a point on a caster's surface along the texel's light ray",
+          "[null][shadow]") {
+  // What light volumes read: texel + depth + the face's matrix give a world point; for every
+  // texel a caster covered, that point lies on the ground (y = 0) or on a box's surface, and on
+  // the ray from the light through the texel centre (perspective) or along the light (ortho).
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  add_point(v, {1.0f, 5.0f, 1.5f}, 128);
+  add_directional(v, {0.45f, -1.0f, -0.3f}, 256);
+  ShadowFrame f = render_shadows(*rig.device, nullptr, rig.gpu, v);
+  REQUIRE(f.records.size() == 2);
+  const auto on_surface = [](glm::vec3 p, float tol) {
+    if (std::abs(p.y) <= tol && std::abs(p.x) <= 12.0f + tol && std::abs(p.z) <= 12.0f + tol) return true;
+    for (const Box& b : boxes()) {
+      const glm::vec3 d = glm::abs(p - b.centre) - 0.5f * b.size;
+      if (std::max({d.x, d.y, d.z}) <= tol && std::max({d.x, d.y, d.z}) >= -tol) return true;
+    }
+    return false;
+  };
+  std::size_t covered = 0, off = 0;
+  double worst = 0.0;
+  for (std::size_t k = 0; k < f.records.size(); ++k) {
+    const render::ShadowRecord& r = f.records[k];
+    const auto res = static_cast<std::uint32_t>(r.extent.x);
+    for (int face = 0; face < r.info.z; ++face) {
+      const render::ShadowTile tile = render::shadow_tile(r, face);
+      for (std::uint32_t y = 0; y < res; y += 3)
+        for (std::uint32_t x = 0; x < res; x += 3) {
+          const std::size_t i = (std::size_t{tile.layer} * f.size + tile.origin_texel.y + y) * f.size + tile.origin_texel.x + x;
+          const float d = f.depth[i];
+          if (d >= 1.0f) continue;
+          ++covered;
+          const glm::vec3 p = render::shadow_texel_world(r, face, {x, y}, d);
+          // A texel spans a little of the surface: tolerance a texel's world size at p.
+          const float texel = r.info.y == BRUME_SHADOW_DIRECTIONAL ? r.texel_m[face] : r.texel_m.x * glm::length(p - glm::vec3(r.light));
+          if (!on_surface(p, 2.0f * texel)) ++off;
+          // Back through the matrix: the same texel centre.
+          const glm::vec4 c = r.view_proj[face] * glm::vec4(p, 1.0f);
+          const glm::vec2 t = (glm::vec2(c) / c.w * 0.5f + 0.5f) * static_cast<float>(res) - 0.5f;
+          worst = std::max(worst, static_cast<double>(glm::length(t - glm::vec2(x, y))));
+        }
+    }
+  }
+  INFO(covered << " covered texels sampled, " << off << " off every surface, worst texel round trip " << worst);
+  CHECK(covered > 2000);
+  CHECK(off == 0);
+  CHECK(worst < 1e-2);
+}
+
+TEST_CASE("a resolution cap lowers every larger map to it and rejects values that are no shadow resolution",
+          "[null][shadow]") {
+  render::FrameView v = frame_view();
+  add_point(v, {0, 5, 0}, 2048);
+  add_directional(v, {0, -1, 0}, 256);
+  const render::ShadowLayout l = render::layout_shadows(v, render::WorldBounds{}, {}, 512);
+  CHECK(l.size == 512);
+  CHECK(l.records[0].extent.x == 512.0f);
+  CHECK(l.records[1].extent.x == 256.0f);  // below the cap: unchanged
+  NullRig rig(0);
+  auto passes = render::ShadowPasses::create(*rig.device, rig.gpu);
+  REQUIRE(passes.ok());
+  CHECK((*passes)->set_max_resolution(1024).ok());
+  CHECK((*passes)->max_resolution() == 1024);
+  for (const std::uint32_t bad : {0u, 32u, 1000u, 8192u}) {
+    const Status s = (*passes)->set_max_resolution(bad);
+    CAPTURE(bad);
+    REQUIRE_FALSE(s.ok());
+    CHECK(s.error().message.find("ShadowPasses::set_max_resolution.shadow.resolution") != std::string::npos);
+  }
+  CHECK((*passes)->max_resolution() == 1024);  // unchanged by a rejected value
+}

@@ -45,7 +45,9 @@ struct ShadowLayout {
   std::uint32_t size = 0;    // texels per side of the array's layers
   std::uint32_t layers = 0;
 };
-[[nodiscard]] ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, const ShadowBias& bias);
+// `max_resolution` caps every map's resolution (both are powers of two).
+[[nodiscard]] ShadowLayout layout_shadows(const FrameView& view, const WorldBounds& scene, const ShadowBias& bias,
+                                          std::uint32_t max_resolution = scene::kMaxShadowResolution);
 
 class ShadowPasses {
  public:
@@ -61,6 +63,11 @@ class ShadowPasses {
 
   void set_bias(const ShadowBias& bias) { bias_ = bias; }
   [[nodiscard]] const ShadowBias& bias() const { return bias_; }
+  // Caps every map's resolution (e.g. for CPU-rasterised frames on the null device, whose cost
+  // grows with the texel count: docs/render/shadows.md). A power of two in [64, 4096], else an
+  // error naming the value; the default is no cap (4096).
+  Status set_max_resolution(std::uint32_t texels);
+  [[nodiscard]] std::uint32_t max_resolution() const { return max_resolution_; }
 
   // Bind with the ShadowMaps depth at BRUME_TEX_SHADOW_MAPS: less_equal comparison, linear, clamp.
   [[nodiscard]] rhi::SamplerHandle compare_sampler() const { return compare_sampler_; }
@@ -79,6 +86,7 @@ class ShadowPasses {
   const GpuScene* scene_ = nullptr;
   std::vector<WorldBounds> mesh_bounds_;  // object space, by mesh index
   ShadowBias bias_{};
+  std::uint32_t max_resolution_ = scene::kMaxShadowResolution;
   rhi::ShaderHandle shader_;
   rhi::PipelineHandle pipeline_;
   rhi::SamplerHandle compare_sampler_;
