@@ -79,15 +79,28 @@ CloudDiffusionInput diffusion_input(const CloudMedium& m, const IncidentRadiance
 
 Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const CloudBakeSettings& s, jobs::JobSystem* jobs) {
   BRUME_TRY(validate(s));
-  CloudBake bake;
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const jobs::ParallelFor parallel = jobs ? jobs::ParallelFor(*jobs) : jobs::ParallelFor();
   auto incident = compute_incident_radiance(m, l, s.incident, parallel);
   if (!incident.ok()) return incident.error();
-  bake.incident = std::move(incident.value());
-  bake.timings.incident_ms = ms_since(t0);
+  const double incident_ms = ms_since(t0);
+  auto bake = bake_cloud_from_incident(m, std::move(incident.value()), s, jobs);
+  if (bake.ok()) bake->timings.incident_ms = incident_ms;
+  return bake;
+}
 
-  t0 = std::chrono::steady_clock::now();
+Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadiance incident, const CloudBakeSettings& s,
+                                           jobs::JobSystem* jobs) {
+  BRUME_TRY(validate(s));
+  BRUME_TRY(validate(m));
+  const std::size_t n = m.voxel_count();
+  if (incident.q0.size() != n || incident.q1.size() != n || incident.sun_transmittance.size() != n ||
+      incident.sky_mean.size() != n || incident.sky_flux.size() != n)
+    return make_error(code(CloudsErrc::invalid_settings), "cloud bake: the incident radiance has {} voxels, the medium {}",
+                      incident.q0.size(), n);
+  CloudBake bake;
+  bake.incident = std::move(incident);
+  auto t0 = std::chrono::steady_clock::now();
   const CloudDiffusionInput in = diffusion_input(m, bake.incident, s);
   BRUME_TRY(validate(in));
   bake.dense.assign(m.voxel_count(), 0);

@@ -2,6 +2,7 @@
 #include "brume/clouds/incident_radiance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -87,32 +88,56 @@ std::vector<double> voxel_transmittance(const CloudMedium& m, const glm::dvec3& 
   return out;
 }
 
-Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const CloudLighting& l,
-                                                   const IncidentRadianceSettings& s, const jobs::ParallelFor& parallel) {
+Result<std::vector<IncidentRadiance>> compute_incident_radiance_channels(const CloudMedium& m,
+                                                                         std::span<const CloudLighting> channels,
+                                                                         const IncidentRadianceSettings& s,
+                                                                         const jobs::ParallelFor& parallel) {
   BRUME_TRY(validate(m));
-  BRUME_TRY(validate(l));
   BRUME_TRY(validate(s));
+  if (channels.empty())
+    return make_error(code(CloudsErrc::invalid_lighting), "incident radiance: no lighting channel given");
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    BRUME_TRY(validate(channels[c]));
+    if (channels[c].sun_travel != channels[0].sun_travel || channels[c].up != channels[0].up)
+      return make_error(code(CloudsErrc::invalid_lighting),
+                        "incident radiance: channel {}: sun_travel and up must equal channel 0's (one geometry)", c);
+  }
+  const std::size_t nc = channels.size();
   const auto& bins = direction_bins();
-  const auto sky = binned_sky(l);
-  // The directions that carry light: the sun first, then every sky bin with radiance.
+  std::vector<std::array<double, kDirectionBins>> sky(nc);
+  for (std::size_t c = 0; c < nc; ++c) sky[c] = binned_sky(channels[c]);
+  // The directions that carry light in some channel: the sun first, then every sky bin.
   struct Light {
     glm::dvec3 travel;
-    double power;        // sphere-integrated radiance: E for the sun, L_j W_j for a bin
-    glm::dvec3 moment;   // E omega_s or L_j m_j
+    std::vector<double> power;       // per channel, sphere-integrated radiance: E for the sun, L_j W_j for a bin
+    std::vector<glm::dvec3> moment;  // per channel, E omega_s or L_j m_j
     bool sun;
   };
   std::vector<Light> lights;
-  if (l.sun_irradiance > 0.0) lights.push_back({l.sun_travel, l.sun_irradiance, l.sun_irradiance * l.sun_travel, true});
+  const glm::dvec3 sun_travel = channels[0].sun_travel;
+  if (std::any_of(channels.begin(), channels.end(), [](const CloudLighting& l) { return l.sun_irradiance > 0.0; })) {
+    Light L{sun_travel, {}, {}, true};
+    for (const CloudLighting& l : channels) {
+      L.power.push_back(l.sun_irradiance);
+      L.moment.push_back(l.sun_irradiance * sun_travel);
+    }
+    lights.push_back(std::move(L));
+  }
   for (std::size_t j = 0; j < kDirectionBins; ++j) {
-    if (sky[j] > 0.0) lights.push_back({bins[j].direction, sky[j] * bins[j].solid_angle, sky[j] * bins[j].moment, false});
+    if (std::none_of(sky.begin(), sky.end(), [&](const auto& k) { return k[j] > 0.0; })) continue;
+    Light L{bins[j].direction, {}, {}, false};
+    for (std::size_t c = 0; c < nc; ++c) {
+      L.power.push_back(sky[c][j] * bins[j].solid_angle);
+      L.moment.push_back(sky[c][j] * bins[j].moment);
+    }
+    lights.push_back(std::move(L));
   }
   const std::size_t n = m.voxel_count();
-  std::vector<double> q0(n, 0.0);
-  std::vector<glm::dvec3> q1(n, glm::dvec3(0.0));
-  std::vector<double> sky0(n, 0.0);
-  std::vector<glm::dvec3> sky1(n, glm::dvec3(0.0));
-  IncidentRadiance out;
-  out.sun_transmittance.assign(n, 0.0f);
+  std::vector<std::vector<double>> q0(nc, std::vector<double>(n, 0.0)), sky0(nc, std::vector<double>(n, 0.0));
+  std::vector<std::vector<glm::dvec3>> q1(nc, std::vector<glm::dvec3>(n, glm::dvec3(0.0)));
+  std::vector<std::vector<glm::dvec3>> sky1(nc, std::vector<glm::dvec3>(n, glm::dvec3(0.0)));
+  std::vector<IncidentRadiance> out(nc);
+  std::vector<float> sun_transmittance(n, 0.0f);
   std::vector<std::vector<double>> batch(kBatch);
   for (std::size_t first = 0; first < lights.size(); first += kBatch) {
     const std::size_t count = std::min(kBatch, lights.size() - first);
@@ -123,33 +148,47 @@ Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const C
     for (std::size_t b = 0; b < count; ++b) {
       const Light& L = lights[first + b];
       const std::vector<double>& T = batch[b];
-      for (std::size_t i = 0; i < n; ++i) {
-        q0[i] += L.power * T[i];
-        q1[i] += L.moment * T[i];
+      for (std::size_t c = 0; c < nc; ++c) {
+        for (std::size_t i = 0; i < n; ++i) {
+          q0[c][i] += L.power[c] * T[i];
+          q1[c][i] += L.moment[c] * T[i];
+        }
+        if (!L.sun) {
+          for (std::size_t i = 0; i < n; ++i) {
+            sky0[c][i] += L.power[c] * T[i];
+            sky1[c][i] += L.moment[c] * T[i];
+          }
+        }
       }
       if (L.sun) {
-        for (std::size_t i = 0; i < n; ++i) out.sun_transmittance[i] = static_cast<float>(T[i]);
-      } else {
-        for (std::size_t i = 0; i < n; ++i) {
-          sky0[i] += L.power * T[i];
-          sky1[i] += L.moment * T[i];
-        }
+        for (std::size_t i = 0; i < n; ++i) sun_transmittance[i] = static_cast<float>(T[i]);
       }
     }
   }
-  out.q0.resize(n);
-  out.q1.resize(n);
-  out.sky_mean.resize(n);
-  out.sky_flux.resize(n);
   const double scale = m.albedo / (4.0 * std::numbers::pi);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double k = scale * static_cast<double>(m.extinction[i]);
-    out.q0[i] = static_cast<float>(k * q0[i]);
-    out.q1[i] = glm::vec3(k * m.g * q1[i]);
-    out.sky_mean[i] = static_cast<float>(sky0[i] / (4.0 * std::numbers::pi));
-    out.sky_flux[i] = glm::vec3(sky1[i] / (4.0 * std::numbers::pi));
+  for (std::size_t c = 0; c < nc; ++c) {
+    IncidentRadiance& o = out[c];
+    o.sun_transmittance = sun_transmittance;
+    o.q0.resize(n);
+    o.q1.resize(n);
+    o.sky_mean.resize(n);
+    o.sky_flux.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double k = scale * static_cast<double>(m.extinction[i]);
+      o.q0[i] = static_cast<float>(k * q0[c][i]);
+      o.q1[i] = glm::vec3(k * m.g * q1[c][i]);
+      o.sky_mean[i] = static_cast<float>(sky0[c][i] / (4.0 * std::numbers::pi));
+      o.sky_flux[i] = glm::vec3(sky1[c][i] / (4.0 * std::numbers::pi));
+    }
   }
   return out;
+}
+
+Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const CloudLighting& l,
+                                                   const IncidentRadianceSettings& s, const jobs::ParallelFor& parallel) {
+  auto r = compute_incident_radiance_channels(m, std::span<const CloudLighting>(&l, 1), s, parallel);
+  if (!r.ok()) return r.error();
+  return std::move(r.value()[0]);
 }
 
 }  // namespace brume::clouds

@@ -3,8 +3,8 @@
 //   brume-clouds-figures --out DIR [--threads N] [--width W --height H]
 // writes DIR/cloudscape_stages.png: the cloudscape (scene::build_cloudscape(1): its CloudVolume,
 // DensityGrid, sun and Sky, from its first camera keyframe on the ground) in three panels,
-// single scattering only | diffusion only | both, one bake per RGB channel; prints the bake's
-// stage times and the gather's as one JSON line. Exit 0 done, 1 failure (named), 2 bad arguments.
+// single scattering only | diffusion only | both, one bake per RGB channel (one incident-radiance
+// walk shared by the three); prints the bake's stage times and the gather's as one JSON line. Exit 0 done, 1 failure (named), 2 bad arguments.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -114,18 +114,30 @@ int main(int argc, char** argv) {
   CloudBakeTimings total{};
   double gather_s = 0.0;
   std::uint32_t cycles = 0;
+  // One walk per direction for the three channels (the medium is grey).
+  std::vector<CloudLighting> channels;
   for (int c = 0; c < 3; ++c) {
     auto lighting = lighting_channel(*light, sun_travel, *s.sky, c);
     if (!lighting.ok()) {
       std::cerr << "brume-clouds-figures: " << lighting.error().message << "\n";
       return 1;
     }
-    auto bake = bake_cloud(*medium, *lighting, CloudBakeSettings{}, &js);
+    channels.push_back(*lighting);
+  }
+  const auto t_incident = std::chrono::steady_clock::now();
+  auto incident = compute_incident_radiance_channels(*medium, channels, CloudBakeSettings{}.incident, pf);
+  if (!incident.ok()) {
+    std::cerr << "brume-clouds-figures: incident radiance: " << incident.error().message << "\n";
+    return 1;
+  }
+  total.incident_ms = 1e3 * seconds_since(t_incident);
+  for (std::size_t c = 0; c < 3; ++c) {
+    const CloudLighting* lighting = &channels[c];
+    auto bake = bake_cloud_from_incident(*medium, std::move((*incident)[c]), CloudBakeSettings{}, &js);
     if (!bake.ok()) {
       std::cerr << "brume-clouds-figures: bake, channel " << c << ": " << bake.error().message << "\n";
       return 1;
     }
-    total.incident_ms += bake->timings.incident_ms;
     total.assemble_ms += bake->timings.assemble_ms;
     total.solve_ms += bake->timings.solve_ms;
     cycles = std::max(cycles, bake->cycles);

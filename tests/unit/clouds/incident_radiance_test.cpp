@@ -221,3 +221,32 @@ TEST_CASE("Incident radiance: bad input is refused by name", "[null]") {
   l2.sun_irradiance = std::numeric_limits<double>::infinity();
   CHECK_THAT(message(m, l2, {}), Catch::Contains("sun_irradiance"));
 }
+
+TEST_CASE("Incident radiance: three channels in one walk equal three single-channel runs", "[null]") {
+  // Exact equality: a channel dark where another is lit only adds 0 * T.
+  CloudMedium m = uniform_box({7, 6, 5}, 1.0, 0.0);
+  for (std::size_t i = 0; i < m.voxel_count(); ++i) m.extinction[i] = static_cast<float>(0.07 * static_cast<double>(i % 5));
+  std::array<CloudLighting, 3> ch{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    ch[c].sun_travel = glm::normalize(glm::dvec3(0.3, -0.8, 0.5));
+    ch[c].sun_irradiance = c == 1 ? 0.0 : 1.0 + static_cast<double>(c);
+    ch[c].sky_zenith = 0.1 * static_cast<double>(c);
+    ch[c].sky_horizon = 0.05;
+  }
+  auto all = compute_incident_radiance_channels(m, ch, {});
+  REQUIRE(all.ok());
+  REQUIRE(all->size() == 3);
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto one = compute_incident_radiance(m, ch[c], {});
+    REQUIRE(one.ok());
+    CHECK((*all)[c].q0 == one->q0);
+    CHECK((*all)[c].q1 == one->q1);
+    CHECK((*all)[c].sky_mean == one->sky_mean);
+    CHECK((*all)[c].sky_flux == one->sky_flux);
+    if (ch[c].sun_irradiance > 0.0) CHECK((*all)[c].sun_transmittance == one->sun_transmittance);
+  }
+  ch[2].sun_travel = glm::dvec3(0.0, -1.0, 0.0);
+  auto bad = compute_incident_radiance_channels(m, ch, {});
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.error().message, Catch::Contains("channel 2"));
+}

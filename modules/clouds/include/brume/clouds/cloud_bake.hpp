@@ -66,4 +66,9 @@ struct CloudBake {
 [[nodiscard]] Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const CloudBakeSettings& s,
                                            jobs::JobSystem* jobs = nullptr);
 
+// The bake from an incident radiance already computed (compute_incident_radiance_channels shares
+// one walk between colour channels); its timings report no incident time.
+[[nodiscard]] Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadiance incident,
+                                                         const CloudBakeSettings& s, jobs::JobSystem* jobs = nullptr);
+
 }  // namespace brume::clouds

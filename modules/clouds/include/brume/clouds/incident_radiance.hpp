@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -61,5 +62,13 @@ struct IncidentRadiance {
 [[nodiscard]] Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const CloudLighting& l,
                                                                  const IncidentRadianceSettings& s,
                                                                  const jobs::ParallelFor& parallel = {});
+
+// Several colour channels of one geometry (every channel's sun_travel and up equal, else an error
+// naming the channel): each direction is walked once and its transmittance weighted per channel,
+// so three channels cost one walk. Channel c's result equals compute_incident_radiance(channels[c])
+// to rounding (a channel dark in a direction another lights adds exact zeros).
+[[nodiscard]] Result<std::vector<IncidentRadiance>> compute_incident_radiance_channels(
+    const CloudMedium& m, std::span<const CloudLighting> channels, const IncidentRadianceSettings& s,
+    const jobs::ParallelFor& parallel = {});
 
 }  // namespace brume::clouds
