@@ -4,7 +4,13 @@
 // against pixel_radiance_exact() (double-precision physics). Deterministic across thread counts.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <limits>
+
 #include "airlight_floor_frame.hpp"
+#include "brume/airlight/airlight_exact.hpp"
+#include "brume/math/rng.hpp"
+#include "brume/render/light_cull.hpp"
 #include "brume/rhi/null/null_device.hpp"
 
 using namespace brume;
@@ -129,4 +135,57 @@ TEST_CASE("Every point light of the frame reaches the airlight, beyond the 16 a 
   CHECK(worst < 5e-3);
   CHECK(worst16 > 0.02);  // the test can tell a frame that dropped lights
   WARN("26 point lights: null vs tabulated CPU, worst relative " << worst << " (first 16 only: " << worst16 << ")");
+}
+
+TEST_CASE("Lights beyond the core's media cull radius add at most the stated cutoff of in-scatter each", "[null]") {
+  // render::medium_cull_radius_m bounds a light's in-scattered radiance along any view ray segment
+  // that stays at least that far from it: sigma_s p_max I pi e^{-kt D} / h <= cutoff. Checked here
+  // against the exact airlight (airlight_exact, double) over random media (g of both signs, coloured
+  // kt and albedo), lights and rays (finite and infinite): every light the radius would cut adds at
+  // most `cutoff` per channel, so a pixel loses at most (lights cut) x cutoff against the uncut sum,
+  // which is what the airlight passes evaluate (they walk every point light, no tile list).
+  brume::math::Rng rng(77);
+  std::size_t cut = 0, kept = 0;
+  double worst_ratio = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    scene::ParticipatingMedium m;
+    m.extinction_per_m = {static_cast<float>(std::exp(rng.uniform(std::log(1e-3), std::log(0.5)))),
+                          static_cast<float>(std::exp(rng.uniform(std::log(1e-3), std::log(0.5)))),
+                          static_cast<float>(std::exp(rng.uniform(std::log(1e-3), std::log(0.5))))};
+    m.albedo = {static_cast<float>(rng.uniform(0.2, 1.0)), static_cast<float>(rng.uniform(0.2, 1.0)), 1.0f};
+    m.g = static_cast<float>(rng.uniform(-0.9, 0.9));
+    const glm::dvec3 light(rng.uniform(-60, 60), rng.uniform(-60, 60), rng.uniform(-60, 60));
+    const glm::vec3 intensity(static_cast<float>(rng.uniform(0.1, 50.0)), static_cast<float>(rng.uniform(0.1, 50.0)),
+                              static_cast<float>(rng.uniform(0.1, 50.0)));
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));
+    const double length = rng.uniform() < 0.3 ? std::numeric_limits<double>::infinity() : rng.uniform(0.5, 60.0);
+    // The core's default (1e-5) and larger ones, so that both sides of the radius are sampled.
+    const auto cutoff = static_cast<float>(std::exp(rng.uniform(std::log(1e-5), std::log(1e-1))));
+    const double dsv = glm::length(light);
+    const double r = render::medium_cull_radius_m(intensity, static_cast<float>(dsv), m, cutoff);
+    // Distance from the light to the ray segment [0, length] from the eye at the origin.
+    const double t_closest = std::clamp(glm::dot(light, dir), 0.0, length);
+    const double h_seg = glm::length(light - t_closest * dir);
+    if (h_seg < r) {
+      ++kept;
+      continue;
+    }
+    ++cut;
+    for (int c = 0; c < 3; ++c) {
+      airlight::AirlightRay ray;
+      ray.dsv = dsv;
+      ray.gamma = std::acos(std::clamp(glm::dot(dir, light / dsv), -1.0, 1.0));
+      ray.kt = m.extinction_per_m[c];
+      ray.length = length;
+      ray.intensity = intensity[c];
+      const double la = m.albedo[c] * airlight::airlight_exact(ray, {airlight::PhaseMode::kExact, m.g, 0});
+      INFO("kt " << ray.kt << " g " << m.g << " dsv " << dsv << " h_seg " << h_seg << " r " << r << " La " << la);
+      CHECK(la <= static_cast<double>(cutoff) * (1.0 + 1e-4));
+      worst_ratio = std::max(worst_ratio, la / cutoff);
+    }
+  }
+  CHECK(cut > 300);  // the sampler reaches the cut side often
+  CHECK(kept > 300);
+  WARN("media cull: " << cut << " lights cut, " << kept << " kept; largest cut in-scatter " << worst_ratio
+                      << " x the cutoff");
 }
