@@ -6,7 +6,9 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "brume/base/assert.hpp"
 #include "brume/render/render_error.hpp"
+#include "brume/render/shadow_constants.h"
 
 namespace brume::render {
 namespace {
@@ -55,11 +57,7 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
   const auto& sl = view.spot_lights;
   const auto& dl = view.directional_lights;
   out.records.reserve(pl.size() + sl.size() + dl.size());
-  int next_shadow = 0;
-  const auto shadow_index = [&](const scene::LightShadow& s) -> float {
-    if (!desc.shadows || !s.enabled) return static_cast<float>(BRUME_LIGHT_NO_SHADOW);
-    return static_cast<float>(next_shadow++);
-  };
+  const float no_shadow = static_cast<float>(BRUME_LIGHT_NO_SHADOW);
   const auto cull_radius = [&](glm::vec3 position, glm::vec3 intensity, float range) {
     float r = surface_cull_radius_m(intensity, range, desc.cutoffs.irradiance_cutoff_w_per_m2);
     if (desc.medium_glow) {
@@ -72,7 +70,7 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
     LightRecord r{};
     r.position_range = glm::vec4(pl.position_m[i], pl.range_m[i]);
     r.direction_type = glm::vec4(0.0f, 0.0f, 0.0f, static_cast<float>(BRUME_LIGHT_POINT));
-    r.intensity_shadow = glm::vec4(pl.intensity_w_per_sr[i], shadow_index(pl.shadow[i]));
+    r.intensity_shadow = glm::vec4(pl.intensity_w_per_sr[i], no_shadow);
     r.cone_cull = glm::vec4(-1.0f, -1.0f, 0.0f, cull_radius(pl.position_m[i], pl.intensity_w_per_sr[i], pl.range_m[i]));
     out.records.push_back(r);
   }
@@ -80,7 +78,7 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
     LightRecord r{};
     r.position_range = glm::vec4(sl.position_m[i], sl.range_m[i]);
     r.direction_type = glm::vec4(sl.direction[i], static_cast<float>(BRUME_LIGHT_SPOT));
-    r.intensity_shadow = glm::vec4(sl.intensity_w_per_sr[i], shadow_index(sl.shadow[i]));
+    r.intensity_shadow = glm::vec4(sl.intensity_w_per_sr[i], no_shadow);
     r.cone_cull = glm::vec4(sl.cos_outer[i], sl.cos_inner[i], 0.0f,
                             cull_radius(sl.position_m[i], sl.intensity_w_per_sr[i], sl.range_m[i]));
     out.records.push_back(r);
@@ -89,9 +87,19 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
     LightRecord r{};
     r.position_range = glm::vec4(0.0f);
     r.direction_type = glm::vec4(dl.direction[i], static_cast<float>(BRUME_LIGHT_DIRECTIONAL));
-    r.intensity_shadow = glm::vec4(dl.irradiance_w_per_m2[i], shadow_index(dl.shadow[i]));
+    r.intensity_shadow = glm::vec4(dl.irradiance_w_per_m2[i], no_shadow);
     r.cone_cull = glm::vec4(0.0f, 0.0f, dl.angular_radius_rad[i], 0.0f);
     out.records.push_back(r);
+  }
+  const std::size_t first[3] = {0, pl.size(), pl.size() + sl.size()};
+  const std::size_t count[3] = {pl.size(), sl.size(), dl.size()};
+  for (std::size_t k = 0; k < desc.shadow_owners.size(); ++k) {
+    const glm::ivec2 owner = desc.shadow_owners[k];
+    const bool known = owner.x >= BRUME_SHADOW_POINT && owner.x <= BRUME_SHADOW_DIRECTIONAL && owner.y >= 0 &&
+                       static_cast<std::size_t>(owner.y) < count[owner.x];
+    BRUME_ASSERT(known, "LightRecordsDesc.shadow_owners names no light of the view");
+    if (!known) continue;
+    out.records[first[owner.x] + static_cast<std::size_t>(owner.y)].intensity_shadow.a = static_cast<float>(k);
   }
   out.header.counts = glm::ivec4(static_cast<int>(out.records.size()), static_cast<int>(pl.size()),
                                  static_cast<int>(sl.size()), static_cast<int>(dl.size()));

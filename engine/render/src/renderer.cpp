@@ -264,7 +264,10 @@ void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camer
   rd.eye_m = view.camera.position_m;
   rd.medium_glow = attenuate;
   rd.medium = view.medium.medium;
-  rd.shadows = shadows != nullptr;
+  std::vector<glm::ivec2> shadow_owners;
+  if (shadows != nullptr)
+    for (const ShadowRecord& r : shadows->records_host) shadow_owners.emplace_back(r.info.y, r.info.x);
+  rd.shadow_owners = shadow_owners;
   const LightBufferData records = build_light_records(view, rd);
   const LightCullBlock cull_block =
       light_cull_block(view.camera, static_cast<std::uint32_t>(records.local_lights()), attenuate);

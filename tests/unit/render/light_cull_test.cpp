@@ -13,6 +13,7 @@
 #include "brume/math/hg_phase.hpp"
 #include "brume/math/rng.hpp"
 #include "brume/render/light_cull.hpp"
+#include "brume/render/shadow_constants.h"
 #include "brume/rhi/format.hpp"
 
 using namespace brume;
@@ -318,4 +319,103 @@ TEST_CASE("a clear-air tile that shows only sky lists no light; in a medium the 
   REQUIRE(all_sky);
   CHECK(clear.list(top).empty());
   CHECK_FALSE(fog.list(top).empty());
+}
+
+TEST_CASE("in a medium the lights a tile leaves out add at most radiance_cutoff each to any of its view rays",
+          "[null][slow]") {
+  // The frame-level cost of the medium cutoff: per sampled pixel, the single-scattered radiance of
+  // every light left out of the pixel's tile, integrated along the pixel's view segment (Simpson,
+  // 500 steps: the lights left out pass h >= h_cut metres from the ray, a smooth integrand), must each stay under radiance_cutoff, and their sum is the error the tiles cost
+  // against the uncut sum. The medium is the fixture's: kt 0.05/m, albedo 0.9, HG g = 0.5.
+  CullFixture f(160, 90, true, 31);
+  f.cull(1u << 30);
+  const double cutoff = 0.002, kt = 0.05, sigma_s = 0.9 * 0.05, g = 0.5;
+  const glm::dvec3 eye(f.camera.position_m);
+  const auto in_scatter = [&](const render::LightRecord& l, glm::dvec3 p, int ch) {
+    const glm::dvec3 c(l.position_range);
+    const double len = glm::length(p - eye);
+    const glm::dvec3 dir = (p - eye) / len;
+    const int n = 500;
+    double sum = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double s = len * i / n;
+      const glm::dvec3 x = eye + dir * s;
+      const double r = glm::length(c - x);
+      const double fval = sigma_s * math::hg_phase(g, glm::dot(dir, (x - c) / r)) * l.intensity_shadow[ch] *
+                          std::exp(-kt * (s + r)) / (r * r);
+      sum += fval * (i == 0 || i == n ? 1 : (i % 2 == 1 ? 4 : 2));
+    }
+    return sum * len / (3.0 * n);
+  };
+  double worst_single = 0.0, worst_abs = 0.0, worst_rel = 0.0;
+  std::size_t left_out = 0;
+  for (std::uint32_t y = 2; y < f.height; y += 8)
+    for (std::uint32_t x = 3; x < f.width; x += 8) {
+      const float z = f.depth[std::size_t{y} * f.width + x];
+      const glm::dvec3 p = f.world(x, y, z >= 1.0f ? 1.0 : z);
+      const std::vector<std::uint32_t> list = f.list((y / 16) * f.block.grid.x + x / 16);
+      for (int ch = 0; ch < 3; ++ch) {
+        double err = 0.0, total = 0.0;
+        for (std::size_t i = 0; i < f.lights.local_lights(); ++i) {
+          const double v = in_scatter(f.lights.records[i], p, ch);
+          total += v;
+          if (std::binary_search(list.begin(), list.end(), static_cast<std::uint32_t>(i))) continue;
+          ++left_out;
+          worst_single = std::max(worst_single, v);
+          CHECK(v <= cutoff * (1 + 1e-3));
+          err += v;
+        }
+        worst_abs = std::max(worst_abs, err);
+        if (total > 0) worst_rel = std::max(worst_rel, err / total);
+      }
+    }
+  REQUIRE(left_out > 1000);  // the tiles do leave lights out
+  WARN("medium cutoff " << cutoff << " W/(m^2 sr), 288 lights: worst single light left out " << worst_single
+                        << ", max abs error " << worst_abs << ", max relative " << worst_rel);
+}
+
+TEST_CASE("light records: points, spots, directionals in FrameView order; shadow index k on the light owning map k", "[null]") {
+  render::FrameView v;
+  for (int i = 0; i < 3; ++i) {
+    v.point_lights.position_m.emplace_back(static_cast<float>(i), 0, 0);
+    v.point_lights.intensity_w_per_sr.emplace_back(1.0f);
+    v.point_lights.range_m.push_back(0.0f);
+    v.point_lights.shadow.push_back({true, 512});
+  }
+  for (int i = 0; i < 2; ++i) {
+    v.spot_lights.position_m.emplace_back(0, static_cast<float>(i), 0);
+    v.spot_lights.direction.emplace_back(0, -1, 0);
+    v.spot_lights.intensity_w_per_sr.emplace_back(2.0f);
+    v.spot_lights.range_m.push_back(5.0f);
+    v.spot_lights.cos_inner.push_back(0.9f);
+    v.spot_lights.cos_outer.push_back(0.8f);
+    v.spot_lights.shadow.push_back({true, 512});
+  }
+  v.directional_lights.direction.emplace_back(0, -1, 0);
+  v.directional_lights.irradiance_w_per_m2.emplace_back(100.0f);
+  v.directional_lights.angular_radius_rad.push_back(0.01f);
+  v.directional_lights.shadow.push_back({true, 2048});
+  // Maps for spot 1, point 0 and the sun, in that order (points 1 and 2 and spot 0 got none).
+  const glm::ivec2 owners[] = {{BRUME_SHADOW_SPOT, 1}, {BRUME_SHADOW_POINT, 0}, {BRUME_SHADOW_DIRECTIONAL, 0}};
+  render::LightRecordsDesc d;
+  d.shadow_owners = owners;
+  const render::LightBufferData b = render::build_light_records(v, d);
+  CHECK(b.header.counts == glm::ivec4(6, 3, 2, 1));
+  REQUIRE(b.records.size() == 6);
+  const float expected_shadow[6] = {1, -1, -1, -1, 0, 2};
+  const float expected_type[6] = {BRUME_LIGHT_POINT, BRUME_LIGHT_POINT, BRUME_LIGHT_POINT, BRUME_LIGHT_SPOT,
+                                  BRUME_LIGHT_SPOT, BRUME_LIGHT_DIRECTIONAL};
+  for (std::size_t i = 0; i < 6; ++i) {
+    INFO("record " << i);
+    CHECK(b.records[i].intensity_shadow.a == expected_shadow[i]);
+    CHECK(b.records[i].direction_type.w == expected_type[i]);
+  }
+  CHECK(b.records[1].position_range == glm::vec4(1, 0, 0, 0));
+  CHECK(b.records[4].position_range == glm::vec4(0, 1, 0, 5));
+  CHECK(b.records[4].cone_cull.x == 0.8f);  // cos_outer
+  CHECK(b.records[4].cone_cull.y == 0.9f);  // cos_inner
+  CHECK(b.records[5].intensity_shadow == glm::vec4(100, 100, 100, 2));
+  CHECK(b.records[5].cone_cull.z == 0.01f);
+  // Without maps every light is unshadowed.
+  for (const render::LightRecord& r : render::build_light_records(v, {}).records) CHECK(r.intensity_shadow.a == -1.0f);
 }

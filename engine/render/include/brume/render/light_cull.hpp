@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
@@ -60,9 +61,10 @@ struct LightRecordsDesc {
   // Cull radii also cover the medium's glow (view.medium present and a media module runs).
   bool medium_glow = false;
   scene::ParticipatingMedium medium;
-  // Lights with shadow.enabled get consecutive shadow indices in record order (the ShadowMaps
-  // rule, shadow_maps.hpp); false: every index is BRUME_LIGHT_NO_SHADOW.
-  bool shadows = false;
+  // Per shadow index k, the light that owns map k: (BRUME_SHADOW_* type, index in its FrameView
+  // column), as ShadowMaps::records_host[k].info.yx holds it (shadow_maps.hpp). Every other light
+  // gets BRUME_LIGHT_NO_SHADOW, so a light whose map was not drawn is lit unshadowed.
+  std::span<const glm::ivec2> shadow_owners;
 };
 
 // The light buffer's content: header then records (points, spots, directionals).
