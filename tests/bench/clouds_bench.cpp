@@ -94,7 +94,8 @@ const DiffusionSystem& cloudscape_system_all_voxels() {
 }
 
 // workers = 0: no job system at all, everything on the calling thread (its CPU time is the work).
-void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint32_t max_cycles, std::uint32_t workers) {
+void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint32_t max_cycles, std::uint32_t workers,
+                   const MultigridSettings& settings = {}) {
   brume::jobs::JobSystem js({.worker_threads = workers});
   brume::jobs::JobSystem* jobs = workers > 0 ? &js : nullptr;
   SolveReport report;
@@ -103,7 +104,7 @@ void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint3
   for (auto _ : state) {
     const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
-    auto mg = Multigrid::build(s);
+    auto mg = Multigrid::build(s, settings);
     if (!mg) {
       state.SkipWithError(mg.error().message.c_str());
       return;
@@ -139,6 +140,26 @@ BENCHMARK(clouds_diffusion_multigrid)->Name("clouds/diffusion/multigrid/100x80x6
 void clouds_diffusion_multigrid_serial(benchmark::State& state) { run_multigrid(state, cloudscape_system(), 100, 0); }
 BENCHMARK(clouds_diffusion_multigrid_serial)
     ->Name("clouds/diffusion/multigrid/100x80x60/serial")
+    ->Unit(benchmark::kMillisecond);
+// Fewer smoothing sweeps per level: cheaper cycles, more of them (the work ratio to Gauss-Seidel
+// depends on which wins).
+void clouds_diffusion_multigrid_serial_v11(benchmark::State& state) {
+  MultigridSettings v11;
+  v11.pre_smooth = 1;
+  v11.post_smooth = 1;
+  run_multigrid(state, cloudscape_system(), 100, 0, v11);
+}
+BENCHMARK(clouds_diffusion_multigrid_serial_v11)
+    ->Name("clouds/diffusion/multigrid/100x80x60/serial/v11")
+    ->Unit(benchmark::kMillisecond);
+void clouds_diffusion_multigrid_serial_v21(benchmark::State& state) {
+  MultigridSettings v21;
+  v21.pre_smooth = 2;
+  v21.post_smooth = 1;
+  run_multigrid(state, cloudscape_system(), 100, 0, v21);
+}
+BENCHMARK(clouds_diffusion_multigrid_serial_v21)
+    ->Name("clouds/diffusion/multigrid/100x80x60/serial/v21")
     ->Unit(benchmark::kMillisecond);
 
 void clouds_diffusion_multigrid_all_voxels(benchmark::State& state) {

@@ -2,14 +2,16 @@
 //
 //   brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json
 //     path-traces ground_truth_scene.hpp's scene (all orders, sun + sky) into FILE.json
-//   brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png]
+//   brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]
 //     runs the pipeline (bake + gather) on the same scene and prints, per stage, its error
-//     against the ground truth as one JSON line; --png writes MC / pipeline panels side by side
+//     against the ground truth as one JSON line; --png writes MC / pipeline panels side by side;
+//     --empty-optical-depth sets the bake's clear-air threshold (default CloudBakeSettings')
 // Exit 0 done, 1 bad input or failure (the message names it), 2 bad arguments.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -31,12 +33,13 @@ using namespace brume::clouds;
 
 constexpr const char* kUsage =
     "usage: brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json\n"
-    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png]\n";
+    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]\n";
 
 struct Args {
   std::string command, size = "small", out, mc, png;
   std::uint32_t spp = 0, threads = 2;
   std::uint64_t seed = 1;
+  double empty_optical_depth = CloudBakeSettings{}.empty_optical_depth;
 };
 
 bool parse_number(std::string_view s, std::uint64_t& v) {
@@ -46,6 +49,15 @@ bool parse_number(std::string_view s, std::uint64_t& v) {
     if (c < '0' || c > '9' || v > (~0ull - 9) / 10) return false;
     v = v * 10 + static_cast<std::uint64_t>(c - '0');
   }
+  return true;
+}
+
+bool parse_real(std::string_view s, double& v) {
+  const std::string text(s);
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < 0.0) return false;
+  v = x;
   return true;
 }
 
@@ -61,6 +73,7 @@ bool parse_args(const std::vector<std::string_view>& a, Args& out) {
     else if (k == "--mc") out.mc = v;
     else if (k == "--png") out.png = v;
     else if (k == "--seed" && parse_number(v, n)) out.seed = n;
+    else if (k == "--empty-optical-depth" && parse_real(v, out.empty_optical_depth)) {}
     else if (k == "--spp" && parse_number(v, n) && n >= 1 && n <= (1u << 20)) out.spp = static_cast<std::uint32_t>(n);
     else if (k == "--threads" && parse_number(v, n) && n >= 1 && n <= 64) out.threads = static_cast<std::uint32_t>(n);
     else return false;
@@ -193,7 +206,10 @@ int compare(const Args& a) {
   brume::jobs::JobSystem js({.worker_threads = a.threads - 1});
   const brume::jobs::ParallelFor pf(js);
   const auto t0 = std::chrono::steady_clock::now();
-  auto bake = bake_cloud(scene.medium, scene.lighting, CloudBakeSettings{}, &js);
+  CloudBakeSettings bake_settings;
+  bake_settings.empty_optical_depth = a.empty_optical_depth;
+  bake_settings.solver.solve.max_iterations = 400;  // a threshold of 0 keeps the thin fringe: slower cycles
+  auto bake = bake_cloud(scene.medium, scene.lighting, bake_settings, &js);
   if (!bake.ok()) {
     std::cerr << "brume-clouds-mc: bake: " << bake.error().message << "\n";
     return 1;
@@ -240,12 +256,12 @@ int compare(const Args& a) {
   const StageError e_ss_vs_all = compare_stage(ss_img.radiance, ref_all, cloud);
   const StageError e_moment = compare_stage(moment_img.radiance, ref_all, cloud);
   std::printf(
-      "{\"mc\": \"%s\", \"cloud_pixels\": %zu, \"mc_relative_noise\": %.4f, \"bake_seconds\": %.3f, \"gather_seconds\": %.3f, "
+      "{\"mc\": \"%s\", \"empty_optical_depth\": %g, \"cloud_pixels\": %zu, \"mc_relative_noise\": %.4f, \"bake_seconds\": %.3f, \"gather_seconds\": %.3f, "
       "\"diffusion_cycles\": %u,\n \"single_scattering_vs_mc_single\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_scattering_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_with_first_moment_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}}\n",
-      a.mc.c_str(), count, std::sqrt(noise / sum_all), bake_s, gather_s, bake->cycles, e_ss.rms, e_ss.bias, e_ss.max_abs,
+      a.mc.c_str(), a.empty_optical_depth, count, std::sqrt(noise / sum_all), bake_s, gather_s, bake->cycles, e_ss.rms, e_ss.bias, e_ss.max_abs,
       e_ss_vs_all.rms, e_ss_vs_all.bias, e_ss_vs_all.max_abs, e_full.rms, e_full.bias, e_full.max_abs, e_moment.rms, e_moment.bias, e_moment.max_abs);
 
   if (!a.png.empty()) {
