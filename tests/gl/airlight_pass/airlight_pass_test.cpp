@@ -109,3 +109,47 @@ TEST_CASE("The fogged frame on GL and on the null device agree pixel by pixel", 
     }
   }
 }
+
+TEST_CASE("On GL too, every point light of the frame reaches the airlight, beyond the 16 a uniform block held", "[gl]") {
+  // 26 point lights (the shaders walk SceneLights' light buffer): the frame equals
+  // pixel_radiance_tabulated over all 26. Budget 6e-3: the 2-light case's 2.5e-3 plus the depth term
+  // of the GL-vs-null budget below (the rasterised depth of the grazing floor, 4e-4 of d_vp, through
+  // e^{-kt d_vp} and the highlights): the 24 lights added along the floor put surface light where the
+  // floor is far and grazing (measured worst 4.7e-3 at pixel (42, 20), near the horizon). Dropping
+  // lights 17..26 changes the frame by far more (80x at dim pixels, the null-device test).
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  test::FloorFrame frame(**device, jobs, 24);
+  constexpr std::uint32_t kW = test::kFloorW, kH = test::kFloorH;
+  const test::FloorCase& c = test::kFloorCases[0];
+  const std::vector<float> img = frame.render(c);
+  const airlight::Medium medium = frame.medium(c);
+  const auto lights = frame.lights();
+  REQUIRE(lights.size() == 26);
+  const airlight::AirlightTables tables = test::FloorFrame::tables_for(c, jobs);
+  std::vector<std::array<float, 3>> tab(std::size_t{kW} * kH);
+  double peak = 0.0;
+  for (std::uint32_t y = 0; y < kH; ++y)
+    for (std::uint32_t x = 0; x < kW; ++x) {
+      tab[y * kW + x] = airlight::pixel_radiance_tabulated(frame.pixel(x, y), medium, lights, tables);
+      for (float v : tab[y * kW + x]) peak = std::max(peak, static_cast<double>(v));
+    }
+  double worst = 0.0;
+  std::size_t worst_at = 0;
+  for (std::size_t i = 0; i < tab.size(); ++i)
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      const double v = img[i * 4 + ch];
+      REQUIRE(std::isfinite(v));
+      const double e = std::abs(v - tab[i][ch]) / std::max<double>(tab[i][ch], 0.01 * peak);
+      if (e > worst) {
+        worst = e;
+        worst_at = i;
+      }
+    }
+  INFO("worst relative error against the tabulated CPU path over 26 lights " << worst << " at pixel ("
+                                                                               << worst_at % kW << ", " << worst_at / kW
+                                                                               << ") of " << kW << "x" << kH);
+  CHECK(worst < 6e-3);
+  WARN("26 point lights: GL vs tabulated CPU, worst relative " << worst);
+}

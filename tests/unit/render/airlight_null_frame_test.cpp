@@ -102,8 +102,9 @@ TEST_CASE("The fogged null frame is bit-identical for 0, 1 and 3 worker threads"
 
 TEST_CASE("Every point light of the frame reaches the airlight, beyond the 16 a uniform block held", "[null]") {
   // 26 point lights: the airlight passes walk SceneLights' light buffer. The frame must equal
-  // pixel_radiance_tabulated summed over all 26 (bound as above, 5e-3); the first 16 alone
-  // leave out ten lights' La and Lp,a, which this floor shows at several percent of the peak.
+  // pixel_radiance_tabulated summed over all 26: the budget above plus more of its depth term, since
+  // the 24 lights added along the floor light it where it is far and grazing (6e-3; measured 4.8e-3).
+  // The first 16 alone leave out ten lights' La and Lp,a: 80x at dim pixels.
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_null_device({.jobs = &jobs});
   test::FloorFrame frame(*device, jobs, 24);
@@ -132,7 +133,7 @@ TEST_CASE("Every point light of the frame reaches the airlight, beyond the 16 a 
       worst16 = std::max(worst16, std::abs(v - first16[i][ch]) / std::max<double>(first16[i][ch], 0.01 * peak));
     }
   INFO("worst against all 26 lights " << worst << ", against the first 16 " << worst16);
-  CHECK(worst < 5e-3);
+  CHECK(worst < 6e-3);
   CHECK(worst16 > 0.02);  // the test can tell a frame that dropped lights
   WARN("26 point lights: null vs tabulated CPU, worst relative " << worst << " (first 16 only: " << worst16 << ")");
 }
