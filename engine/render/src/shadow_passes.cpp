@@ -48,6 +48,10 @@ ShadowRecord perspective_record(const PerspectiveShadow& s, int type, int light,
   return r;
 }
 
+// An emitter is a light's visible body (a lantern's glowing globe around its point light): it
+// must not shadow the light it stands for, so emissive primitives cast no shadow.
+bool casts_shadow(const PhongMaterial& m) { return !(m.emission.x > 0.0f || m.emission.y > 0.0f || m.emission.z > 0.0f); }
+
 const char* type_name(int type) {
   return type == BRUME_SHADOW_POINT ? "point" : type == BRUME_SHADOW_SPOT ? "spot" : "directional";
 }
@@ -230,7 +234,8 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
     const std::uint32_t mi = view.draws.mesh[i];
     if (mi >= meshes.size()) continue;
     for (const GpuPrimitive& p : meshes[mi].primitives)
-      draws.push_back({ShadowDrawBlock{view.draws.world[i]}, p.vertices, p.indices, p.index_count});
+      if (casts_shadow(p.material))
+        draws.push_back({ShadowDrawBlock{view.draws.world[i]}, p.vertices, p.indices, p.index_count});
   }
 
   std::vector<std::byte> record_bytes(layout.records.size() * sizeof(ShadowRecord));

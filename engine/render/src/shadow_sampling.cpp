@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/matrix.hpp>
 
 #include "brume/render/shader_bindings.h"
 #include "brume/rhi/cpu_sampling.hpp"
@@ -17,27 +16,6 @@ int shadow_cube_face(glm::vec3 d) {
   if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0f ? 0 : 1;
   if (a.y >= a.z) return d.y >= 0.0f ? 2 : 3;
   return d.z >= 0.0f ? 4 : 5;
-}
-
-ShadowTile shadow_tile(const ShadowRecord& record, int face) {
-  const glm::vec4 extent = record.extent;
-  const int per_row = static_cast<int>(1.0f / extent.y + 0.5f);
-  const int tile = record.info.w + face;
-  const int in_layer = tile % (per_row * per_row);
-  ShadowTile t;
-  t.origin_uv = glm::vec2(static_cast<float>(in_layer % per_row), static_cast<float>(in_layer / per_row)) * extent.y;
-  t.layer = static_cast<std::uint32_t>(extent.w + static_cast<float>(tile / (per_row * per_row)));
-  const auto r = static_cast<std::uint32_t>(extent.x);
-  t.origin_texel = glm::uvec2(static_cast<std::uint32_t>(in_layer % per_row) * r, static_cast<std::uint32_t>(in_layer / per_row) * r);
-  return t;
-}
-
-glm::vec3 shadow_texel_world(const ShadowRecord& record, int face, glm::uvec2 texel, float depth) {
-  const float r = record.extent.x;
-  const glm::vec2 uv = (glm::vec2(texel) + 0.5f) / r;
-  const glm::vec4 ndc(uv * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
-  const glm::vec4 w = glm::inverse(record.view_proj[face]) * ndc;
-  return glm::vec3(w) / w.w;
 }
 
 float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps, const rhi::SamplerDesc& sampler, int face,

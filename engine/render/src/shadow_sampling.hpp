@@ -6,9 +6,7 @@
 // (GL's 2x2 comparison filter), in the same order.
 #pragma once
 
-#include <cstdint>
 #include <glm/mat4x4.hpp>
-#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
@@ -21,18 +19,6 @@ namespace brume::render {
 // brume_shadow_cube_face: the major axis of d, ties to x before y before z (+X -X +Y -Y +Z -Z).
 [[nodiscard]] int shadow_cube_face(glm::vec3 d);
 
-// brume_shadow_tile: where face `face` of a map lies in the array (ShadowRecord::info.w, extent.w).
-struct ShadowTile {
-  std::uint32_t layer = 0;
-  glm::vec2 origin_uv{0.0f};    // lower-left corner of the tile in uv
-  glm::uvec2 origin_texel{0};  // the same in texels (the viewport the face is drawn into)
-};
-[[nodiscard]] ShadowTile shadow_tile(const ShadowRecord& record, int face);
-
-// The world point a texel of face `face` stores: texel (x, y) of the face's tile (0 .. r - 1,
-// rows from the bottom) at window depth `depth`, through the inverse of the face's view_proj.
-// What a pass that rebuilds the lit region (light volumes) reads from the maps.
-[[nodiscard]] glm::vec3 shadow_texel_world(const ShadowRecord& record, int face, glm::uvec2 texel, float depth);
 
 // brume_shadow_pcf over an explicit record and depth image (the comparison sampler's settings).
 [[nodiscard]] float shadow_pcf(const ShadowRecord& record, const rhi::KernelImage& maps,

@@ -26,15 +26,24 @@ namespace brume::shadow_test {
 // Möller-Trumbore over every triangle of the view's draws (world space).
 class RayCaster {
  public:
+  // Primary rays see every triangle; shadow rays (occluded, lit) only casters: not emissive
+  // primitives, as the shadow passes draw them.
   RayCaster(const scene::SceneData& s, const render::FrameView& v) {
     for (std::size_t d = 0; d < v.draws.size(); ++d)
-      for (const scene::Primitive& p : s.meshes[v.draws.mesh[d]].primitives)
+      for (const scene::Primitive& p : s.meshes[v.draws.mesh[d]].primitives) {
+        bool casts = true;
+        if (p.material >= 0 && static_cast<std::size_t>(p.material) < s.materials.size()) {
+          const glm::vec3 e = s.materials[static_cast<std::size_t>(p.material)].emissive_factor;
+          casts = !(e.x > 0.0f || e.y > 0.0f || e.z > 0.0f);
+        }
         for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
           std::array<glm::dvec3, 3> t{};
           for (std::size_t k = 0; k < 3; ++k)
             t[k] = glm::dvec3(v.draws.world[d] * glm::vec4(p.positions[p.indices[i + k]], 1.0f));
           tris_.push_back(t);
+          casts_.push_back(casts);
         }
+      }
   }
   struct Hit {
     double t = 0.0;
@@ -66,7 +75,9 @@ class RayCaster {
   }
   // True when a triangle crosses the open segment (origin, origin + t dir) for t in (eps, t_max).
   [[nodiscard]] bool occluded(glm::dvec3 o, glm::dvec3 dir, double t_max) const {
-    for (const auto& t : tris_) {
+    for (std::size_t ti = 0; ti < tris_.size(); ++ti) {
+      if (!casts_[ti]) continue;
+      const auto& t = tris_[ti];
       const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
       const glm::dvec3 pv = glm::cross(dir, e2);
       const double det = glm::dot(e1, pv);
@@ -93,6 +104,7 @@ class RayCaster {
 
  private:
   std::vector<std::array<glm::dvec3, 3>> tris_;
+  std::vector<bool> casts_;
 };
 
 // The shadow maps of one frame as read back: depth texels (layer-major, rows from the bottom).

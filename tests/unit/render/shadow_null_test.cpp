@@ -313,3 +313,23 @@ TEST_CASE("a resolution cap lowers every larger map to it and rejects values tha
   }
   CHECK((*passes)->max_resolution() == 1024);  // unchanged by a rejected value
 }
+
+TEST_CASE("an emissive body around a point light casts no shadow of that light; the boxes still do", "[null][shadow]") {
+  // A lamp: the light at the centre of a 0.3 m emissive cube (mesh 2). Were the cube a caster,
+  // every receiver would be in its shadow; as the light's own body it is not drawn into the map.
+  NullRig rig(0);
+  render::FrameView v = frame_view();
+  const glm::vec3 lamp(1.0f, 5.0f, 1.5f);
+  v.draws.mesh.push_back(2);
+  v.draws.world.push_back(glm::scale(glm::translate(glm::mat4(1.0f), lamp), glm::vec3(0.3f)));
+  add_point(v, lamp, 256);
+  ShadowFrame f = render_shadows(*rig.device, nullptr, rig.gpu, v);
+  const RayCaster rc(rig.data, v);  // shadow rays skip emitters, as the passes do
+  const std::vector<Receiver> rs = receivers();
+  const Agreement a = agreement(f, rc, 0, rs, cpu_visibility(f, 0, rs), 3.0f);
+  INFO(a.samples << " receivers, " << a.shadowed << " shadowed, " << a.mismatches << " mismatches");
+  CHECK(a.samples > 5000);
+  CHECK(a.shadowed > 200);                                            // the boxes' shadows
+  CHECK(static_cast<double>(a.shadowed) < 0.5 * static_cast<double>(a.samples));  // not the lamp's
+  CHECK(a.outside_band == 0);
+}

@@ -53,11 +53,19 @@ inline scene::Primitive cube_primitive() {
   return p;
 }
 
+// Meshes: 0 the ground, 1 the cube, 2 the cube with an emissive material (a lamp's glowing body).
 inline scene::SceneData scene_data() {
   scene::SceneData s;
   s.name = "shadow-test";
   s.meshes.push_back({"ground", {ground_primitive()}});
   s.meshes.push_back({"cube", {cube_primitive()}});
+  scene::Material glow;
+  glow.name = "glow";
+  glow.emissive_factor = glm::vec3(2.0f, 1.5f, 1.0f);
+  s.materials.push_back(glow);
+  scene::Primitive lamp = cube_primitive();
+  lamp.material = 0;
+  s.meshes.push_back({"lamp", {lamp}});
   return s;
 }
 

@@ -10,7 +10,7 @@
 // perspective map covers well, see kSpotCubeCosOuter; directional light: BRUME_SHADOW_CASCADES,
 // near to far). Faces of resolution r are tiles of a (size / r)^2 grid on layers of their own
 // (largest resolution first), filled row by row, bottom row first; unused tiles hold 1 (the far
-// plane: lit). shadow_tile() (shadow_sampling.hpp) and brume_shadow_tile() give a face's layer
+// plane: lit). shadow_tile() below and brume_shadow_tile() (GLSL) give a face's layer
 // and tile, face f of a map being tile info.w + f from layer extent.w on. A texel holds the window depth in [0, 1]
 // (GL's default depth range) of the nearest caster along the texel's light ray under that face's
 // view_proj: world point = inverse(view_proj) * (2 uv - 1, 2 depth - 1, 1), divided by w, with
@@ -20,6 +20,8 @@
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <string_view>
 #include <vector>
@@ -65,6 +67,20 @@ struct ShadowMaps {
   std::uint32_t layers = 0;
   std::vector<ShadowRecord> records_host;  // the same records, for CPU-side readers (tests, tools)
 };
+
+// Where face `face` of a map lies in the array (ShadowRecord::info.w, extent.w); the GLSL's
+// brume_shadow_tile computes the same.
+struct ShadowTile {
+  std::uint32_t layer = 0;
+  glm::vec2 origin_uv{0.0f};    // lower-left corner of the tile in uv
+  glm::uvec2 origin_texel{0};  // the same in texels (the viewport the face is drawn into)
+};
+[[nodiscard]] ShadowTile shadow_tile(const ShadowRecord& record, int face);
+
+// The world point a texel of face `face` stores: texel (x, y) of the face's tile (0 .. r - 1,
+// rows from the bottom) at window depth `depth`, through the inverse of the face's view_proj.
+// What a pass that rebuilds the lit region (light volumes) reads from the maps.
+[[nodiscard]] glm::vec3 shadow_texel_world(const ShadowRecord& record, int face, glm::uvec2 texel, float depth);
 
 // Spot lights whose cos(outer half-angle) is below this (cones wider than ~60 degrees) get a
 // six-face cube: one perspective map of such a cone spends most texels far off its axis, and at

@@ -1,7 +1,9 @@
 // ShadowPasses: the frame's shadow-map depth passes (scene-shadow-point, -spot, -directional) and the ShadowMaps they publish.
 //
 // One pass per light type, so the frame's timings show each type's cost; a pass draws every
-// shadowed light of its type, face by face, into its layers of the frame's depth array (one
+// shadowed light of its type, face by face, with every non-emissive primitive of the view's draws
+// as a caster (an emitter is a light's visible body, e.g. a lantern's globe around its point
+// light, and must not shadow it), into its layers of the frame's depth array (one
 // framebuffer per layer, viewport = the map's resolution). The first pass creates the array and
 // uploads the records; the others load it and draw their own layers. No light with
 // shadow.enabled: no pass and no ShadowMaps entry. Passes whose maps nobody reads are culled by
