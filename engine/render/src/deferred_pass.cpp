@@ -7,6 +7,7 @@
 #include "brume/render/blackboard_entries.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/scene_lights.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/render/texture_upload.hpp"
 #include "brume/render/render_error.hpp"
@@ -23,6 +24,7 @@ struct DeferredPassData {
   std::vector<graph::TextureHandle> inputs;
   graph::TextureHandle color;
   graph::TextureHandle scene_color;  // over_scene_color: the version read
+  graph::BufferHandle lights, light_grid;  // SceneLights, when the frame has published it
   std::uint32_t framebuffer = 0;
 };
 
@@ -105,6 +107,8 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
   const FramebufferCache* framebuffers = &ctx.framebuffers;
   const CameraBlock camera = ctx.camera;
   const PointLightsBlock lights = ctx.lights;
+  // Every light of the frame, for module shaders that include lights.glsl (light_records.hpp).
+  const SceneLights* scene_lights = graph.blackboard().find<SceneLights>();
 
   const auto& data = graph.add_pass<DeferredPassData>(
       name_,
@@ -126,6 +130,10 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
           out.format = output_format_;
           d.color = b.write(b.create_texture(output_name_, out), graph::TextureUsage::color_target);
         }
+        if (scene_lights != nullptr) {
+          d.lights = b.read(scene_lights->lights, graph::BufferUsage::storage_read);
+          d.light_grid = b.read(scene_lights->grid, graph::BufferUsage::storage_read);
+        }
         d.framebuffer = ctx.framebuffers.request({d.color});
       },
       [pipeline, gbuffer_sampler, framebuffers, camera, lights, samplers, block_bytes, compose](
@@ -137,6 +145,11 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
         cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         cl.push_uniforms(BRUME_UBO_PASS, std::span<const std::byte>(block_bytes));
         bind_gbuffer(cl, res, d.gbuffer, gbuffer_sampler);
+        if (d.lights.valid()) {
+          cl.bind_storage_buffer(BRUME_SSBO_LIGHTS, buffer_of(res.buffer(d.lights)), 0, 0, rhi::StorageAccess::read_only);
+          cl.bind_storage_buffer(BRUME_SSBO_LIGHT_GRID, buffer_of(res.buffer(d.light_grid)), 0, 0,
+                                 rhi::StorageAccess::read_only);
+        }
         if (d.scene_color.valid())
           cl.bind_texture(BRUME_TEX_SCENE_COLOR, texture_of(res.texture(d.scene_color)), gbuffer_sampler);
         for (std::size_t i = 0; i < d.inputs.size(); ++i)

@@ -6,6 +6,7 @@
 // fragment stage, its inputs and its block. Bindings the fragment stage sees:
 //   BRUME_UBO_CAMERA, BRUME_UBO_LIGHTS   this frame's CameraBlock / PointLightsBlock
 //   BRUME_UBO_PASS                       the module's block (a std140 mirror, trivially copyable)
+//   BRUME_SSBO_LIGHTS, BRUME_SSBO_LIGHT_GRID  SceneLights: every light and the tile lists (lights.glsl)
 //   BRUME_TEX_GBUFFER_*                  the G-buffer (gbuffer_inputs.glsl), nearest sampler
 //   BRUME_TEX_MODULE_FIRST + i           inputs[i] with the sampler given for it
 //   BRUME_TEX_SCENE_COLOR                the current SceneColor (compose = over_scene_color only)
