@@ -13,6 +13,9 @@
 #if defined(BRUME_REFERENCE_WITH_DIFFUSION)
 #include "brume/clouds/diffusion_reference.hpp"
 #endif
+#if defined(BRUME_REFERENCE_WITH_LIGHT_VOLUME)
+#include "light_volume_reference.hpp"
+#endif
 
 namespace {
 
@@ -26,6 +29,9 @@ constexpr Technique kTechniques[] = {
     {"airlight", "analytic airlight (Hong et al. 2007) on a JSON file of rays", brume::airlight::run_airlight_reference},
 #if defined(BRUME_REFERENCE_WITH_DIFFUSION)
     {"diffusion", "the clouds' diffusion solver on one problem", brume::clouds::run_diffusion_reference},
+#endif
+#if defined(BRUME_REFERENCE_WITH_LIGHT_VOLUME)
+    {"light-volume", "in-scatter over lit intervals of rays (polygonal light volumes) on a JSON file", brume::light_volumes::run_light_volume_reference},
 #endif
 };
 

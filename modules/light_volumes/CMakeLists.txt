@@ -1,0 +1,23 @@
+# brume_light_volumes: technique 2 (polygonal light volumes, Billeter et al. 2010), its CPU reference:
+# in-scatter over lit intervals, lit intervals from a shadow-map face, a brute-force march.
+# It links brume_airlight for the exact-HG airlight along a ray (airlight_exact.hpp) and its
+# parameter checks (airlight_params.hpp): math only, never the airlight RenderModule.
+brume_add_library(brume_light_volumes
+  SOURCES src/lit_interval.cpp src/sun_special_function.cpp src/lit_inscatter.cpp src/directional_inscatter.cpp
+    src/shadow_face.cpp src/light_volume_mesh.cpp src/shadow_march.cpp
+  DEPS brume_airlight brume_render brume_math brume_base)
+
+# The light-volume subcommand of brume-reference (the dispatcher is tools/reference).
+add_library(brume_light_volumes_reference STATIC tools/light_volume_reference.cpp)
+target_include_directories(brume_light_volumes_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(brume_light_volumes_reference PUBLIC brume_light_volumes nlohmann_json::nlohmann_json)
+brume_set_warnings(brume_light_volumes_reference)
+brume_apply_sanitizers(brume_light_volumes_reference)
+
+if(BRUME_BUILD_TESTS)
+  # Every case of lit_intervals.json through the tool, 0.5% relative (1e-9 absolute for tiny values).
+  add_test(NAME light_volumes/brume-reference/cpu COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_output.py --tool $<TARGET_FILE:brume-reference>
+    --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/lit_intervals.json --rel 5e-3 --abs 1e-9 -- --path cpu)
+  set_tests_properties(light_volumes/brume-reference/cpu PROPERTIES LABELS null)
+endif()

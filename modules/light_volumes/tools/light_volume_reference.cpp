@@ -1,0 +1,173 @@
+// The light-volume subcommand of brume-reference: in-scatter over given lit intervals, printed as {"cases": [{"La": ...}, ...]}.
+//
+//   brume-reference light-volume CASES.json [--path cpu]
+// cases: objects with s (light position, the viewer at the origin), v (view direction, normalised
+// here), kt, I0, g and lit (a list of [a, b], b a number or "inf") — the format of
+// tests/data/reference/lit_intervals.json. --path cpu: point_inscatter in double (Sun et al.'s F
+// for g = 0, brume_airlight's exact-HG quadrature otherwise). Bad input exits 2 with a message
+// naming the file, case and field; nothing is printed on stdout then.
+#include "light_volume_reference.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "brume/light_volumes/light_volumes_error.hpp"
+#include "brume/light_volumes/lit_inscatter.hpp"
+
+namespace brume::light_volumes {
+namespace {
+
+constexpr const char* kUsage = "usage: light-volume CASES.json [--path cpu]\n";
+
+struct Options {
+  std::string file;
+  std::string path = "cpu";
+};
+
+Result<Options> parse_args(std::span<const std::string_view> args) {
+  if (args.empty() || args[0].starts_with("--"))
+    return make_error(LightVolumesErrc::tool_usage, "{}", "no CASES.json given");
+  Options o;
+  o.file = std::string(args[0]);
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string a(args[i]);
+    if (i + 1 >= args.size()) return make_error(LightVolumesErrc::tool_usage, "option {} needs a value", a);
+    const std::string v(args[++i]);
+    if (a == "--path") {
+      if (v != "cpu")
+        return make_error(LightVolumesErrc::tool_usage, "--path: '{}' is not available (only cpu is built)", v);
+      o.path = v;
+    } else {
+      return make_error(LightVolumesErrc::tool_usage, "unknown option {}", a);
+    }
+  }
+  return o;
+}
+
+struct Case {
+  PointLightRay ray;
+  double g = 0.0;
+  std::vector<LitInterval> lit;
+};
+
+Result<double> number(const nlohmann::json& v, const std::string& where, bool allow_inf) {
+  if (allow_inf && v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
+  if (!v.is_number()) return make_error(LightVolumesErrc::tool_input, "{} = {} is not a number", where, v.dump());
+  return v.get<double>();
+}
+
+Result<glm::dvec3> vec3_field(const nlohmann::json& c, const char* name, const std::string& where) {
+  if (!c.contains(name)) return make_error(LightVolumesErrc::tool_input, "{}: field {} is missing", where, name);
+  const auto& v = c.at(name);
+  if (!v.is_array() || v.size() != 3)
+    return make_error(LightVolumesErrc::tool_input, "{}: field {} = {} is not a list of 3 numbers", where, name, v.dump());
+  glm::dvec3 out{};
+  for (int i = 0; i < 3; ++i) {
+    auto x = number(v.at(static_cast<std::size_t>(i)), fmt::format("{}: {}[{}]", where, name, i), false);
+    BRUME_TRY(x);
+    if (!std::isfinite(*x)) return make_error(LightVolumesErrc::tool_input, "{}: {}[{}] = {} is not finite", where, name, i, *x);
+    out[i] = *x;
+  }
+  return out;
+}
+
+Result<double> number_field(const nlohmann::json& c, const char* name, const std::string& where) {
+  if (!c.contains(name)) return make_error(LightVolumesErrc::tool_input, "{}: field {} is missing", where, name);
+  return number(c.at(name), fmt::format("{}: field {}", where, name), false);
+}
+
+Result<Case> load_case(const nlohmann::json& c, const std::string& where) {
+  if (!c.is_object()) return make_error(LightVolumesErrc::tool_input, "{}: not an object", where);
+  Case k;
+  auto s = vec3_field(c, "s", where);
+  auto v = vec3_field(c, "v", where);
+  auto kt = number_field(c, "kt", where);
+  auto i0 = number_field(c, "I0", where);
+  auto g = number_field(c, "g", where);
+  BRUME_TRY(s);
+  BRUME_TRY(v);
+  BRUME_TRY(kt);
+  BRUME_TRY(i0);
+  BRUME_TRY(g);
+  const double len = glm::length(*v);
+  if (!(len > 0.0)) return make_error(LightVolumesErrc::tool_input, "{}: field v is the zero vector", where);
+  k.ray = PointLightRay{glm::dvec3(0.0), *v / len, *s, *kt, *i0};
+  k.g = *g;
+  BRUME_TRY(validate_point_light_ray(k.ray, exact_hg(k.g), where));
+  if (!c.contains("lit") || !c.at("lit").is_array())
+    return make_error(LightVolumesErrc::tool_input, "{}: field lit is missing or not a list", where);
+  std::size_t i = 0;
+  for (const auto& l : c.at("lit")) {
+    const std::string w = fmt::format("{}: lit[{}]", where, i++);
+    if (!l.is_array() || l.size() != 2)
+      return make_error(LightVolumesErrc::tool_input, "{} = {} is not [a, b]", w, l.dump());
+    auto a = number(l.at(0), w + "[0]", false);
+    auto b = number(l.at(1), w + "[1]", true);
+    BRUME_TRY(a);
+    BRUME_TRY(b);
+    k.lit.push_back({*a, *b});
+  }
+  BRUME_TRY(validate_lit_intervals(k.lit, where));
+  return k;
+}
+
+Result<std::vector<Case>> load_cases(const Options& o) {
+  std::ifstream in(o.file);
+  if (!in) return make_error(LightVolumesErrc::tool_input, "{}: cannot open", o.file);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    return make_error(LightVolumesErrc::tool_input, "{}: not valid JSON: {}", o.file, e.what());
+  }
+  if (!j.is_object() || !j.contains("cases") || !j.at("cases").is_array())
+    return make_error(LightVolumesErrc::tool_input, "{}: no \"cases\" array", o.file);
+  std::vector<Case> out;
+  std::size_t i = 0;
+  for (const auto& c : j.at("cases")) {
+    auto k = load_case(c, fmt::format("{}: cases[{}]", o.file, i++));
+    BRUME_TRY(k);
+    out.push_back(std::move(*k));
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_light_volume_reference(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    out << kUsage;
+    return 0;
+  }
+  auto opt = parse_args(args);
+  if (!opt.ok()) {
+    err << "brume-reference light-volume: " << opt.error().message << "\n" << kUsage;
+    return 2;
+  }
+  auto cases = load_cases(*opt);
+  if (!cases.ok()) {
+    err << "brume-reference light-volume: " << cases.error().message << "\n";
+    return 2;
+  }
+  nlohmann::json j;
+  j["cases"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < cases->size(); ++i) {
+    const Case& c = (*cases)[i];
+    const double la = point_inscatter(c.ray, exact_hg(c.g), c.lit);
+    if (!std::isfinite(la)) {
+      err << "brume-reference light-volume: " << opt->file << ": cases[" << i << "]: La = " << la
+          << " (the light lies on a lit interval, or the quadrature did not converge)\n";
+      return 1;
+    }
+    j["cases"].push_back({{"La", la}});
+  }
+  out << j.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace brume::light_volumes

@@ -1,0 +1,6 @@
+# Unit tests of brume_light_volumes: the reference file, brute-force integrals along the ray, closed-form
+# frusta and shadows against the light-volume mesh, the ray march's convergence.
+brume_add_test_suite(brume_light_volumes_tests
+  SOURCES lit_interval_test.cpp lit_inscatter_test.cpp directional_inscatter_test.cpp light_volume_mesh_test.cpp
+    shadow_march_test.cpp
+  DEPS brume_light_volumes)
