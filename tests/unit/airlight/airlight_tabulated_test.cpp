@@ -169,7 +169,7 @@ TEST_CASE("A ray length too large for a float is an infinite ray on the float pa
     }
 }
 
-TEST_CASE("Exact-HG tables over random rays for g across (-1, 1), negative included", "[null]") {
+TEST_CASE("Exact-HG tables over random rays for g across (-1, 1), negative included", "[null][slow]") {
   // Sampler (the README's error map, brume-airlight-table-error h): dsv log-uniform in [0.05, 50] m,
   // γ uniform in [0, π], κt log-uniform in [1e-3, 2] /m, D = ∞ with probability 1/3 else
   // log-uniform in [0.01, 100] m; every third ray has κt·h forced below 0.05, where G changes like
