@@ -49,8 +49,8 @@ inline const FloorCase kFloorCases[] = {
 };
 
 // `extra_lights` more point lights on a ring 8..20 m ahead, 1..3 m up (frames with more lights than one
-// uniform block held).
-inline scene::SceneData floor_scene(int extra_lights = 0) {
+// uniform block held); `sky`: a bright Sky component (the core draws it where nothing was drawn).
+inline scene::SceneData floor_scene(int extra_lights = 0, bool sky = false) {
   scene::SceneData s;
   scene::Material m;
   m.name = "floor";
@@ -88,6 +88,7 @@ inline scene::SceneData floor_scene(int extra_lights = 0) {
   cam.camera = 0;
   s.nodes.push_back(cam);
   s.media.push_back(scene::ParticipatingMedium{});
+  if (sky) s.sky = scene::Sky{{0.4f, 0.6f, 1.0f}, {1.0f, 1.0f, 1.0f}};
   return s;
 }
 
@@ -96,8 +97,8 @@ class FloorFrame {
  public:
   static constexpr glm::dvec3 kEye{0.0, 2.0, 0.0};
 
-  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs, int extra_lights = 0)
-      : device_(device), scene_(floor_scene(extra_lights)) {
+  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs, int extra_lights = 0, bool sky = false)
+      : device_(device), scene_(floor_scene(extra_lights, sky)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());

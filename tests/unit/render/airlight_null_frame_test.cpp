@@ -190,3 +190,30 @@ TEST_CASE("Lights beyond the core's media cull radius add at most the stated cut
   WARN("media cull: " << cut << " lights cut, " << kept << " kept; largest cut in-scatter " << worst_ratio
                       << " x the cutoff");
 }
+
+TEST_CASE("The sky is a surface at infinite distance: through the medium only La remains there", "[null]") {
+  // The core draws the Sky's radiance where nothing was drawn; airlight-resolve attenuates it by
+  // T = e^{-kt * inf} = 0 (kt > 0 in every channel), so sky pixels are exactly the frame without a
+  // Sky (La to infinity), while floor pixels change (the Sky's ambient term lights the floor).
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::FloorFrame plain(*device, jobs);
+  test::FloorFrame with_sky(*device, jobs, 0, true);
+  const test::FloorCase& c = test::kFloorCases[1];
+  const std::vector<float> a = plain.render(c);
+  const std::vector<float> b = with_sky.render(c);
+  REQUIRE(a.size() == b.size());
+  std::size_t sky = 0, floor_changed = 0;
+  for (std::uint32_t y = 0; y < test::kFloorH; ++y)
+    for (std::uint32_t x = 0; x < test::kFloorW; ++x) {
+      const std::size_t i = (std::size_t{y} * test::kFloorW + x) * 4;
+      if (!plain.pixel(x, y).hit) {
+        ++sky;
+        for (std::size_t ch = 0; ch < 3; ++ch) CHECK(b[i + ch] == a[i + ch]);
+      } else if (b[i] > a[i] * 1.001f) {
+        ++floor_changed;
+      }
+    }
+  CHECK(sky > test::kFloorW * test::kFloorH / 4);
+  CHECK(floor_changed > test::kFloorW * test::kFloorH / 4);
+}
