@@ -19,5 +19,8 @@ if(BRUME_BUILD_TESTS)
   add_test(NAME light_volumes/brume-reference/cpu COMMAND ${Python3_EXECUTABLE}
     ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_output.py --tool $<TARGET_FILE:brume-reference>
     --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/lit_intervals.json --rel 5e-3 --abs 1e-9 -- --path cpu)
-  set_tests_properties(light_volumes/brume-reference/cpu PROPERTIES LABELS null)
+  # Bad input exits 2 naming the file, case and field, with nothing on stdout; a light on a lit interval exits 1.
+  add_test(NAME light_volumes/brume-reference/bad-input COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_errors.py --tool $<TARGET_FILE:brume-reference>)
+  set_tests_properties(light_volumes/brume-reference/cpu light_volumes/brume-reference/bad-input PROPERTIES LABELS null)
 endif()
