@@ -96,6 +96,22 @@ float practical_split(float near_m, float far_m, std::uint32_t i, std::uint32_t 
   return lambda * log_split + (1.0f - lambda) * uniform_split;
 }
 
+bool outside_clip_volume(const glm::mat4& view_proj, const WorldBounds& box) {
+  if (box.empty()) return true;
+  std::array<glm::vec4, 8> c{};
+  for (int i = 0; i < 8; ++i)
+    c[static_cast<std::size_t>(i)] = view_proj * glm::vec4((i & 1) != 0 ? box.max.x : box.min.x,
+                                                          (i & 2) != 0 ? box.max.y : box.min.y,
+                                                          (i & 4) != 0 ? box.max.z : box.min.z, 1.0f);
+  for (int axis = 0; axis < 3; ++axis)
+    for (const float side : {-1.0f, 1.0f}) {
+      bool all_out = true;
+      for (const glm::vec4& p : c) all_out = all_out && side * p[axis] > p.w;
+      if (all_out) return true;
+    }
+  return false;
+}
+
 std::array<glm::vec3, 8> frustum_slice_corners(const CameraView& camera, float near_m, float far_m) {
   const float aspect = camera.height > 0 ? static_cast<float>(camera.width) / static_cast<float>(camera.height) : 1.0f;
   const float ty = std::tan(0.5f * camera.vertical_fov_rad), tx = ty * aspect;

@@ -24,6 +24,7 @@ struct ShadowDraw {
 
 struct ShadowFace {
   ShadowFaceBlock block;
+  std::vector<std::uint32_t> draws;  // indices into the pass's draws whose bounds reach the face
   rhi::Viewport viewport;  // the face's tile
   bool clear = false;      // the first face drawn into its layer this frame clears the layer
   std::uint32_t framebuffer = 0;
@@ -229,13 +230,18 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
                       layout.records.size(), layout.layers, device_.capabilities().max_array_layers);
 
   std::vector<ShadowDraw> draws;
+  std::vector<WorldBounds> draw_bounds;  // world bounds of each draw's mesh
   const auto& meshes = scene_->meshes();
   for (std::size_t i = 0; i < view.draws.size(); ++i) {
     const std::uint32_t mi = view.draws.mesh[i];
     if (mi >= meshes.size()) continue;
+    WorldBounds b;
+    if (mi < mesh_bounds_.size()) b.add_transformed(mesh_bounds_[mi], view.draws.world[i]);
     for (const GpuPrimitive& p : meshes[mi].primitives)
-      if (casts_shadow(p.material))
+      if (casts_shadow(p.material)) {
         draws.push_back({ShadowDrawBlock{view.draws.world[i]}, p.vertices, p.indices, p.index_count});
+        draw_bounds.push_back(b);
+      }
   }
 
   std::vector<std::byte> record_bytes(layout.records.size() * sizeof(ShadowRecord));
@@ -280,6 +286,9 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
               face.clear = !layer_cleared[tile.layer];
               layer_cleared[tile.layer] = true;
               face.framebuffer = framebuffers.request_layers({}, {d.depth, tile.layer});
+              // Each face draws only what can reach it (a cube's six faces share the draws).
+              for (std::uint32_t k = 0; k < draws.size(); ++k)
+                if (!outside_clip_volume(r.view_proj[f], draw_bounds[k])) face.draws.push_back(k);
               d.faces.push_back(face);
             }
           }
@@ -297,7 +306,8 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
             cl.begin_render_pass(rp);
             cl.bind_pipeline(pipeline);
             cl.push_uniforms(BRUME_UBO_PASS, face.block);
-            for (const ShadowDraw& dr : draws) {
+            for (const std::uint32_t k : face.draws) {
+              const ShadowDraw& dr = draws[k];
               cl.push_uniforms(BRUME_UBO_DRAW, dr.block);
               cl.bind_vertex_buffer(0, dr.vertices);
               cl.bind_index_buffer(dr.indices, rhi::IndexType::uint32);

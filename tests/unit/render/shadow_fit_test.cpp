@@ -252,3 +252,17 @@ TEST_CASE("world bounds of a transformed box hold its eight transformed corners"
   e.add_transformed(WorldBounds{}, m);
   CHECK(e.empty());
 }
+
+TEST_CASE("a box outside one plane of a face's clip volume is skipped; one reaching into it is not",
+          "[null][shadow][fit]") {
+  // A spot face looking down -y from 10 m with a 30-degree half-angle, depth 0.1 .. 20 m.
+  const PerspectiveShadow s = spot_shadow({0, 10, 0}, {0, -1, 0}, std::cos(0.5236f), 0.1f, 20.0f, 256);
+  const glm::mat4& vp = s.view_proj[0];
+  CHECK_FALSE(outside_clip_volume(vp, box({-1, 0, -1}, {1, 1, 1})));      // under the light
+  CHECK(outside_clip_volume(vp, box({30, 0, -1}, {32, 1, 1})));            // far to the side
+  CHECK(outside_clip_volume(vp, box({-1, 11, -1}, {1, 12, 1})));           // behind the light
+  CHECK(outside_clip_volume(vp, box({-1, -15, -1}, {1, -12, 1})));         // beyond the far plane
+  CHECK_FALSE(outside_clip_volume(vp, box({5, 0, -1}, {30, 1, 1})));      // straddling the side plane
+  CHECK_FALSE(outside_clip_volume(vp, box({-50, -1, -50}, {50, 0, 50})));  // the ground under everything
+  CHECK(outside_clip_volume(vp, WorldBounds{}));                            // nothing
+}

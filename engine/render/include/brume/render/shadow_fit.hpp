@@ -74,6 +74,11 @@ struct CascadeShadow {
 [[nodiscard]] CascadeShadow directional_cascades(const CameraView& camera, glm::vec3 direction, const WorldBounds& scene,
                                                  std::uint32_t resolution, std::uint32_t count, float lambda);
 
+// True when the box lies entirely outside one plane of the clip volume of `view_proj` (GL clip
+// space: -w <= x, y, z <= w): no part of it can be drawn, so a shadow face skips it. Conservative:
+// a box that misses the volume only across a corner may still count as inside.
+[[nodiscard]] bool outside_clip_volume(const glm::mat4& view_proj, const WorldBounds& box);
+
 // The eight world-space corners of the camera's frustum between view depths near_m and far_m.
 [[nodiscard]] std::array<glm::vec3, 8> frustum_slice_corners(const CameraView& camera, float near_m, float far_m);
 
