@@ -23,6 +23,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform LightingBlock {
   vec4 u_extinction;   // xyz kt (1/m); w = 1: attenuate light between light and surface
   vec4 u_sky_zenith;   // rgb W/(m^2 sr); w = 1 when the scene has a Sky
   vec4 u_sky_horizon;  // rgb W/(m^2 sr)
+  ivec4 u_lighting_flags;  // x = 1: ShadowMaps bound (some light has a map)
 };
 
 layout(location = 0) in vec2 v_uv;
@@ -79,14 +80,17 @@ void main() {
       float t = clamp((cd - light.cone_cull.x) / max(light.cone_cull.y - light.cone_cull.x, 1e-3), 0.0, 1.0);
       e *= t * t;
     }
-    e *= brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
+    // The lookup only in frames with maps, on a uniform: llvmpipe runs the inlined lookup's body
+    // past its early return otherwise (the pass took 7x as long without any map, measured).
+    if (u_lighting_flags.x != 0) e *= brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
     vec3 att = u_extinction.w > 0.5 ? exp(-u_extinction.xyz * (d2 * inv_d)) : vec3(1.0);
     color += light.intensity_shadow.rgb * att * e * phong(l, n, r, kd, ks_n);
   }
   for (int i = brume_first_directional(); i < u_light_counts.x; ++i) {
     BrumeLight light = u_lights[i];
     vec3 l = -light.direction_type.xyz;
-    float e = brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
+    float e = 1.0;
+    if (u_lighting_flags.x != 0) e = brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
     color += light.intensity_shadow.rgb * e * phong(l, n, r, kd, ks_n);
   }
   o_color = vec4(color, 1.0);

@@ -149,14 +149,15 @@ rhi::CpuFragmentKernel lighting_fragment() {
         const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
         e *= t * t;
       }
-      e *= shadow(b, light, p, n);
+      if (block.flags.x != 0) e *= shadow(b, light, p, n);
       const glm::vec3 att = block.extinction.w > 0.5f ? exp3(-glm::vec3(block.extinction) * (d2 * inv_d)) : glm::vec3(1.0f);
       color += glm::vec3(light.intensity_shadow) * att * e * phong(l, n, r, kd, ks_n);
     }
     for (int k = lights.first_directional(); k < lights.total(); ++k) {
       const LightRecord light = lights.light(k);
       const glm::vec3 l = -glm::vec3(light.direction_type);
-      const float e = shadow(b, light, p, n);
+      float e = 1.0f;
+      if (block.flags.x != 0) e = shadow(b, light, p, n);
       color += glm::vec3(light.intensity_shadow) * e * phong(l, n, r, kd, ks_n);
     }
     out.colors[0] = {color.x, color.y, color.z, 1.0f};

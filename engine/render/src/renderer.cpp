@@ -278,6 +278,7 @@ void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camer
   block.extinction = glm::vec4(view.medium.medium.extinction_per_m, attenuate ? 1.0f : 0.0f);
   block.sky_zenith = glm::vec4(view.sky.zenith_radiance_w_per_m2_sr, view.sky.present ? 1.0f : 0.0f);
   block.sky_horizon = glm::vec4(view.sky.horizon_radiance_w_per_m2_sr, 0.0f);
+  block.flags = glm::ivec4(shadows != nullptr ? 1 : 0, 0, 0, 0);
   const auto pipeline = lighting_.pipeline;
   const auto sampler = nearest_clamp_;
   const auto compare = shadow_compare_;

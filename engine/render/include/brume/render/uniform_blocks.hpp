@@ -38,8 +38,9 @@ struct LightingBlock {
   glm::vec4 extinction;   // xyz kt (1/m); w = 1: attenuate light between light and surface (medium + media module)
   glm::vec4 sky_zenith;   // rgb W/(m^2 sr); w = 1 when the scene has a Sky
   glm::vec4 sky_horizon;  // rgb W/(m^2 sr)
+  glm::ivec4 flags;       // x = 1: ShadowMaps bound (some light has a map)
 };
-static_assert(sizeof(LightingBlock) == 48, "LightingBlock must match std140 in lighting.frag");
+static_assert(sizeof(LightingBlock) == 64, "LightingBlock must match std140 in lighting.frag");
 
 struct TonemapBlock {
   glm::vec4 params;  // x = exposure (multiplier), y = 1 for the ACES curve else Reinhard
