@@ -81,7 +81,10 @@ Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const
   BRUME_TRY(validate(s));
   const auto t0 = std::chrono::steady_clock::now();
   const jobs::ParallelFor parallel = jobs ? jobs::ParallelFor(*jobs) : jobs::ParallelFor();
-  auto incident = compute_incident_radiance(m, l, s.incident, parallel);
+  IncidentRadianceSettings incident_settings = s.incident;
+  incident_settings.progress = nullptr;
+  if (s.progress) incident_settings.progress = [&s](double f) { s.progress("incident", f); };
+  auto incident = compute_incident_radiance(m, l, incident_settings, parallel);
   if (!incident.ok()) return incident.error();
   const double incident_ms = ms_since(t0);
   auto bake = bake_cloud_from_incident(m, std::move(incident.value()), s, jobs);
@@ -112,11 +115,15 @@ Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadianc
   }
   bake.i0.assign(m.voxel_count(), 0.0f);
   bake.flux.assign(m.voxel_count(), glm::vec3(0.0f));
-  if (!any) return bake;
+  if (!any) {
+    if (s.progress) s.progress("solve", 1.0);
+    return bake;
+  }
   const DiffusionSystem system = assemble_cloud_diffusion(in);
   bake.timings.assemble_ms = ms_since(t0);
 
   t0 = std::chrono::steady_clock::now();
+  if (s.progress) s.progress("solve", 0.0);
   auto solved = solve_diffusion(system, s.solver, jobs);
   if (!solved.ok()) return solved.error();
   bake.timings.solve_ms = ms_since(t0);
@@ -128,6 +135,7 @@ Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadianc
                       solved->residual(), solved->iterations, s.solver.solve.tolerance);
   for (std::size_t i = 0; i < m.voxel_count(); ++i) bake.i0[i] = bake.dense[i] ? static_cast<float>(solved->phi[i]) : 0.0f;
   bake.flux = diffuse_flux(m, in, solved->phi, bake.dense);
+  if (s.progress) s.progress("solve", 1.0);
   return bake;
 }
 

@@ -164,6 +164,7 @@ Result<std::vector<IncidentRadiance>> compute_incident_radiance_channels(const C
         for (std::size_t i = 0; i < n; ++i) sun_transmittance[i] = static_cast<float>(T[i]);
       }
     }
+    if (s.progress) s.progress(static_cast<double>(first + count) / static_cast<double>(lights.size()));
   }
   const double scale = m.albedo / (4.0 * std::numbers::pi);
   for (std::size_t c = 0; c < nc; ++c) {

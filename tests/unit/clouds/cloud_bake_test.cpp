@@ -14,6 +14,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -150,4 +153,29 @@ TEST_CASE("Bake: bad settings are refused by name", "[null]") {
   auto r2 = bake_cloud(m, light, s);
   REQUIRE_FALSE(r2.ok());
   CHECK_THAT(r2.error().message, Catch::Contains("residual"));
+}
+
+TEST_CASE("Bake: progress reports the incident walk, then the solve, never going back, ending at 1", "[null]") {
+  CloudMedium m;
+  m.size = {6, 5, 4};
+  m.spacing_m = glm::dvec3(1.0);
+  m.extinction.assign(m.voxel_count(), 0.8f);
+  CloudLighting light;
+  light.sun_travel = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
+  light.sun_irradiance = 1.0;
+  light.sky_zenith = 0.1;
+  light.sky_horizon = 0.1;  // sun + all 96 bins: 97 directions, 13 batches of 8
+  std::vector<std::pair<std::string, double>> calls;
+  CloudBakeSettings s;
+  s.progress = [&](std::string_view stage, double f) { calls.emplace_back(std::string(stage), f); };
+  auto bake = bake_cloud(m, light, s);
+  REQUIRE(bake.ok());
+  REQUIRE(calls.size() == 13 + 2);
+  for (std::size_t i = 0; i < 13; ++i) {
+    CHECK(calls[i].first == "incident");
+    CHECK(calls[i].second > (i == 0 ? 0.0 : calls[i - 1].second));
+  }
+  CHECK(calls[12].second == 1.0);
+  CHECK(calls[13] == std::pair<std::string, double>{"solve", 0.0});
+  CHECK(calls[14] == std::pair<std::string, double>{"solve", 1.0});
 }

@@ -28,6 +28,12 @@ CloudMedium uniform_box(std::array<std::uint32_t, 3> size, double h, double kapp
   return m;
 }
 
+IncidentRadianceSettings with_rays(double rays_per_voxel) {
+  IncidentRadianceSettings s;
+  s.rays_per_voxel = rays_per_voxel;
+  return s;
+}
+
 // The voxel average over a voxel of height h, top at depth d below the lit face, of
 // e^{-kappa depth / mu}: e^{-kappa d / mu} (1 - e^{-kappa h / mu}) / (kappa h / mu).
 double slab_voxel_average(double kappa, double d, double h, double mu) {
@@ -65,7 +71,7 @@ TEST_CASE("Incident radiance: an oblique sun in a wide slab converges to the sla
   const glm::dvec3 travel(sin_theta * 0.8, -mu, sin_theta * 0.6);
   double previous = 1.0;
   for (const double rays : {2.0, 4.0, 8.0}) {
-    const auto T = voxel_transmittance(m, travel, IncidentRadianceSettings{rays});
+    const auto T = voxel_transmittance(m, travel, with_rays(rays));
     double worst = 0.0;
     for (std::uint32_t y = 0; y < m.size[1]; ++y) {
       const double d = (m.size[1] - 1 - y) * h;
@@ -98,7 +104,7 @@ TEST_CASE("Incident radiance: Q0 over a cloud equals the albedo times the power 
   CloudLighting light;
   light.sun_travel = travel;
   light.sun_irradiance = 2.5;
-  auto r = compute_incident_radiance(m, light, IncidentRadianceSettings{4.0});
+  auto r = compute_incident_radiance(m, light, with_rays(4.0));
   REQUIRE(r.ok());
   double source = 0.0;
   for (std::size_t i = 0; i < m.voxel_count(); ++i) source += r->q0[i];  // voxel volume 1 m^3
@@ -194,8 +200,8 @@ TEST_CASE("Incident radiance: bad input is refused by name", "[null]") {
     REQUIRE_FALSE(r.ok());
     return r.error().message;
   };
-  CHECK_THAT(message(m, light, {1.0}), Catch::Contains("rays_per_voxel"));
-  CHECK_THAT(message(m, light, {std::nan("")}), Catch::Contains("rays_per_voxel"));
+  CHECK_THAT(message(m, light, with_rays(1.0)), Catch::Contains("rays_per_voxel"));
+  CHECK_THAT(message(m, light, with_rays(std::nan(""))), Catch::Contains("rays_per_voxel"));
   CloudMedium bad = m;
   bad.extinction[3] = -1.0f;
   CHECK_THAT(message(bad, light, {}), Catch::Contains("extinction[3]"));

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -28,6 +30,10 @@ struct CloudBakeSettings {
   // degrades (README, "The cloudscape solve").
   double empty_optical_depth = 0.1;
   DiffusionSolverSettings solver = default_solver();
+  // Called on the calling thread as the bake advances: ("incident", fraction of directions walked),
+  // then ("solve", 0) once the system is assembled and ("solve", 1) when I0 and J are done. The
+  // fraction never decreases within a stage. Empty: none. (incident.progress is replaced.)
+  std::function<void(std::string_view stage, double fraction)> progress;
 
   static DiffusionSolverSettings default_solver() {
     DiffusionSolverSettings s;

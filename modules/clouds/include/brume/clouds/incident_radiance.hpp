@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct IncidentRadianceSettings {
   // Rays per smallest voxel edge. Above sqrt(2) every voxel is crossed by at least one ray (a
   // voxel's shadow on the ray plane contains a disk of half its smallest edge).
   double rays_per_voxel = 2.0;
+  // Called on the calling thread after each batch of directions with the fraction walked (0, 1];
+  // empty: none.
+  std::function<void(double fraction)> progress;
 };
 
 struct IncidentRadiance {
