@@ -10,17 +10,29 @@ brume_add_library(brume_light_volumes
 # The light-volume subcommand of brume-reference (the dispatcher is tools/reference).
 add_library(brume_light_volumes_reference STATIC tools/light_volume_reference.cpp)
 target_include_directories(brume_light_volumes_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
-target_link_libraries(brume_light_volumes_reference PUBLIC brume_light_volumes nlohmann_json::nlohmann_json)
+# --path tables|null|gl evaluate F through the airlight module's exact-HG table and airlight_eval.comp.
+target_link_libraries(brume_light_volumes_reference PUBLIC brume_light_volumes brume_airlight_eval brume_reference_kit
+  brume_jobs nlohmann_json::nlohmann_json)
 brume_set_warnings(brume_light_volumes_reference)
 brume_apply_sanitizers(brume_light_volumes_reference)
 
 if(BRUME_BUILD_TESTS)
-  # Every case of lit_intervals.json through the tool, 0.5% relative (1e-9 absolute for tiny values).
-  add_test(NAME light_volumes/brume-reference/cpu COMMAND ${Python3_EXECUTABLE}
-    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_output.py --tool $<TARGET_FILE:brume-reference>
-    --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/lit_intervals.json --rel 5e-3 --abs 1e-9 -- --path cpu)
+  # Every case of lit_intervals.json through the tool, 0.5% relative (1e-9 absolute for tiny values):
+  # cpu (double), tables (airlight's float exact-HG table on the CPU), null (airlight_eval.comp's CPU
+  # twin), gl (the GLSL on a headless context).
+  set(_lv_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_output.py
+    --tool $<TARGET_FILE:brume-reference> --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/lit_intervals.json
+    --rel 5e-3 --abs 1e-9)
+  foreach(p cpu tables null)
+    add_test(NAME light_volumes/brume-reference/${p} COMMAND ${_lv_check} -- --path ${p})
+    set_tests_properties(light_volumes/brume-reference/${p} PROPERTIES LABELS null)
+  endforeach()
+  if(TARGET brume_rhi_gl)
+    add_test(NAME light_volumes/brume-reference/gl COMMAND ${_lv_check} -- --path gl)
+    set_tests_properties(light_volumes/brume-reference/gl PROPERTIES LABELS gl)
+  endif()
   # Bad input exits 2 naming the file, case and field, with nothing on stdout; a light on a lit interval exits 1.
   add_test(NAME light_volumes/brume-reference/bad-input COMMAND ${Python3_EXECUTABLE}
     ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_errors.py --tool $<TARGET_FILE:brume-reference>)
-  set_tests_properties(light_volumes/brume-reference/cpu light_volumes/brume-reference/bad-input PROPERTIES LABELS null)
+  set_tests_properties(light_volumes/brume-reference/bad-input PROPERTIES LABELS null)
 endif()

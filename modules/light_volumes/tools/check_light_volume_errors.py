@@ -50,7 +50,7 @@ with tempfile.TemporaryDirectory() as d:
             failures += 1
             print(f"{name}: rc {run.returncode}, stdout {run.stdout!r}, stderr {run.stderr!r} (want rc 2, '{needle}')")
     for args, want in ([[os.path.join(d, "missing.json")], "cannot open"], [[], "no CASES.json"],
-                       [["x.json", "--path", "gl"], "--path"], [["x.json", "--bogus", "1"], "unknown option"]):
+                       [["x.json", "--path", "vulkan"], "--path"], [["x.json", "--bogus", "1"], "unknown option"]):
         run = subprocess.run([a.tool, "light-volume"] + args, capture_output=True, text=True)
         if not (run.returncode == 2 and run.stdout == "" and want in run.stderr):
             failures += 1
