@@ -318,3 +318,91 @@ TEST_CASE("sky ambient: kd times the cosine-weighted sky integral, against quadr
   // rgba16f storage plus the quadrature's error (~1e-5) and the rgba16f normal (~1e-3 in angle).
   CHECK(worst < 3e-3);
 }
+
+namespace {
+
+// Takes part in the media stage and adds nothing: the renderer then counts a media module as
+// running, and surfaces get light attenuated between light and surface.
+class MediaStandIn final : public render::RenderModule {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "media-stand-in"; }
+  Status init(render::ModuleContext&) override { return {}; }
+  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::media); }
+  Status add_passes(graph::FrameGraph&, const render::FrameView&, render::ModuleContext&, render::Stage) override {
+    return {};
+  }
+};
+
+// The floor frame lit by one point, one spot and one directional light in a medium, with or
+// without a media module; SceneColor and the G-buffer read back as in render_light_frame.
+test::LightFrameImages render_in_medium(rhi::Device& device, jobs::JobSystem& jobs, bool media_module, glm::vec3 kt) {
+  scene::SceneData s = test::light_floor_scene(30.0f, {0.0, 8.0, 6.0}, {0.0, 0.0, -2.0});
+  test::add_light(s, scene::PointLight{glm::vec3(6.0f), 0.0f, {}}, {-2.0f, 1.5f, -2.0f});
+  test::add_light(s, scene::SpotLight{glm::vec3(20.0f), 0.0f, 0.4f, 0.8f, {}}, {3.0f, 3.0f, -4.0f});
+  test::add_light(s, scene::DirectionalLight{glm::vec3(2.0f), 0.0f, {}}, {0.0f, 5.0f, 0.0f}, {0.3, -1.0, 0.2});
+  scene::ParticipatingMedium m;
+  m.extinction_per_m = kt;
+  m.albedo = glm::vec3(0.5f);
+  s.media.push_back(m);
+  render::GpuScene gpu;
+  REQUIRE(gpu.upload(device, s).ok());
+  ecs::Registry registry;
+  auto inst = render::spawn_scene(s, registry);
+  REQUIRE(inst.ok());
+  render::RendererDesc desc;
+  desc.width = test::kLightW;
+  desc.height = test::kLightH;
+  auto r = render::Renderer::create(device, jobs, gpu, desc);
+  REQUIRE(r.ok());
+  if (media_module) REQUIRE((*r)->add_module(std::make_unique<MediaStandIn>()).ok());
+  test::LightFrameImages f;
+  REQUIRE(render::update_world_transforms(registry).ok());
+  REQUIRE(render::extract_frame(registry, {inst->camera, desc.width, desc.height, 0, 0.0}, f.view).ok());
+  REQUIRE((*r)->render(registry, f.view).ok());
+  REQUIRE(f.view.medium.present);
+  const auto* color = (*r)->graph().blackboard().find<render::SceneColor>();
+  const auto* gb = (*r)->graph().blackboard().find<render::SceneGBuffer>();
+  const std::size_t n = std::size_t{desc.width} * desc.height;
+  f.color = test::read_floats(device, **r, color->color, n * 4);
+  f.normal = test::read_floats(device, **r, gb->normal, n * 4);
+  f.albedo = test::read_floats(device, **r, gb->albedo, n * 4);
+  f.specular = test::read_floats(device, **r, gb->specular, n * 4);
+  f.depth = test::read_floats(device, **r, gb->depth, n);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("in a medium that a media module draws, point and spot light reach surfaces attenuated by e^(-kt d); the sun is not",
+          "[null]") {
+  NullRig rig;
+  const glm::vec3 kt(0.1f, 0.25f, 0.05f);
+  for (const bool media_module : {true, false}) {
+    const test::LightFrameImages f = render_in_medium(*rig.device, rig.jobs, media_module, kt);
+    const std::uint32_t w = f.view.camera.width, h = f.view.camera.height;
+    double worst = 0.0;
+    int checked = 0;
+    for (std::uint32_t y = 0; y < h; y += 2)
+      for (std::uint32_t x = 0; x < w; x += 2) {
+        const std::size_t i = std::size_t{y} * w + x;
+        if (!drawn(f, i)) continue;
+        std::vector<glm::dvec3> each;
+        (void)test::pixel_reference(f, x, y, &each);
+        REQUIRE(each.size() == 3);  // point, spot, sun
+        const glm::dvec3 p = test::pixel_world(f.view, x, y, f.depth[i]);
+        const double d_point = glm::length(glm::dvec3(f.view.point_lights.position_m[0]) - p);
+        const double d_spot = glm::length(glm::dvec3(f.view.spot_lights.position_m[0]) - p);
+        for (int ch = 0; ch < 3; ++ch) {
+          // Without a media module nothing draws the medium, so the frame stays clear air.
+          const double t_point = media_module ? std::exp(-double(kt[ch]) * d_point) : 1.0;
+          const double t_spot = media_module ? std::exp(-double(kt[ch]) * d_spot) : 1.0;
+          const double ref = each[0][ch] * t_point + each[1][ch] * t_spot + each[2][ch];
+          worst = std::max(worst, std::abs(f.color[4 * i + static_cast<std::size_t>(ch)] - ref) / std::max(ref, 1e-3));
+        }
+        ++checked;
+      }
+    INFO((media_module ? "with" : "without") << " a media module: worst relative " << worst << " over " << checked);
+    REQUIRE(checked > 1000);
+    CHECK(worst < 2e-3);
+  }
+}
