@@ -84,3 +84,65 @@ TEST_CASE("render::spot_shadow's face: unoccluded, a ray's lit interval is the r
   }
   CHECK(hits > 30);
 }
+
+TEST_CASE("A point light's six unoccluded cube faces: each point of the far cube lies in exactly its face's volume", "[null]") {
+  // render::cube_shadow's faces are 90-degree pyramids to a far plane `far` m along ±x, ±y, ±z: together
+  // the cube |p − light|_inf <= far. Each mesh covers its texel centres' square, so a point belongs to
+  // the face of its major axis unless it lies in the half-texel seam band at a face border
+  // (ndc beyond 1 − 1/r), where it belongs to none. Points off the band by 1e-6 are skipped.
+  const glm::vec3 light(0.5f, 1.5f, -2.0f);
+  const std::uint32_t r = 16;
+  const float far = 6.0f;
+  const auto cube = brume::render::cube_shadow(light, 0.05f, far, r);
+  std::vector<LightVolumeMesh> meshes;
+  std::vector<ShadowFace> faces;
+  for (std::size_t f = 0; f < 6; ++f) {
+    auto face = make_shadow_face(cube.view_proj[f], r, std::vector<float>(r * r, 1.0f), false, glm::dvec3(light), "cube");
+    REQUIRE(face.ok());
+    meshes.push_back(build_light_volume_mesh(*face));
+    faces.push_back(std::move(*face));
+  }
+  brume::math::Rng rng(6);
+  const double band = 1.0 - 1.0 / r;
+  int in_face = 0, in_seam = 0;
+  for (int i = 0; i < 60; ++i) {
+    const glm::dvec3 eye = glm::dvec3(light) + glm::dvec3(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
+    const glm::dvec3 d = glm::normalize(glm::dvec3(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)));
+    std::vector<std::vector<LitInterval>> lit;
+    for (const LightVolumeMesh& m : meshes) lit.push_back(lit_intervals(m, eye, d));
+    for (int k = 0; k < 2000; ++k) {
+      const double x = 15.0 * (k + 0.5) / 2000.0;
+      const glm::dvec3 p = eye + x * d, q = p - glm::dvec3(light);
+      const glm::dvec3 aq = glm::abs(q);
+      const double major = std::max({aq.x, aq.y, aq.z});
+      if (std::abs(major - far) < 1e-6) continue;
+      int members = 0, member = -1;
+      for (int f = 0; f < 6; ++f)
+        for (const LitInterval& l : lit[static_cast<std::size_t>(f)])
+          if (x > l.a && x < l.b) {
+            ++members;
+            member = f;
+          }
+      if (major > far) {
+        if (members != 0) FAIL("ray " << i << " x " << x << ": outside the far cube but in face " << member);
+        continue;
+      }
+      // The major axis picks the face (+X -X +Y -Y +Z -Z); the face's own ndc says whether p is in the seam band.
+      const int axis = aq.x >= aq.y && aq.x >= aq.z ? 0 : (aq.y >= aq.z ? 1 : 2);
+      const int face = 2 * axis + (q[axis] < 0.0 ? 1 : 0);
+      const glm::dvec4 c = face_coordinates(faces[static_cast<std::size_t>(face)], p);
+      const double nx = 2.0 * c.x / r - 1.0, ny = 2.0 * c.y / r - 1.0;
+      const double edge = std::max(std::abs(nx), std::abs(ny));
+      if (std::abs(edge - band) < 1e-6) continue;
+      if (edge < band) {
+        if (members != 1 || member != face) FAIL("ray " << i << " x " << x << ": face " << face << ", in " << members << " volumes");
+        ++in_face;
+      } else {
+        if (members != 0) FAIL("ray " << i << " x " << x << ": in the seam band but in face " << member);
+        ++in_seam;
+      }
+    }
+  }
+  CHECK(in_face > 20000);
+  CHECK(in_seam > 100);
+}
