@@ -1,0 +1,66 @@
+// LpvPropagator: the frame's propagation kernel (float, SoA, CPU), ping-pong grids plus an
+// accumulation grid.
+//
+// Grids g_0 (what was injected), g_1, ..., g_S; g_k = P(g_{k-1}), where P gathers into each cell,
+// from each of its 6 axial neighbours n, M_side * (medium factors of n) * c(n). The accumulation
+// grid holds sum_{k = skip .. S} g_k (skip = 2 by default, as the paper: the first grids are still
+// concentrated at the injection cells and flicker). Every cell is computed by the same sequence of
+// float operations whatever the chunking, so the result is bit-identical for every thread count.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "brume/base/error.hpp"
+#include "brume/jobs/parallel_for.hpp"
+#include "brume/sslpv/lpv_grid.hpp"
+#include "brume/sslpv/lpv_medium.hpp"
+
+namespace brume::sslpv {
+
+struct PropagationSettings {
+  std::uint32_t skip = 2;  // the first grids g_0 .. g_{skip-1} are not accumulated
+};
+
+// The nonzero entries of one side's matrix, by the symmetry of the setting: with a the band-1
+// index along the side's axis and b, c the two others,
+//   dst0 += m00 s0 + m0a sa,  dsta += ma0 s0 + maa sa,  dstb += mbb sb,  dstc += mbb sc.
+struct SideTransfer {
+  int axis_index = 0;  // a: 3 for x, 1 for y, 2 for z
+  float m00 = 0, m0a = 0, ma0 = 0, maa = 0, mbb = 0;
+};
+
+class LpvPropagator {
+ public:
+  // The medium fixes the grid's dims. Fails on a matrix entry the sparse kernel would drop that is
+  // not zero to 1e-12 (it never is: a guard on the symmetry the kernel relies on).
+  [[nodiscard]] static Result<LpvPropagator> create(LpvMedium medium, PropagationSettings settings = {});
+
+  [[nodiscard]] GridDims dims() const { return medium_.dims(); }
+  // g_0: write the injected coefficients here, then call reset_steps() (or construct fresh).
+  [[nodiscard]] LpvGrid& current() { return grids_[cur_]; }
+  [[nodiscard]] const LpvGrid& current() const { return grids_[cur_]; }
+  [[nodiscard]] const LpvGrid& accumulated() const { return accum_; }
+  [[nodiscard]] std::uint32_t steps_done() const { return steps_; }
+  [[nodiscard]] const std::array<SideTransfer, 6>& transfers() const { return sides_; }
+
+  // Clears the accumulation and starts counting at g_0 = current() (accumulating it if skip == 0).
+  void reset_steps();
+  // One step P; parallel over z-slices through pf (serial when pf has no scheduler).
+  void step(const jobs::ParallelFor& pf = {});
+  void run(std::uint32_t steps, const jobs::ParallelFor& pf = {});
+
+ private:
+  LpvPropagator() = default;
+  void accumulate(const LpvGrid& g);
+
+  LpvMedium medium_;
+  PropagationSettings settings_{};
+  std::array<SideTransfer, 6> sides_{};
+  std::array<LpvGrid, 2> grids_;
+  LpvGrid accum_;
+  int cur_ = 0;
+  std::uint32_t steps_ = 0;
+};
+
+}  // namespace brume::sslpv
