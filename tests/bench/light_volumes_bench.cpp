@@ -4,6 +4,11 @@
 // occluders (R = 256 .. 2048). light_volumes/cpu/inscatter: one ray's La from its lit intervals
 // (already found; the GPU finds them by rasterising the mesh) at g = 0.5, exact HG.
 // light_volumes/cpu/raymarch/N: the same ray marched against the nearest-texel map with N samples.
+// light_volumes/cpu/matched_march/R: calibration on an R x R map, not a timing of its own. Over 256 rays across the
+// cone, the reference is the nearest-texel march at 65536 samples (the shadow map as the lighting
+// reads it); the counters are the light volumes' mean relative error against it (lv_err, the mesh's
+// texel-scale edges) and the smallest power-of-two N whose march has a mean error at or below it
+// (matched_samples); the loop times that march per ray.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -31,7 +36,7 @@ ShadowFace random_face(std::uint32_t r) {
   const glm::vec3 pos(0.0f, 3.0f, 0.0f), dir(0.05f, -1.0f, 0.1f);
   const glm::mat4 vp = glm::perspective(2.0f * std::atan(0.7f), 1.0f, 0.05f, 14.0f) *
                        glm::lookAt(pos, pos + glm::normalize(dir), glm::vec3(0, 1, 0));
-  brume::math::Rng rng(r);
+  brume::math::Rng rng(7);  // the same occluders (in fractions of the map) at every resolution
   std::vector<float> depth(std::size_t{r} * r, 1.0f);
   for (int q = 0; q < 12; ++q) {
     const auto x0 = static_cast<std::uint32_t>(rng.uniform(0.0, r * 0.9)), y0 = static_cast<std::uint32_t>(rng.uniform(0.0, r * 0.9));
@@ -90,5 +95,55 @@ void BM_raymarch(benchmark::State& state) {
 }
 BENCHMARK(BM_raymarch)->Name("light_volumes/cpu/raymarch")->Arg(32)->Arg(128)->Arg(400)->Arg(4096)
     ->Unit(benchmark::kMicrosecond);
+
+struct Calibration {
+  std::vector<PointLightRay> rays;
+  double lv_err = 0.0;
+  int matched = 0;
+};
+
+Calibration calibrate(std::uint32_t res) {
+  Calibration out;
+  Setup s = setup();
+  s.face = random_face(res);
+  const LightVolumeMesh mesh = build_light_volume_mesh(s.face);
+  brume::math::Rng rng(256);
+  std::vector<double> ref, lv;
+  while (out.rays.size() < 256) {
+    PointLightRay r = s.ray;
+    r.eye = glm::dvec3(rng.uniform(-9.0, -6.0), rng.uniform(-5.0, 2.0), rng.uniform(-3.0, 3.0));
+    r.dir = glm::normalize(glm::dvec3(0.0, rng.uniform(-5.0, 0.0), rng.uniform(-1.0, 1.0)) - r.eye);
+    const double want = march_point_inscatter(r, exact_hg(0.5), s.face, ShadowReading::kTexel, 25.0, 65536);
+    if (!(want > 0.0)) continue;
+    out.rays.push_back(r);
+    ref.push_back(want);
+    lv.push_back(point_inscatter(r, exact_hg(0.5), lit_intervals(mesh, r.eye, r.dir, 25.0)));
+  }
+  for (std::size_t i = 0; i < ref.size(); ++i) out.lv_err += std::abs(lv[i] - ref[i]) / ref[i] / static_cast<double>(ref.size());
+  for (int n = 8; n <= 65536 && out.matched == 0; n *= 2) {
+    double err = 0.0;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      err += std::abs(march_point_inscatter(out.rays[i], exact_hg(0.5), s.face, ShadowReading::kTexel, 25.0, n) - ref[i]) /
+             ref[i] / static_cast<double>(ref.size());
+    if (err <= out.lv_err) out.matched = n;
+  }
+  return out;
+}
+
+void BM_matched_march(benchmark::State& state) {
+  const auto res = static_cast<std::uint32_t>(state.range(0));
+  const Calibration c = calibrate(res);
+  Setup s = setup();
+  s.face = random_face(res);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        march_point_inscatter(c.rays[i], exact_hg(0.5), s.face, ShadowReading::kTexel, 25.0, c.matched));
+    i = (i + 1) % c.rays.size();
+  }
+  state.counters["lv_err"] = c.lv_err;
+  state.counters["matched_samples"] = c.matched;
+}
+BENCHMARK(BM_matched_march)->Name("light_volumes/cpu/matched_march")->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
