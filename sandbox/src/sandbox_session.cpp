@@ -46,11 +46,6 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(
   BRUME_TRY(catalog);
   s->parameters_ = std::move(catalog).value();
   BRUME_TRY(s->parameters_.apply(o.sets));
-  std::size_t point = 0, other = 0;
-  for (const auto& l : s->scene_.lights) (std::holds_alternative<scene::PointLight>(l.value) ? point : other) += 1;
-  if (other > 0)
-    BRUME_LOG_WARN("scene '{}': {} spot/directional light(s) are not lit yet (only point lights are); {} point light(s)",
-                   o.scene, other, point);
   return s;
 }
 

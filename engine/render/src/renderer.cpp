@@ -66,6 +66,7 @@ Renderer::~Renderer() {
   modules_.clear();
   graph_.reset();  // returns the pooled transients through the backend first
   framebuffers_.reset();
+  shadows_.reset();
   backend_.reset();
   (void)device_.destroy(gbuffer_pipeline_);
   (void)device_.destroy(gbuffer_wire_pipeline_);
@@ -95,6 +96,11 @@ Status Renderer::init_core() {
   backend_ = std::make_unique<RhiFrameBackend>(device_);
   graph_ = std::make_unique<graph::FrameGraph>(*backend_);
   framebuffers_ = std::make_unique<FramebufferCache>(device_);
+  auto shadows = ShadowPasses::create(device_, scene_);
+  BRUME_TRY(shadows);
+  shadows_ = std::move(*shadows);
+  if (Status s = shadows_->set_max_resolution(desc_.max_shadow_resolution); !s)
+    return s.error().with_context("RendererDesc.max_shadow_resolution");
 
   auto lin = device_.create_sampler({.name = "linear-clamp"});
   BRUME_TRY(lin);
@@ -365,6 +371,7 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   lights.count = glm::ivec4(static_cast<int>(n), 0, 0, 0);
 
   add_gbuffer_pass(view, camera);
+  BRUME_TRY(shadows_->add(*graph_, view, *framebuffers_));
 
   bool media_active = false;
   for (const auto& m : modules_)

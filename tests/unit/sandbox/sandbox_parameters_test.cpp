@@ -82,7 +82,7 @@ TEST_CASE("A module switch removes the module's passes from the frame and stops 
   f.render(0);
   auto passes = f.executed_passes();
   CHECK_FALSE(contains(passes, "airlight-resolve"));
-  CHECK(contains(passes, "scene-lighting"));  // clear-air lighting stands in for the fog
+  CHECK(contains(passes, "scene-lighting"));  // clear-air lighting: no fog on the surfaces
   CHECK(f.probe->frames_seen == 0);
   CHECK_FALSE(f.session->renderer().module_enabled("airlight"));
 
@@ -91,7 +91,8 @@ TEST_CASE("A module switch removes the module's passes from the frame and stops 
   f.render(1);
   passes = f.executed_passes();
   CHECK(contains(passes, "airlight-resolve"));
-  CHECK_FALSE(contains(passes, "scene-lighting"));
+  CHECK(contains(passes, "airlight-surface"));
+  CHECK(contains(passes, "scene-lighting"));  // the direct light the fog attenuates
   CHECK(f.probe->frames_seen == 1);
 }
 

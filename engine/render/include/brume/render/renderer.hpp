@@ -22,6 +22,7 @@
 #include "brume/render/light_cull.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/shadow_passes.hpp"
 
 namespace brume::render {
 
@@ -32,6 +33,9 @@ struct RendererDesc {
   bool aces = true;                 // filmic curve; false = Reinhard
   bool parallel_recording = true;   // record independent passes on the job system
   LightCullDesc light_cull{};       // the cutoffs of the light tiles (light_cull.hpp)
+  // Caps every shadow map's resolution (a power of two in [64, 4096]); a null device rasterises the
+  // maps on the CPU, where the cost grows with the texel count (docs/render/shadows.md).
+  std::uint32_t max_shadow_resolution = 4096;
 };
 
 class Renderer {
@@ -85,6 +89,7 @@ class Renderer {
   std::unique_ptr<RhiFrameBackend> backend_;
   std::unique_ptr<graph::FrameGraph> graph_;
   std::unique_ptr<FramebufferCache> framebuffers_;
+  std::unique_ptr<ShadowPasses> shadows_;
 
   struct ModuleSlot {
     std::unique_ptr<RenderModule> module;
