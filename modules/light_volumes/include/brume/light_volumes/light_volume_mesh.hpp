@@ -9,6 +9,8 @@
 // mesh's signed volume), so a ray's crossings alternate entry / exit.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <limits>
 #include <vector>
