@@ -6,6 +6,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "brume/math/constants.hpp"
+
 namespace brume::light_volumes {
 namespace {
 
@@ -67,6 +69,19 @@ LightVolumeMesh build_light_volume_mesh(const ShadowFace& face) {
   return m;
 }
 
+double winding_number(const LightVolumeMesh& mesh, glm::dvec3 p) {
+  // Σ of each triangle's signed solid angle seen from p (Van Oosterom & Strackee) over 4π.
+  double sum = 0.0;
+  for (const Tri& t : mesh.triangles) {
+    const glm::dvec3 a = mesh.vertices[t[0]] - p, b = mesh.vertices[t[1]] - p, c = mesh.vertices[t[2]] - p;
+    const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
+    const double num = glm::dot(a, glm::cross(b, c));
+    const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
+    sum += 2.0 * std::atan2(num, den);
+  }
+  return sum * math::kInvFourPi;
+}
+
 double enclosed_volume(const LightVolumeMesh& mesh) {
   if (mesh.vertices.empty()) return 0.0;
   const glm::dvec3 o = mesh.vertices[0];  // any origin; relative coordinates keep the digits
@@ -101,17 +116,21 @@ std::vector<LitInterval> lit_intervals(const LightVolumeMesh& mesh, glm::dvec3 e
     // det = dot(e1, dir x e2) = −dot(dir, e1 x e2): det < 0 means dir along the outward normal.
     hits.push_back({x, det < 0.0});
   }
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.x < b.x || (a.x == b.x && a.exit < b.exit); });
-  std::vector<Hit> kept;
-  for (const Hit& h : hits)
-    if (kept.empty() || kept.back().exit != h.exit) kept.push_back(h);
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.x < b.x; });
+  // Inside count along the ray: the eye's winding number, +1 per entry, −1 per exit. A crossing of
+  // the same kind as the one before at the same distance (to rounding) is the ray through an edge
+  // two triangles share: counted once. Entry and exit at one distance (a volume of no thickness,
+  // where the stored depth is the near plane) cancel in either order.
+  int count = winding_number(mesh, eye) > 0.5 ? 1 : 0;
   std::vector<LitInterval> lit;
-  bool inside = !kept.empty() && kept.front().exit;
   double start = 0.0;
-  for (const Hit& h : kept) {
-    if (h.exit && inside) lit.push_back({start, h.x});
-    if (!h.exit) start = h.x;
-    inside = !h.exit;
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    const Hit& h = hits[k];
+    if (k > 0 && hits[k - 1].exit == h.exit && h.x - hits[k - 1].x <= 1e-9 * (1.0 + h.x)) continue;
+    const int before = count;
+    count += h.exit ? -1 : 1;
+    if (before <= 0 && count > 0) start = h.x;
+    if (before > 0 && count <= 0 && h.x > start) lit.push_back({start, h.x});
   }
   return clip_lit_intervals(lit, length);
 }

@@ -203,3 +203,46 @@ TEST_CASE("Bad shadow faces are rejected naming the texel or field", "[null]") {
   // A light that is not the face's centre of projection.
   CHECK(make_shadow_face(s.vp, kRes, depth, false, s.light + glm::dvec3(1.0, 0.0, 0.0), "f").error().code == code);
 }
+
+TEST_CASE("Degenerate faces: r = 2 is its frustum; depth 0 everywhere leaves only the apex side of the near plane", "[null]") {
+  // r = 2: two surface triangles and four sides, still the frustum of its (two) texel centres.
+  const FaceSetup s = spot_setup();
+  auto f2 = make_shadow_face(s.vp, 2, std::vector<float>(4, 1.0f), false, s.light, "r2");
+  REQUIRE(f2.ok());
+  const LightVolumeMesh m2 = build_light_volume_mesh(*f2);
+  CHECK(m2.triangles.size() == 2 + 4);
+  const auto planes = clip_box_planes(s.vp, centre_ndc(0, 2), centre_ndc(1, 2), centre_ndc(0, 2), centre_ndc(1, 2),
+                                      -kInf, 1.0);
+  brume::math::Rng rng(2);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    glm::dvec3 eye, dir;
+    random_ray(rng, s, eye, dir);
+    const Span want = clip_to_planes(planes, eye, dir);
+    const auto got = lit_intervals(m2, eye, dir);
+    if (want.empty()) {
+      CHECK(got.empty());
+      continue;
+    }
+    REQUIRE(got.size() == 1);
+    CHECK(std::abs(got[0].a - want.lo) <= 1e-9 / want.lo_cos);
+    CHECK(std::abs(got[0].b - want.hi) <= 1e-9 / want.hi_cos);
+    ++hits;
+  }
+  CHECK(hits > 10);
+  // Everything occluded at the near plane: a perspective volume is the pyramid from the light to the
+  // near plane (0.05 m), an orthographic one has no thickness. Rays a metre off the light see nothing.
+  const std::vector<float> zero(kRes * kRes, 0.0f);
+  for (const FaceSetup& z : {spot_setup(), ortho_setup()}) {
+    const LightVolumeMesh mesh = build_light_volume_mesh(face_of(z, zero));
+    brume::math::Rng r2(3);
+    for (int i = 0; i < 100; ++i) {
+      const glm::dvec3 eye = z.light + z.forward * r2.uniform(1.0, 10.0) + glm::dvec3(0.0, 0.0, r2.uniform(-3.0, 3.0));
+      const glm::dvec3 dir = glm::normalize(glm::dvec3(r2.uniform(-1.0, 1.0), r2.uniform(-1.0, 1.0), r2.uniform(-1.0, 1.0)));
+      const auto lit = lit_intervals(mesh, eye, dir);
+      const double len = lit_length(lit, kInf);
+      // A ray may still cross the 5 cm pyramid (spot) or graze the flat box (ortho): at most its size.
+      CHECK(len <= (z.ortho ? 1e-9 : 0.2));
+    }
+  }
+}

@@ -30,10 +30,15 @@ struct LightVolumeMesh {
 // Volume enclosed (m³; > 0 for a well-formed mesh).
 [[nodiscard]] double enclosed_volume(const LightVolumeMesh& mesh);
 
+// The mesh's winding number about p: 1 inside, 0 outside (½ on the surface), from the triangles'
+// signed solid angles — robust where faces coincide.
+[[nodiscard]] double winding_number(const LightVolumeMesh& mesh, glm::dvec3 p);
+
 // The ray eye + x dir (dir unit), x in [0, length], against the mesh: every crossing with x > 0,
-// sorted, entries and exits alternating (a second crossing of the same kind in a row is the ray
-// through an edge two triangles share, counted once); inside at the eye when the first crossing
-// is an exit. Lit intervals are the stretches inside, cut to [0, length].
+// sorted; the inside count starts at the eye's winding number (the eye inside a volume) and moves
+// by +1 per entry, −1 per exit (two crossings of one kind at one distance — the ray through an
+// edge two triangles share — count once). Lit intervals are the stretches where it is positive,
+// cut to [0, length].
 [[nodiscard]] std::vector<LitInterval> lit_intervals(const LightVolumeMesh& mesh, glm::dvec3 eye, glm::dvec3 dir,
                                                      double length = std::numeric_limits<double>::infinity());
 
