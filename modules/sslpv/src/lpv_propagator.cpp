@@ -39,31 +39,18 @@ Result<SideTransfer> sparse_side(const Mat4& m, int side) {
 }
 
 struct RowPointers {
-  const float* __restrict c[4];
-  const float* __restrict f0;
-  const float* __restrict f1;
-  float* __restrict d[4];
-  float* __restrict acc[4];
+  const float* c[4];
+  const float* f0;
+  const float* f1;
+  float* d[4];
+  float* acc[4];
 };
 
-// Adds one side's transfer from the neighbours at `off` to a row of n destination cells. A is the
-// band-1 slot along the side's axis; B and C the other two.
-template <int A>
-inline void gather_side(const RowPointers& p, std::ptrdiff_t off, const SideTransfer& t, std::size_t n,
-                        std::size_t base) {
-  constexpr int B = A == 1 ? 2 : 1;
-  constexpr int C = A == 3 ? 2 : 3;
+// One side's transfer into a row of n destination cells, the sources' pointers already offset.
+inline void side_row(const float* c0, const float* ca, const float* cb, const float* cc, const float* f0,
+                     const float* f1, float* __restrict d0, float* __restrict da, float* __restrict db,
+                     float* __restrict dc, SideTransfer t, std::size_t n) {
   const float m00 = t.m00, m0a = t.m0a, ma0 = t.ma0, maa = t.maa, mbb = t.mbb;
-  const float* __restrict c0 = p.c[0] + base + off;
-  const float* __restrict ca = p.c[A] + base + off;
-  const float* __restrict cb = p.c[B] + base + off;
-  const float* __restrict cc = p.c[C] + base + off;
-  const float* __restrict f0 = p.f0 + base + off;
-  const float* __restrict f1 = p.f1 + base + off;
-  float* __restrict d0 = p.d[0] + base;
-  float* __restrict da = p.d[A] + base;
-  float* __restrict db = p.d[B] + base;
-  float* __restrict dc = p.d[C] + base;
   for (std::size_t x = 0; x < n; ++x) {
     const float s0 = c0[x] * f0[x];
     const float sa = ca[x] * f1[x];
@@ -72,6 +59,18 @@ inline void gather_side(const RowPointers& p, std::ptrdiff_t off, const SideTran
     db[x] += mbb * (cb[x] * f1[x]);
     dc[x] += mbb * (cc[x] * f1[x]);
   }
+}
+
+// Adds one side's transfer from the neighbours at `off`. A is the band-1 slot along the side's
+// axis; B and C the other two.
+template <int A>
+inline void gather_side(const RowPointers& p, std::ptrdiff_t off, const SideTransfer& t, std::size_t n,
+                        std::size_t base) {
+  constexpr int B = A == 1 ? 2 : 1;
+  constexpr int C = A == 3 ? 2 : 3;
+  const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(base) + off;
+  side_row(p.c[0] + s, p.c[A] + s, p.c[B] + s, p.c[C] + s, p.f0 + s, p.f1 + s, p.d[0] + base, p.d[A] + base,
+           p.d[B] + base, p.d[C] + base, t, n);
 }
 
 }  // namespace
