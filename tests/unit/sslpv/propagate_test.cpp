@@ -149,11 +149,22 @@ TEST_CASE("Interior light keeps its flux to float rounding while it has not reac
   LpvPropagator p = make({33, 33, 33}, {0.0, 0.0, 0.0});
   p.current().at(0, 16, 16, 16) = 1.0f;
   p.current().at(3, 16, 16, 16) = 0.4f;  // a beam toward +x
+  // The net flux vector (band 1 summed over the grid) only shrinks, by r = sum_s M_s[3][3] per step
+  // (the c00 -> c11 entries of the +-x sides cancel): the scheme's inherent loss of direction.
+  double r = 0.0;
+  for (const Mat4& m : propagation_matrices()) r += m[3][3];
   double worst = 0.0;
   // After k steps light sits at most k cells from the source: 16 steps stay inside.
-  for (int s = 0; s < 16; ++s) {
+  for (int s = 1; s <= 16; ++s) {
     p.step();
     worst = std::fmax(worst, std::fabs(p.current().sum_c0() - 1.0));
+    double c11 = 0.0;
+    for (std::uint32_t z = 0; z < 33; ++z)
+      for (std::uint32_t y = 0; y < 33; ++y)
+        for (std::uint32_t x = 0; x < 33; ++x) c11 += static_cast<double>(p.current().at(3, x, y, z));
+    // Absolute: the sum cancels +-0.037 c00 terms of order 1/s^2 in float.
+    INFO("step " << s);
+    CHECK(std::fabs(c11 - 0.4 * std::pow(r, s)) < 2e-6);
   }
   CHECK(worst < 1e-5);
 }

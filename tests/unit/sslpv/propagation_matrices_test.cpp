@@ -109,3 +109,20 @@ TEST_CASE("The face rule has converged: order 24 and order 64 agree to 1e-14", "
       for (int c = 0; c < 4; ++c) CHECK(std::fabs(a[r][c] - b[r][c]) < 1e-14);
   }
 }
+
+TEST_CASE("Per step the band-1 total keeps 2 M11_11 + 4 M10_10 = 0.4026 of itself (closed forms of the reference)",
+          "[null]") {
+  const auto cf = brume::test::load_reference("lpv_propagation.json").at("closed_forms");
+  const double expected = 2.0 * cf.at("M11_11").get<double>() + 4.0 * cf.at("M10_10").get<double>();
+  const auto& ms = propagation_matrices();
+  for (int a = 1; a < 4; ++a) {
+    double s = 0.0, from_c00 = 0.0;
+    for (const Mat4& m : ms) {
+      s += m[a][a];
+      from_c00 += m[a][0];
+    }
+    CHECK(s == Approx(expected).epsilon(1e-12));
+    CHECK(std::fabs(from_c00) < 1e-14);
+  }
+  CHECK(expected == Approx(0.402632).epsilon(1e-5));
+}
