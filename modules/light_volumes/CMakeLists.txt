@@ -23,13 +23,21 @@ if(BRUME_BUILD_TESTS)
   set(_lv_check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_light_volume_output.py
     --tool $<TARGET_FILE:brume-reference> --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/lit_intervals.json
     --rel 5e-3 --abs 1e-9)
+  # And each float path against cpu on 240 seeded random rays, g from -0.5 to 0.9, at the same 0.5%.
+  set(_lv_agree ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_paths_agree.py
+    --tool $<TARGET_FILE:brume-reference> --rel 5e-3)
   foreach(p cpu tables null)
     add_test(NAME light_volumes/brume-reference/${p} COMMAND ${_lv_check} -- --path ${p})
     set_tests_properties(light_volumes/brume-reference/${p} PROPERTIES LABELS null)
   endforeach()
+  foreach(p tables null)
+    add_test(NAME light_volumes/brume-reference/${p}-vs-cpu COMMAND ${_lv_agree} --path ${p})
+    set_tests_properties(light_volumes/brume-reference/${p}-vs-cpu PROPERTIES LABELS null)
+  endforeach()
   if(TARGET brume_rhi_gl)
     add_test(NAME light_volumes/brume-reference/gl COMMAND ${_lv_check} -- --path gl)
-    set_tests_properties(light_volumes/brume-reference/gl PROPERTIES LABELS gl)
+    add_test(NAME light_volumes/brume-reference/gl-vs-cpu COMMAND ${_lv_agree} --path gl)
+    set_tests_properties(light_volumes/brume-reference/gl light_volumes/brume-reference/gl-vs-cpu PROPERTIES LABELS gl)
   endif()
   # Bad input exits 2 naming the file, case and field, with nothing on stdout; a light on a lit interval exits 1.
   add_test(NAME light_volumes/brume-reference/bad-input COMMAND ${Python3_EXECUTABLE}
