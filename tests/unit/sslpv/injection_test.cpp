@@ -164,3 +164,23 @@ TEST_CASE("Bad injection input fails naming the texel and leaves the grid untouc
         std::string::npos);
   CHECK(g.sum_c0() == 0.0);
 }
+
+TEST_CASE("Degenerate texels: at the light, on the grid's far faces, at grazing incidence", "[null]") {
+  LpvGrid g({2, 2, 2});
+  const Dir3 light{0.5, 0.5, 0.5};
+  const std::vector<RsmTexel> texels = {
+      {{0.5, 0.5, 0.5}, {0, 1, 0}, 1.0},  // at the light: no direction to arrive from
+      {{2.0, 0.5, 0.5}, {0, 1, 0}, 1.0},  // x = 2 is past the last cell [1, 2)
+      {{0.0, 0.0, 0.0}, {0, 0, 1}, 1.0},  // the grid's first corner is inside
+      {{1.5, 0.5, 0.5}, {0, 1, 0}, 1.0},  // light arrives exactly along the tangent plane
+  };
+  const auto st = inject_point_light(g, {{0, 0, 0}, 1.0}, light, 1.5, texels);
+  REQUIRE(st.ok());
+  CHECK(st->outside_grid == 1);
+  CHECK(st->facing_away == 2);
+  CHECK(st->injected == 1);
+  // The corner texel sees the light at cos_i = 0.5 / |(0.5, 0.5, 0.5)|: flux T Phi lands in cell (0, 0, 0).
+  const double ci = 0.5 / std::sqrt(0.75);
+  CHECK(2.0 * std::sqrt(kPi) * static_cast<double>(g.at(0, 0, 0, 0)) ==
+        Approx(fresnel_transmittance(ci, 1.5)).epsilon(1e-6));
+}
