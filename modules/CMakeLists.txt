@@ -10,7 +10,7 @@ endforeach()
 # the render layer for tools and tests that only need the physics.
 if(TARGET brume_airlight AND TARGET brume_render)
   brume_add_library(brume_airlight_passes
-    SOURCES airlight/src/airlight_module.cpp airlight/src/airlight_lit_pass.cpp airlight/src/airlight_resolve_kernel.cpp
+    SOURCES airlight/src/airlight_module.cpp airlight/src/airlight_resolve_kernel.cpp
     DEPS brume_airlight brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
     HEADER brume/airlight/airlight_passes_shaders.hpp

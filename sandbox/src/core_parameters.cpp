@@ -80,7 +80,7 @@ Result<int> parse_int(std::string_view value) {
 std::unique_ptr<BoundParameters> make_view_parameters(SandboxSettings& settings) {
   std::vector<BoundParameter> e;
   e.push_back(bound_number({"view.exposure", Kind::number, 1e-3, 1e6, {},
-                            "multiplier of scene radiance (W/(sr m^2)) before tone mapping"},
+                            "multiplier of scene radiance (W/(sr m^2)) before tone mapping; each procedural scene opens at its own"},
                            [&settings] { return &settings.exposure; }));
   e.push_back(bound_boolean({"view.wireframe", Kind::boolean, 0, 0, {}, "draw the G-buffer as lines (debug view)"},
                             [&settings] { return &settings.wireframe; }));

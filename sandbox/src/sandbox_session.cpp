@@ -21,6 +21,7 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(
   auto s = std::unique_ptr<SandboxSession>(new SandboxSession());
   s->options_ = o;
   s->device_ = &device;
+  if (const auto e = default_exposure(o.scene)) s->settings_.exposure = *e;
   auto scene_data = load_scene(o.scene, 1);
   BRUME_TRY(scene_data);
   s->scene_ = std::move(scene_data).value();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <optional>
 
 #include "brume/assets/gltf_loader.hpp"
 #include "brume/scene/atrium.hpp"
@@ -24,16 +25,19 @@ struct ProceduralScene {
   std::string_view name;
   scene::SceneData (*build)(std::uint64_t seed);
   scene::CameraPath (*path)();
+  // Radiance multiplier before tone mapping that shows the scene's lit surfaces unclipped: the
+  // sunlit scenes reach ~100 W/(sr m^2) on a lit floor, the lamp-lit ones ~0.1.
+  float exposure;
 };
 
 // The scenes of the five techniques' papers (engine/scene/README.md); pavilion is the default.
 constexpr ProceduralScene kScenes[] = {
-    {"pavilion", scene::build_pavilion, scene::pavilion_camera_path},
-    {"atrium", scene::build_atrium, scene::atrium_camera_path},
-    {"cathedral", scene::build_cathedral, scene::cathedral_camera_path},
-    {"translucent", scene::build_translucent, scene::translucent_camera_path},
-    {"slime", scene::build_slime, scene::slime_camera_path},
-    {"cloudscape", scene::build_cloudscape, scene::cloudscape_camera_path},
+    {"pavilion", scene::build_pavilion, scene::pavilion_camera_path, 8.0f},
+    {"atrium", scene::build_atrium, scene::atrium_camera_path, 0.02f},
+    {"cathedral", scene::build_cathedral, scene::cathedral_camera_path, 0.02f},
+    {"translucent", scene::build_translucent, scene::translucent_camera_path, 8.0f},
+    {"slime", scene::build_slime, scene::slime_camera_path, 8.0f},
+    {"cloudscape", scene::build_cloudscape, scene::cloudscape_camera_path, 0.01f},
 };
 
 const ProceduralScene* find_scene(std::string_view name) {
@@ -53,6 +57,11 @@ std::vector<std::string_view> procedural_scene_names() {
 bool is_procedural_scene(std::string_view name) {
   const auto names = procedural_scene_names();
   return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::optional<float> default_exposure(std::string_view name) {
+  if (const ProceduralScene* s = find_scene(name)) return s->exposure;
+  return std::nullopt;
 }
 
 Result<scene::SceneData> load_scene(const std::string& name_or_file, std::uint64_t seed) {

@@ -8,12 +8,6 @@ layout(std140, binding = BRUME_UBO_CAMERA) uniform CameraBlock {
   vec4 u_viewport;  // width, height, near, far
 };
 
-layout(std140, binding = BRUME_UBO_LIGHTS) uniform PointLightsBlock {
-  vec4 u_light_position[BRUME_MAX_POINT_LIGHTS];
-  vec4 u_light_intensity[BRUME_MAX_POINT_LIGHTS];
-  ivec4 u_light_count;
-};
-
 // World position of a pixel from its window depth in [0, 1] (GL's default depth range).
 vec3 brume_world_from_depth(vec2 uv, float depth) {
   vec4 ndc = vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);

@@ -106,7 +106,6 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
   const rhi::SamplerHandle gbuffer_sampler = ctx.nearest_clamp;
   const FramebufferCache* framebuffers = &ctx.framebuffers;
   const CameraBlock camera = ctx.camera;
-  const PointLightsBlock lights = ctx.lights;
   // Every light of the frame, for module shaders that include lights.glsl (light_records.hpp).
   const SceneLights* scene_lights = graph.blackboard().find<SceneLights>();
 
@@ -136,13 +135,12 @@ Result<DeferredPassOutputs> DeferredPass::add_with_bytes(graph::FrameGraph& grap
         }
         d.framebuffer = ctx.framebuffers.request({d.color});
       },
-      [pipeline, gbuffer_sampler, framebuffers, camera, lights, samplers, block_bytes, compose](
+      [pipeline, gbuffer_sampler, framebuffers, camera, samplers, block_bytes, compose](
           const DeferredPassData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
         begin_fullscreen(cl, framebuffers->get(d.framebuffer), pipeline,
                          compose == DeferredCompose::add_to_scene_color ? rhi::LoadOp::load : rhi::LoadOp::dont_care);
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
-        cl.push_uniforms(BRUME_UBO_LIGHTS, lights);
         cl.push_uniforms(BRUME_UBO_PASS, std::span<const std::byte>(block_bytes));
         bind_gbuffer(cl, res, d.gbuffer, gbuffer_sampler);
         if (d.lights.valid()) {

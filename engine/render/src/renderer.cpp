@@ -171,7 +171,7 @@ Status Renderer::add_module(std::unique_ptr<RenderModule> module) {
   if ((module->stages() & ~kKnownStages) != 0)
     return make_error(RenderErrc::invalid_desc, "Renderer::add_module: module '{}' declares unknown stages (mask {:#x})",
                       module->name(), module->stages());
-  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, {}, {}, linear_clamp_, nearest_clamp_};
+  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, {}, linear_clamp_, nearest_clamp_};
   if (Status s = module->init(ctx); !s) return s.error().with_context(fmt::format("module '{}'", module->name()));
   modules_.push_back({std::move(module), true});
   return {};
@@ -359,16 +359,6 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   CameraBlock camera{view.camera.view_proj, view.camera.inv_view_proj, glm::vec4(view.camera.position_m, 1.0f),
                      glm::vec4(static_cast<float>(desc_.width), static_cast<float>(desc_.height), view.camera.near_m,
                                view.camera.far_m)};
-  PointLightsBlock lights{};
-  const std::size_t n = std::min<std::size_t>(view.point_lights.size(), BRUME_MAX_POINT_LIGHTS);
-  if (view.point_lights.size() > n && frames_ == 0)
-    BRUME_LOG_WARN("{} point lights in view; modules that read PointLightsBlock see the first {} (the core lighting and SceneLights hold all)",
-                   view.point_lights.size(), n);
-  for (std::size_t i = 0; i < n; ++i) {
-    lights.position[i] = glm::vec4(view.point_lights.position_m[i], 1.0f);
-    lights.intensity[i] = glm::vec4(view.point_lights.intensity_w_per_sr[i], 0.0f);
-  }
-  lights.count = glm::ivec4(static_cast<int>(n), 0, 0, 0);
 
   add_gbuffer_pass(view, camera);
   BRUME_TRY(shadows_->add(*graph_, view, *framebuffers_));
@@ -376,7 +366,7 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   bool media_active = false;
   for (const auto& m : modules_)
     if (m.enabled && (m.module->stages() & stage_bit(Stage::media)) != 0) media_active = true;
-  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, camera, lights, linear_clamp_, nearest_clamp_, media_active};
+  ModuleContext ctx{device_, jobs_, scene_, *framebuffers_, camera, linear_clamp_, nearest_clamp_, media_active};
   for (auto& m : modules_) {
     if (!m.enabled) continue;
     if (Status s = m.module->extract(registry, view); !s)

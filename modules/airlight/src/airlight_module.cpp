@@ -7,7 +7,6 @@
 #include <span>
 #include <type_traits>
 
-#include "airlight_lit_pass.hpp"
 #include "airlight_resolve_kernel.hpp"
 #include "brume/airlight/airlight_passes_shaders.hpp"
 #include "brume/base/log.hpp"
@@ -71,8 +70,8 @@ struct AirlightModule::Gpu {
   std::optional<double> exact_g;
   // What the null device's CPU twin evaluates: the arrays behind the textures above.
   std::shared_ptr<AirlightKernelTables> cpu_tables = std::make_shared<AirlightKernelTables>();
-  AirlightLitPass surface_pass;  // airlight-surface (surfaces stage)
-  AirlightLitPass pass;          // airlight-resolve or airlight-raymarch (media stage)
+  render::DeferredPass surface_pass;  // airlight-surface (surfaces stage)
+  render::DeferredPass pass;          // airlight-resolve or airlight-raymarch (media stage)
   AirlightMethod pass_method = AirlightMethod::analytic;
 
   ~Gpu() {
@@ -128,7 +127,7 @@ void AirlightModule::set_method(AirlightMethod method, int raymarch_samples) {
 
 Status AirlightModule::create_pass(render::ModuleContext& ctx) {
   const bool march = desc_.method == AirlightMethod::raymarch;
-  AirlightLitPassDesc d;
+  render::DeferredPassDesc d;
   d.name = march ? "airlight-raymarch" : "airlight-resolve";
   d.fragment = march ? rhi::StageSource{shaders::airlight_raymarch_frag, shaders::airlight_raymarch_frag_files}
                      : rhi::StageSource{shaders::airlight_resolve_frag, shaders::airlight_resolve_frag_files};
@@ -138,15 +137,15 @@ Status AirlightModule::create_pass(render::ModuleContext& ctx) {
   d.output_name = "airlight-scene-color";
   // rgba32f: the last store of the composed pixel rounds no further than the single pass did.
   d.output_format = graph::TextureFormat::kRGBA32F;
-  auto pass = AirlightLitPass::create(ctx.device, d);
+  auto pass = render::DeferredPass::create(ctx.device, d);
   BRUME_TRY(pass);
   if (!gpu_->surface_pass.valid()) {
-    AirlightLitPassDesc sd;
+    render::DeferredPassDesc sd;
     sd.name = "airlight-surface";
     sd.fragment = rhi::StageSource{shaders::airlight_surface_frag, shaders::airlight_surface_frag_files};
     sd.cpu_fragment = airlight_surface_kernel(gpu_->cpu_tables);
     sd.compose = render::DeferredCompose::add_to_scene_color;
-    auto surface = AirlightLitPass::create(ctx.device, sd);
+    auto surface = render::DeferredPass::create(ctx.device, sd);
     BRUME_TRY(surface);
     gpu_->surface_pass = std::move(*surface);
   }
@@ -222,16 +221,14 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
                                           {"airlight-h-hi", t.h_hi, ctx.linear_clamp},
                                           {"airlight-j-lo", t.j_lo, ctx.linear_clamp},
                                           {"airlight-j-hi", t.j_hi, ctx.linear_clamp}};
-  static_assert(std::is_trivially_copyable_v<AirlightPassBlock>);
-  const std::span<const std::byte> block_bytes(reinterpret_cast<const std::byte*>(&block), sizeof(block));
   if (stage == render::Stage::surfaces) {
     // albedo Lp,a onto the core's SceneColor (which already holds Lp,d, attenuated light to surface).
-    auto out = gpu_->surface_pass.add(graph, view, ctx, inputs, block_bytes);
+    auto out = gpu_->surface_pass.add(graph, view, ctx, inputs, block);
     BRUME_TRY(out);
     return {};
   }
   // T SceneColor + albedo La; the pass republishes SceneColor.
-  auto out = gpu_->pass.add(graph, view, ctx, inputs, block_bytes);
+  auto out = gpu_->pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
   BRUME_TRY(graph.blackboard().add(AirlightLuts{out->inputs[0], out->inputs[1], out->inputs[2], out->inputs[3], exact}));
   return {};

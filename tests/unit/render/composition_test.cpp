@@ -275,7 +275,7 @@ TEST_CASE("A compose-mode pass with no SceneColor before it names the pass and w
   view.camera.width = kW;
   view.camera.height = kH;
   (void)graph.blackboard().add(render::SceneGBuffer{});
-  render::ModuleContext ctx{*device, jobs, gpu, fbs, {}, {}, {}, {}};
+  render::ModuleContext ctx{*device, jobs, gpu, fbs, {}, {}, {}};
   const auto out = pass->add(graph, view, ctx, {}, ProbeBlock{});
   REQUIRE_FALSE(out.ok());
   CHECK_THAT(out.error().message, Catch::Contains("probe-orphan") && Catch::Contains("SceneColor"));

@@ -140,7 +140,7 @@ TEST_CASE("DeferredPass errors name the pass: no G-buffer, too many inputs, a de
   render::FramebufferCache fbs(*device);
   render::RhiFrameBackend backend(*device);
   graph::FrameGraph graph(backend);
-  render::ModuleContext ctx{*device, jobs, gpu, fbs, {}, {}, {}, {}};
+  render::ModuleContext ctx{*device, jobs, gpu, fbs, {}, {}, {}};
   render::FrameView view;
   view.camera.width = 4;
   view.camera.height = 4;

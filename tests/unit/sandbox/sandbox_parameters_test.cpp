@@ -62,6 +62,21 @@ TEST_CASE("The medium's integer and choice parameters arrive in the frame", "[nu
   CHECK(m.medium.phase_mode == (phase == "exact" ? scene::PhaseMode::exact : scene::PhaseMode::legendre));
 }
 
+TEST_CASE("A sunlit scene opens at its own exposure, which view.exposure overrides", "[null]") {
+  // The cathedral's sun puts ~100 W/(sr m^2) on a lit floor: at the lamp-lit scenes' exposure of
+  // 8 every lit pixel would clip to white.
+  test::SandboxFixture f;
+  REQUIRE(f.open("cathedral", {}).ok());
+  CHECK(f.session->renderer().exposure() == 0.02f);
+  CHECK(f.session->settings().exposure == 0.02f);
+  test::SandboxFixture g;
+  REQUIRE(g.open("cathedral", {{"view.exposure", "3"}}).ok());
+  CHECK(g.session->settings().exposure == 3.0f);  // the renderer takes it at the next frame
+  test::SandboxFixture h;
+  REQUIRE(h.open("pavilion", {}).ok());
+  CHECK(h.session->renderer().exposure() == 8.0f);
+}
+
 TEST_CASE("View parameters reach the renderer at the next frame", "[null]") {
   test::SandboxFixture f;
   REQUIRE(f.open("pavilion", {{"view.exposure", "2.5"}, {"view.wireframe", "true"}}).ok());

@@ -4,7 +4,7 @@
 // (the full-screen pipeline and its CPU twin, the G-buffer reads, the imported look-up
 // textures, one colour output and the pass's uniform block), so a module supplies only its
 // fragment stage, its inputs and its block. Bindings the fragment stage sees:
-//   BRUME_UBO_CAMERA, BRUME_UBO_LIGHTS   this frame's CameraBlock / PointLightsBlock
+//   BRUME_UBO_CAMERA                     this frame's CameraBlock
 //   BRUME_UBO_PASS                       the module's block (a std140 mirror, trivially copyable)
 //   BRUME_SSBO_LIGHTS, BRUME_SSBO_LIGHT_GRID  SceneLights: every light and the tile lists (lights.glsl)
 //   BRUME_TEX_GBUFFER_*                  the G-buffer (gbuffer_inputs.glsl), nearest sampler

@@ -40,7 +40,7 @@ using StageMask = std::uint32_t;
   return "?";
 }
 
-// What the core gives modules. The blocks are this frame's values (copy them into execute
+// What the core gives modules (the frame's lights are the SceneLights entry). The camera is this frame's (copy them into execute
 // lambdas); the samplers and the framebuffer cache live as long as the renderer.
 struct ModuleContext {
   rhi::Device& device;
@@ -48,7 +48,6 @@ struct ModuleContext {
   const GpuScene& scene;
   FramebufferCache& framebuffers;
   CameraBlock camera;
-  PointLightsBlock lights;
   rhi::SamplerHandle linear_clamp;
   rhi::SamplerHandle nearest_clamp;
   // True when an enabled module takes part in the media stage this frame: surface radiance is then

@@ -5,7 +5,6 @@
 #define BRUME_UBO_CAMERA 0
 #define BRUME_UBO_DRAW 1
 #define BRUME_UBO_PASS 2
-#define BRUME_UBO_LIGHTS 3
 
 #define BRUME_TEX_GBUFFER_DEPTH 0
 #define BRUME_TEX_GBUFFER_NORMAL 1
@@ -19,8 +18,6 @@
 // keep every slot from BRUME_TEX_MODULE_FIRST up to it; the per-shadow records in the last storage slot.
 #define BRUME_TEX_SHADOW_MAPS 15
 #define BRUME_SSBO_SHADOW_RECORDS 15
-
-#define BRUME_MAX_POINT_LIGHTS 16
 
 // Storage buffers of the core, read by the lighting pass and by modules' passes (lights.glsl).
 // Slots below BRUME_SSBO_CORE_FIRST are free for a pass's own buffers.

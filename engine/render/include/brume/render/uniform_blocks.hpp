@@ -25,14 +25,6 @@ struct DrawBlock {
 };
 static_assert(sizeof(DrawBlock) == 176, "DrawBlock must match std140 in gbuffer_common.glsl");
 
-struct PointLightsBlock {
-  glm::vec4 position[BRUME_MAX_POINT_LIGHTS];   // xyz metres
-  glm::vec4 intensity[BRUME_MAX_POINT_LIGHTS];  // rgb W/sr
-  glm::ivec4 count;                             // x = number of lights
-};
-static_assert(sizeof(PointLightsBlock) == 32 * BRUME_MAX_POINT_LIGHTS + 16,
-              "PointLightsBlock must match std140 in render_common.glsl");
-
 // `scene-lighting`'s pass block (lighting.frag).
 struct LightingBlock {
   glm::vec4 extinction;   // xyz kt (1/m); w = 1: attenuate light between light and surface (medium + media module)
