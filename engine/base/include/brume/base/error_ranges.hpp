@@ -18,7 +18,9 @@
   X(assets, 4100, 4199, "engine/assets/include/brume/assets/asset_error.hpp") \
   X(render, 4200, 4299, "engine/render/include/brume/render/render_error.hpp") \
   X(airlight, 5000, 5099, "modules/airlight/include/brume/airlight/airlight_params.hpp") \
-  X(clouds, 5100, 5199, "modules/clouds (when it declares one)")             \
+  X(clouds, 5100, 5199, "modules/clouds/include/brume/clouds/clouds_error.hpp") \
+  X(light_volumes, 5200, 5299, "modules/light_volumes/include/brume/light_volumes/light_volumes_error.hpp") \
+  X(sslpv, 5300, 5399, "modules/sslpv/include/brume/sslpv/sslpv_error.hpp") \
   X(sandbox, 9000, 9099, "sandbox/src/sandbox_error.hpp")                  \
   X(tools, 9100, 9199, "tools and brume-reference front ends")
 
