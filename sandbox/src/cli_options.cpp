@@ -32,6 +32,8 @@ std::string cli_usage(const std::string& parameters) {
   --dt SECONDS         fixed time step along the camera path               [0.0333]
   --camera-path FILE   camera path JSON (default: the scene's own path)
   --threads N          job-system worker threads                           [2]
+  --shadow-cap N       cap every shadow map at N x N texels (the null device
+                       rasterises them on the CPU)                         [4096]
   --exposure X         the same as --set view.exposure=X
   --set NAME=VALUE     set a parameter (repeatable; the list below)
   --export FILE.glb    write the scene as binary glTF and exit
@@ -81,6 +83,14 @@ Result<CliOptions> parse_cli(const std::vector<std::string>& args) {
       auto v = value();
       BRUME_TRY(v);
       o.camera_path = *v;
+    } else if (a == "--shadow-cap") {
+      auto v = value();
+      BRUME_TRY(v);
+      auto n = parse_u32(a, *v, 64, 4096);
+      BRUME_TRY(n);
+      if ((*n & (*n - 1)) != 0)
+        return make_error(code(SandboxErrc::usage), "--shadow-cap: '{}' is not a power of two in [64, 4096]", *v);
+      o.max_shadow_resolution = *n;
     } else if (a == "--threads") {
       auto v = value();
       BRUME_TRY(v);

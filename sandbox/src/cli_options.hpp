@@ -25,6 +25,7 @@ struct CliOptions {
   double dt = 1.0 / 30.0;              // fixed time step along the camera path, seconds
   std::string camera_path;             // JSON file; empty = the scene's default path
   std::uint32_t threads = 2;           // worker threads of the job system
+  std::uint32_t max_shadow_resolution = 4096;  // caps every shadow map (power of two, 64..4096)
   // --set NAME=VALUE in command-line order (--exposure X is view.exposure=X); checked against
   // the parameter catalogue after parsing, applied once the scene is loaded.
   std::vector<ParameterAssignment> sets;

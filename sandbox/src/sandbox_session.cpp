@@ -34,7 +34,10 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(
   BRUME_TRY(inst);
   s->instance_ = std::move(inst).value();
   auto renderer = render::Renderer::create(device, jobs, s->gpu_,
-                                           {.width = o.width, .height = o.height, .exposure = s->settings_.exposure});
+                                           {.width = o.width,
+                                            .height = o.height,
+                                            .exposure = s->settings_.exposure,
+                                            .max_shadow_resolution = o.max_shadow_resolution});
   BRUME_TRY(renderer);
   s->renderer_ = std::move(renderer).value();
   std::vector<render::RenderModule*> module_list;

@@ -46,6 +46,8 @@ TEST_CASE("10,000 null-device frames along the camera path leave memory flat", "
   o.backend = sandbox::BackendKind::null;
   o.width = 32;
   o.height = 18;
+  // The lanterns' cube maps at 64^2: the CPU raster of 24 faces a frame would otherwise dominate.
+  o.max_shadow_resolution = 64;
   o.frames = kFrames;
   o.out_dir = out.string();
   jobs::JobSystem jobs({.worker_threads = 2});
