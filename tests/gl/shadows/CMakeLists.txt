@@ -6,12 +6,10 @@ brume_add_shaders(brume_shadow_gl_tests NAMESPACE brume::shadow_test::shaders HE
 # The shadow test scene, harness and ray caster are shared with the null-device suite.
 target_include_directories(brume_shadow_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/render ${PROJECT_SOURCE_DIR}/engine/render/src)
 # brume-shadow-bias: acne and peter-panning per receiver offset on the cathedral and atrium (writes docs/render/shadow_bias.md).
-add_executable(brume-shadow-bias shadow_bias_main.cpp)
-target_link_libraries(brume-shadow-bias PRIVATE brume_render brume_rhi_null brume_scene brume_scene_ecs brume_figure_kit brume_jobs)
+brume_add_executable(brume-shadow-bias SOURCES shadow_bias_main.cpp
+  DEPS brume_render brume_rhi_null brume_scene brume_scene_ecs brume_figure_kit brume_jobs)
 target_include_directories(brume-shadow-bias PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/render ${PROJECT_SOURCE_DIR}/engine/render/src)
-brume_set_warnings(brume-shadow-bias)
 # brume-shadow-picture: a scene's direct light times the shadow maps' visibility (the pictures in docs/render/shadows.md).
-add_executable(brume-shadow-picture shadow_picture_main.cpp)
-target_link_libraries(brume-shadow-picture PRIVATE brume_render brume_rhi_null brume_scene brume_scene_ecs brume_figure_kit brume_jobs)
+brume_add_executable(brume-shadow-picture SOURCES shadow_picture_main.cpp
+  DEPS brume_render brume_rhi_null brume_scene brume_scene_ecs brume_figure_kit brume_jobs)
 target_include_directories(brume-shadow-picture PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/render ${PROJECT_SOURCE_DIR}/engine/render/src)
-brume_set_warnings(brume-shadow-picture)
