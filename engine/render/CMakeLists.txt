@@ -4,6 +4,6 @@ brume_add_library(brume_render
   DEPS brume_graph brume_rhi brume_ecs brume_scene brume_scene_ecs brume_jobs brume_base glm::glm)
 brume_add_shaders(brume_render NAMESPACE brume::render::shaders HEADER brume/render/render_shaders.hpp
   FILES shaders/render_common.glsl shaders/gbuffer_common.glsl shaders/gbuffer_inputs.glsl shaders/gbuffer.vert shaders/gbuffer.frag
-        shaders/fullscreen.vert shaders/lighting.frag shaders/tonemap.frag shaders/lights.glsl)
+        shaders/fullscreen.vert shaders/lighting.frag shaders/tonemap.frag shaders/lights.glsl shaders/gbuffer_surface.glsl)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shadows.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/lights.cmake)

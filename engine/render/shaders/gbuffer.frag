@@ -1,5 +1,5 @@
 #version 450 core
-// G-buffer fragment stage: world normal (facing the viewer), kd, ks, the Phong exponent, emission.
+// G-buffer fragment stage: world normal (facing the viewer) and surface id, kd, ks, the Phong exponent, emission.
 #include "gbuffer_common.glsl"
 
 layout(location = 0) in vec3 v_normal;
@@ -12,7 +12,7 @@ void main() {
   vec3 n = normalize(v_normal);
   // Thin and open meshes are seen from both sides: shade the side facing the camera.
   if (!gl_FrontFacing) n = -n;
-  o_normal = vec4(n, 1.0);
+  o_normal = vec4(n, u_emission.w);
   o_albedo = vec4(u_kd.rgb, 1.0);
   o_specular = u_ks_n;
   o_emission = u_emission;

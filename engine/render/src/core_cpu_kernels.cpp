@@ -96,7 +96,7 @@ rhi::CpuRasterStages gbuffer_stages() {
     glm::vec3 n = normalize(glm::vec3(in.varyings[0][0], in.varyings[0][1], in.varyings[0][2]));
     // Thin and open meshes are seen from both sides: shade the side facing the camera.
     if (!in.front_facing) n = -n;
-    out.colors[0] = {n.x, n.y, n.z, 1.0f};
+    out.colors[0] = {n.x, n.y, n.z, draw.emission.w};
     out.colors[1] = {draw.kd.r, draw.kd.g, draw.kd.b, 1.0f};
     out.colors[2] = arr(draw.ks_n);
     out.colors[3] = arr(draw.emission);

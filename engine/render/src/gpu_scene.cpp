@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glm/common.hpp>
+
+#include "brume/render/gbuffer_surface.hpp"
+#include "brume/render/render_error.hpp"
 
 namespace brume::render {
 
@@ -21,9 +25,21 @@ PhongMaterial phong_from_metallic_roughness(const scene::Material& m) {
 
 Status GpuScene::upload(rhi::Device& device, const scene::SceneData& scene) {
   release(device);
+  // Which translucent entry each material is, so primitives can carry it into the G-buffer.
+  std::vector<std::int32_t> translucent_of_material(scene.materials.size(), -1);
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    if (!scene.materials[m].translucent) continue;
+    if (translucent_.size() >= kMaxTranslucentMaterials)
+      return make_error(RenderErrc::invalid_desc, "materials[{}]: more than {} translucent materials (the G-buffer surface id's range)",
+                        m, kMaxTranslucentMaterials);
+    translucent_of_material[m] = static_cast<std::int32_t>(translucent_.size());
+    translucent_.push_back({*scene.materials[m].translucent, static_cast<std::uint32_t>(m),
+                            phong_from_metallic_roughness(scene.materials[m])});
+  }
   meshes_.reserve(scene.meshes.size());
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {
     GpuMesh mesh;
+    bool any_position = false;
     const auto& src = scene.meshes[mi];
     for (std::size_t pi = 0; pi < src.primitives.size(); ++pi) {
       const scene::Primitive& p = src.primitives[pi];
@@ -52,8 +68,15 @@ Status GpuScene::upload(rhi::Device& device, const scene::SceneData& scene) {
       gp.vertices = *vb;
       gp.indices = *ib;
       gp.index_count = static_cast<std::uint32_t>(p.indices.size());
-      if (p.material >= 0 && static_cast<std::size_t>(p.material) < scene.materials.size())
+      if (p.material >= 0 && static_cast<std::size_t>(p.material) < scene.materials.size()) {
         gp.material = phong_from_metallic_roughness(scene.materials[static_cast<std::size_t>(p.material)]);
+        gp.translucent = translucent_of_material[static_cast<std::size_t>(p.material)];
+      }
+      for (const glm::vec3& v : p.positions) {
+        mesh.bounds_min_m = any_position ? glm::min(mesh.bounds_min_m, v) : v;
+        mesh.bounds_max_m = any_position ? glm::max(mesh.bounds_max_m, v) : v;
+        any_position = true;
+      }
       triangles_ += p.indices.size() / 3;
       mesh.primitives.push_back(gp);
     }
@@ -70,6 +93,7 @@ void GpuScene::release(rhi::Device& device) {
     }
   }
   meshes_.clear();
+  translucent_.clear();
   triangles_ = 0;
 }
 

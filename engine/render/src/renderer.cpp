@@ -9,6 +9,7 @@
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/blackboard_entries.hpp"
 #include "brume/render/fullscreen_pass.hpp"
+#include "brume/render/gbuffer_surface.hpp"
 #include "brume/render/render_shaders.hpp"
 #include "brume/render/uniform_blocks.hpp"
 #include "brume/render/shadow_maps.hpp"
@@ -230,7 +231,9 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
             item.block.normal_matrix = normal;
             item.block.kd = glm::vec4(p.material.kd, 1.0f);
             item.block.ks_n = glm::vec4(p.material.ks, p.material.shininess);
-            item.block.emission = glm::vec4(p.material.emission, 0.0f);
+            item.block.emission = glm::vec4(
+                p.material.emission, p.translucent >= 0 ? translucent_surface_id(static_cast<std::uint32_t>(p.translucent))
+                                                        : kSurfaceIdOpaque);
             item.vertices = p.vertices;
             item.indices = p.indices;
             item.index_count = p.index_count;

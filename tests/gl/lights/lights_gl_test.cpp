@@ -5,6 +5,7 @@
 #include "brume/rhi/gl/gl_device.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "light_frame.hpp"
+#include "surface_id_scene.hpp"
 
 using namespace brume;
 
@@ -81,4 +82,14 @@ TEST_CASE("GL: the sky where nothing was drawn and a sun at 30 degrees on the fl
   INFO("GL vs null worst relative " << worst);
   // acos/sqrt of the sky ambient and the sky's view direction: a few ulp, plus one binary16 step.
   CHECK(worst < 3e-3);
+}
+
+TEST_CASE("GL: the G-buffer's surface ids mark sky, opaque floor and the translucent sphere's material", "[gl]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  const test::SurfaceIdCounts c = test::check_surface_ids(test::render_light_frame(**device, jobs, test::surface_id_scene()));
+  CHECK(c.sky > 100);
+  CHECK(c.floor > 100);
+  CHECK(c.sphere > 100);
 }

@@ -18,5 +18,5 @@ brume_add_test_suite(brume_shadow_tests
 target_include_directories(brume_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)
 # Many lights: cull radii and their bounds, tile lists against an exhaustive per-pixel test, null frames of every light type.
 brume_add_test_suite(brume_light_tests
-  SOURCES light_cull_test.cpp light_frame_test.cpp light_module_test.cpp
+  SOURCES light_cull_test.cpp light_frame_test.cpp light_module_test.cpp gbuffer_surface_test.cpp
   DEPS brume_render brume_rhi_null brume_scene_ecs)

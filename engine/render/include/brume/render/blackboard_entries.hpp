@@ -8,7 +8,8 @@
 namespace brume::render {
 
 // Written by `scene-gbuffer`. depth: depth32f (window depth in [0,1]); normal: rgba16f (world
-// normal xyz, w = 1 where geometry was drawn, 0 for sky); albedo: rgba8 (kd rgb); specular:
+// normal xyz; w = the surface id of gbuffer_surface.hpp: 0 sky, 1 opaque, 2 + i translucent
+// material i of GpuScene::translucent_materials()); albedo: rgba8 (kd rgb); specular:
 // rgba16f (ks rgb, Phong exponent n in a); emission: rgba16f (emitted radiance rgb).
 struct SceneGBuffer {
   static constexpr std::string_view kBlackboardName = "scene-gbuffer";

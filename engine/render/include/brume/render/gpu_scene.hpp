@@ -28,10 +28,22 @@ struct GpuPrimitive {
   rhi::BufferHandle indices;   // uint32
   std::uint32_t index_count = 0;
   PhongMaterial material;
+  std::int32_t translucent = -1;  // index into GpuScene::translucent_materials(), -1 = opaque
 };
 
 struct GpuMesh {
   std::vector<GpuPrimitive> primitives;
+  // Object-space bounds of every primitive's positions (metres; min > max when the mesh is empty),
+  // for modules whose volumes follow an object (LpvVolume) without reading SceneData.
+  glm::vec3 bounds_min_m{0.0f};
+  glm::vec3 bounds_max_m{-1.0f};
+};
+
+// A material with subsurface parameters, as the G-buffer's surface id names it (gbuffer_surface.hpp).
+struct GpuTranslucentMaterial {
+  scene::TranslucentMaterial params;
+  std::uint32_t scene_material = 0;  // index into SceneData::materials
+  PhongMaterial surface;             // the same material's Phong terms (what the G-buffer holds)
 };
 
 class GpuScene {
@@ -44,9 +56,12 @@ class GpuScene {
 
   [[nodiscard]] const std::vector<GpuMesh>& meshes() const { return meshes_; }
   [[nodiscard]] std::uint64_t triangle_count() const { return triangles_; }
+  // One entry per SceneData material that has `translucent`, in material order.
+  [[nodiscard]] const std::vector<GpuTranslucentMaterial>& translucent_materials() const { return translucent_; }
 
  private:
   std::vector<GpuMesh> meshes_;
+  std::vector<GpuTranslucentMaterial> translucent_;
   std::uint64_t triangles_ = 0;
 };
 

@@ -21,7 +21,7 @@ struct DrawBlock {
   glm::mat4 normal_matrix;  // inverse transpose of model (upper 3x3 used)
   glm::vec4 kd;             // rgb
   glm::vec4 ks_n;           // rgb = ks, a = Phong exponent n
-  glm::vec4 emission;       // rgb = emitted radiance, W/(sr m^2)
+  glm::vec4 emission;       // rgb = emitted radiance, W/(sr m^2); w = surface id (gbuffer_surface.hpp)
 };
 static_assert(sizeof(DrawBlock) == 176, "DrawBlock must match std140 in gbuffer_common.glsl");
 
