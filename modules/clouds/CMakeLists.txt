@@ -8,6 +8,17 @@ brume_add_library(brume_clouds
     src/cloud_camera.cpp src/cloud_gather.cpp src/cloud_path_tracer.cpp
   DEPS brume_jobs brume_scene brume_math brume_base glm::glm)
 
+# brume_clouds_passes: technique 4 in the frame: CloudsModule (the three-channel frame bake on the job
+# system, the 3-D textures), the clouds-gather pass and its CPU twin.
+if(TARGET brume_render)
+  brume_add_library(brume_clouds_passes
+    SOURCES src/clouds_frame_bake.cpp src/clouds_module.cpp src/clouds_gather_kernel.cpp
+    DEPS brume_clouds brume_render brume_scene brume_jobs)
+  brume_add_shaders(brume_clouds_passes NAMESPACE brume::clouds::shaders HEADER brume/clouds/clouds_passes_shaders.hpp
+    FILES shaders/clouds_pass_inputs.glsl shaders/clouds_gather.frag
+    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+endif()
+
 # brume_clouds_reference: `brume-reference diffusion PROBLEM.json` as a function for the dispatcher.
 brume_add_library(brume_clouds_reference
   SOURCES src/problem_json.cpp src/diffusion_reference.cpp

@@ -17,8 +17,13 @@
 // iteration; a voxel below the bake's threshold gets single scattering only.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "brume/base/error.hpp"
 #include "brume/clouds/cloud_bake.hpp"
@@ -50,6 +55,41 @@ struct CloudImage {
 };
 
 [[nodiscard]] Status validate(const GatherSettings& s);
+
+// One colour channel of the baked fields the gather reads, per voxel (views into CloudBakes).
+struct GatherChannel {
+  double sun_irradiance = 0.0;         // W/m^2 facing the sun
+  std::span<const float> i0;           // the diffusion's I0 (0 in clear air)
+  std::span<const glm::vec3> flux;     // J; read only when diffusion_first_moment is set
+  std::span<const float> sky_mean;     // R0
+  std::span<const glm::vec3> sky_flux; // R1
+};
+
+// What every channel shares: the medium, the sun's direction and transmittance, the dense mask.
+// The grey medium makes T_s and the mask the same in every channel.
+struct GatherFields {
+  const CloudMedium* medium = nullptr;
+  glm::dvec3 sun_travel{0.0, -1.0, 0.0};
+  std::span<const float> sun_transmittance;
+  std::span<const std::uint8_t> dense;
+  std::array<GatherChannel, 3> channels{};
+  std::uint32_t channel_count = 1;  // [1, 3]
+};
+
+struct RayGather {
+  std::array<double, 3> radiance{};  // the cloud's in-scattered radiance towards the origin, per channel
+  double transmittance = 1.0;        // of the ray through the cloud over [0, t_max]
+  double entry_t = std::numeric_limits<double>::infinity();  // where the ray enters the box (inf: misses)
+};
+
+// The fields of one bake (channel 0 only), for one-channel gathers.
+[[nodiscard]] GatherFields gather_fields(const CloudMedium& m, const CloudLighting& l, const CloudBake& bake);
+
+// The per-pixel march of the gather over [0, t_max] of the ray origin + t dir (dir unit), without
+// the sky behind: the one implementation of the gather's arithmetic, shared by gather_cloud, the
+// clouds-gather pass's CPU twin and the tests. Deterministic: one serial walk.
+[[nodiscard]] RayGather gather_ray(const GatherFields& f, const glm::dvec3& origin, const glm::dvec3& dir, double t_max,
+                                   const GatherSettings& s);
 
 // The bake must be of this medium (its arrays sized to it). Rows in parallel; every pixel is one
 // serial march, so the image is bit-identical for every thread count.

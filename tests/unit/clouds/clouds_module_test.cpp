@@ -1,0 +1,285 @@
+// CloudsModule on the null device: the clouds-gather pass through the whole Renderer against the
+// physics of its limits (an optically thin cloud's single-scattering closed form, an opaque cloud
+// hiding what is behind it), the composition by depth, the bake on the job system, determinism.
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "brume/clouds/henyey_greenstein.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "clouds_module_test_frame.hpp"
+
+using namespace brume;
+using test::CloudFrame;
+using test::CloudFrameSpec;
+using test::kCloudH;
+using test::kCloudW;
+
+namespace {
+
+std::size_t at(std::uint32_t x, std::uint32_t y, std::size_t c) { return (std::size_t{y} * kCloudW + x) * 4 + c; }
+
+bool has_pass(const std::vector<std::string>& passes, std::string_view name) {
+  return std::find(passes.begin(), passes.end(), name) != passes.end();
+}
+
+// The chord of the ray origin + t dir through the cloud's box, by the slab method in double.
+double box_chord(const glm::dvec3& o, const glm::dvec3& d) {
+  double t0 = 0.0, t1 = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = test::kCloudMin[a], hi = test::kCloudMax[a];
+    if (d[a] == 0.0) {
+      if (o[a] < lo || o[a] > hi) return 0.0;
+      continue;
+    }
+    const double ta = (lo - o[a]) / d[a], tb = (hi - o[a]) / d[a];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  return t1 > t0 ? t1 - t0 : 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("Without a CloudVolume the clouds module adds no pass and the frame is unchanged", "[clouds][module]") {
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  spec.cloud = false;
+  spec.back_wall = true;
+  CloudFrame with(*device, jobs, spec, true);
+  CloudFrame without(*device, jobs, spec, false);
+  const std::vector<float> a = with.render();
+  const std::vector<float> b = without.render();
+  CHECK_FALSE(has_pass(with.passes(), "clouds-gather"));
+  CHECK(with.passes() == without.passes());
+  CHECK(a == b);
+  CHECK_FALSE(with.module().bake_state().have_bake);
+}
+
+TEST_CASE("An optically thin cloud sends the single-scattering closed form a p(theta) E (1 - e^{-kappa l})", "[clouds][module]") {
+  // kappa = 1e-4 /m over 2.5 m voxels is optical depth 2.5e-4 per voxel, far below the bake's
+  // clear-air threshold (0.1): no diffusion, only the sun scattered once. Along a view chord l the
+  // exact single scattering is a p E int_0^l kappa e^{-kappa s} T_s(s) ds; with T_s in
+  // [e^{-kappa D}, 1] (D <= 60 m, the longest sun path through the box) the closed form
+  // a p E (1 - e^{-kappa l}) is exact to kappa D = 6e-3, plus the trilinear T_s (of the same order).
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  spec.shape = test::CloudShape::uniform;
+  spec.extinction_per_m = 1e-4f;
+  spec.sky = false;
+  CloudFrame frame(*device, jobs, spec);
+  const std::vector<float> img = frame.render_baked();
+  REQUIRE(has_pass(frame.passes(), "clouds-gather"));
+  const glm::dvec3 travel = glm::normalize(spec.sun_travel);
+  const double kappa = spec.extinction_per_m;
+  std::size_t inside = 0;
+  double worst = 0.0;
+  for (std::uint32_t y = 0; y < kCloudH; ++y)
+    for (std::uint32_t x = 0; x < kCloudW; ++x) {
+      const glm::dvec3 dir = frame.pixel_dir(x, y);
+      const double l = box_chord(glm::dvec3(0.0), dir);
+      const double p = clouds::hg_phase(spec.g, glm::dot(travel, -dir));
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double ref = spec.albedo * p * spec.sun_irradiance[static_cast<int>(c)] * (1.0 - std::exp(-kappa * l));
+        const double got = img[at(x, y, c)];
+        if (l == 0.0) {
+          CHECK(got == 0.0f);
+          continue;
+        }
+        ++inside;
+        worst = std::max(worst, std::abs(got - ref) / ref);
+      }
+    }
+  REQUIRE(inside > 3000);
+  INFO("worst relative deviation from the thin-cloud closed form " << worst);
+  CHECK(worst < 1e-2);
+  WARN("thin cloud: worst relative deviation from a p E (1 - e^{-kappa l}): " << worst);
+}
+
+TEST_CASE("An opaque cloud hides what is behind it; beside it the background passes unchanged", "[clouds][module]") {
+  // kappa = 0.5 /m: every chord through the box is >= 30 m, optical depth >= 15, T <= 3.1e-7. An
+  // emissive wall behind the cloud changes from 0 to 1000 W m^-2 sr^-1 (emission lights nothing,
+  // so the bake is the same): through the cloud the frame changes by at most 1000 T; beside it by
+  // 1000 (T = 1) to the rgba16f rounding of SceneColor before the clouds stage (2^-11 relative,
+  // each frame rounds its own wall).
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  spec.shape = test::CloudShape::uniform;
+  spec.extinction_per_m = 0.5f;
+  spec.back_wall = true;
+  spec.back_wall_emission = 0.0f;
+  CloudFrame dark(*device, jobs, spec);
+  spec.back_wall_emission = 1000.0f;
+  CloudFrame bright(*device, jobs, spec);
+  const std::vector<float> a = dark.render_baked();
+  const std::vector<float> b = bright.render_baked();
+  std::size_t through = 0, beside = 0;
+  double worst_through = 0.0, worst_beside = 0.0, peak_cloud = 0.0;
+  for (std::uint32_t y = 0; y < kCloudH; ++y)
+    for (std::uint32_t x = 0; x < kCloudW; ++x) {
+      const double l = box_chord(glm::dvec3(0.0), dark.pixel_dir(x, y));
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double d = static_cast<double>(b[at(x, y, c)]) - a[at(x, y, c)];
+        if (l > 30.0 - 1e-6) {
+          ++through;
+          worst_through = std::max(worst_through, std::abs(d));
+          peak_cloud = std::max(peak_cloud, static_cast<double>(a[at(x, y, c)]));
+        } else if (l == 0.0) {
+          ++beside;
+          worst_beside = std::max(worst_beside, std::abs(d - 1000.0) / 1000.0);
+        }
+      }
+    }
+  REQUIRE(through > 1000);
+  REQUIRE(beside > 1000);
+  REQUIRE(peak_cloud > 0.0);  // the lit cloud itself is there
+  INFO("through the cloud the wall's 1000 changes the frame by " << worst_through << "; beside it by 1000 x (1 +- "
+                                                                 << worst_beside << ")");
+  CHECK(worst_through <= 1000.0 * std::exp(-15.0) + 1e-3);
+  CHECK(worst_beside <= 2.0 * std::ldexp(1.0, -11));
+}
+
+TEST_CASE("A wall in front of the cloud hides it: the march stops at the scene depth", "[clouds][module]") {
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  spec.front_wall = true;
+  CloudFrame with(*device, jobs, spec, true);
+  CloudFrame without(*device, jobs, spec, false);
+  const std::vector<float> a = with.render_baked();
+  const std::vector<float> b = without.render();
+  std::size_t on_wall = 0, cloud_changed = 0;
+  for (std::uint32_t y = 0; y < kCloudH; ++y)
+    for (std::uint32_t x = 0; x < kCloudW; ++x) {
+      const glm::dvec3 d = with.pixel_dir(x, y);
+      const double t = -10.0 / d.z;  // where the ray meets the wall's plane
+      const double wx = t * d.x, wy = t * d.y;
+      // Away from the wall's edges by more than a pixel (~0.08 m at 10 m).
+      const bool wall = wx > 0.2 && wx < 5.8 && wy > -5.8 && wy < 5.8;
+      const bool cloud = box_chord(glm::dvec3(0.0), d) > 10.0;
+      for (std::size_t c = 0; c < 3; ++c) {
+        if (wall) {
+          ++on_wall;
+          CHECK(a[at(x, y, c)] == b[at(x, y, c)]);
+        } else if (cloud && a[at(x, y, c)] != b[at(x, y, c)]) {
+          ++cloud_changed;
+        }
+      }
+    }
+  CHECK(on_wall > 300);
+  CHECK(cloud_changed > 1000);
+}
+
+TEST_CASE("The cloud's radiance is the sum of its single-scattering and diffusion views", "[clouds][module]") {
+  // The gather's source is the sum of the two terms, each integrated against the same transmittance.
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  spec.sky = true;
+  CloudFrame frame(*device, jobs, spec);
+  const std::vector<float> full = frame.render_baked();
+  REQUIRE(frame.module().set_parameter("clouds.view", "single-scattering").ok());
+  const std::vector<float> ss = frame.render(2);
+  REQUIRE(frame.module().set_parameter("clouds.view", "diffusion").ok());
+  const std::vector<float> diff = frame.render(3);
+  REQUIRE(frame.module().bake_state().bakes_done == 1);  // a view change does not re-bake
+  // Behind the cloud is the sky, attenuated the same way in every view: full = ss + diff - T sky.
+  CloudFrameSpec clear = spec;
+  clear.cloud = false;
+  CloudFrame sky_only(*device, jobs, clear, false);
+  const std::vector<float> sky = sky_only.render();
+  double worst = 0.0, diffusion_peak = 0.0;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double background_part = ss[i] + diff[i] - full[i];  // T sky, the same in both
+    CHECK(background_part <= sky[i] * (1.0 + 1e-5) + 1e-7);
+    CHECK(background_part >= -1e-6);
+    diffusion_peak = std::max(diffusion_peak, static_cast<double>(diff[i]) - background_part);
+    worst = std::max(worst, std::abs(static_cast<double>(ss[i]) - background_part + diff[i] - background_part -
+                                     (full[i] - background_part)) /
+                                std::max(1e-3, static_cast<double>(full[i])));
+  }
+  CHECK(diffusion_peak > 0.0);
+  CHECK(worst < 1e-5);
+}
+
+TEST_CASE("The bake runs on the job system, reports progress to 1, and re-bakes only when the sun or cloud change",
+          "[clouds][module]") {
+  jobs::JobSystem jobs({.worker_threads = 2});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  std::mutex mu;
+  std::vector<double> fractions;
+  clouds::CloudsModuleDesc desc;
+  desc.on_progress = [&](std::string_view, double f) {
+    const std::lock_guard<std::mutex> lock(mu);
+    fractions.push_back(f);
+  };
+  CloudFrame frame(*device, jobs, CloudFrameSpec{}, true, desc);
+  const std::vector<float> first = frame.render(0);
+  frame.module().wait_for_bake();
+  const std::vector<float> baked = frame.render(1);
+  REQUIRE(has_pass(frame.passes(), "clouds-gather"));
+  {
+    const std::lock_guard<std::mutex> lock(mu);
+    REQUIRE(fractions.size() >= 3);
+    CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+    CHECK(fractions.front() >= 0.0);
+    CHECK(fractions.back() == 1.0);
+  }
+  clouds::CloudsBakeState st = frame.module().bake_state();
+  CHECK(st.bakes_done == 1);
+  CHECK(st.have_bake);
+  CHECK_FALSE(st.baking);
+  CHECK(st.last.total_ms > 0.0);
+  CHECK(st.last.cycles[0] > 0);
+  // Unchanged inputs: no new bake over several frames, the same image.
+  for (std::uint64_t f = 2; f < 5; ++f) CHECK(frame.render(f) == baked);
+  CHECK(frame.module().bake_state().bakes_done == 1);
+  // The sun turns: a new bake; once drawn the image differs.
+  auto& sun = frame.registry().get<scene::Transform>(frame.instance().nodes[0]);
+  sun.rotation = glm::quat(scene::look_at_rotation(glm::dvec3(0.0), glm::normalize(glm::dvec3(-0.5, -0.6, -0.3))));
+  (void)frame.render(5);
+  frame.module().wait_for_bake();
+  const std::vector<float> turned = frame.render(6);
+  CHECK(frame.module().bake_state().bakes_done == 2);
+  CHECK(turned != baked);
+  // The cloud's albedo changes: another bake.
+  frame.registry().view<scene::CloudVolume>().each([](ecs::Entity, scene::CloudVolume& v) { v.albedo = 0.9f; });
+  (void)frame.render(7);
+  frame.module().wait_for_bake();
+  (void)frame.render(8);
+  CHECK(frame.module().bake_state().bakes_done == 3);
+  CHECK(frame.module().current_bake()->medium.albedo == Approx(0.9));
+}
+
+TEST_CASE("The null frame with clouds is bit-identical for 1 and 3 threads", "[clouds][module]") {
+  std::vector<float> img[2];
+  for (int i = 0; i < 2; ++i) {
+    jobs::JobSystem jobs({.worker_threads = i == 0 ? 0u : 2u});
+    auto device = rhi::create_null_device({.jobs = &jobs});
+    CloudFrame frame(*device, jobs, CloudFrameSpec{});
+    img[i] = frame.render_baked();
+  }
+  REQUIRE(img[0].size() == img[1].size());
+  CHECK(std::memcmp(img[0].data(), img[1].data(), img[0].size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("Clouds parameters are validated and name themselves", "[clouds][module]") {
+  clouds::CloudsModule m;
+  CHECK(m.set_parameter("clouds.substeps", "0").error().message.find("clouds.substeps") != std::string::npos);
+  CHECK(m.set_parameter("clouds.view", "x").error().message.find("clouds.view") != std::string::npos);
+  CHECK(m.set_parameter("clouds.rays_per_voxel", "1").error().message.find("clouds.rays_per_voxel") != std::string::npos);
+  CHECK(m.set_parameter("clouds.nope", "1").error().message.find("clouds.nope") != std::string::npos);
+  REQUIRE(m.set_parameter("clouds.substeps", "8").ok());
+  CHECK(m.parameter_value("clouds.substeps") == "8");
+  REQUIRE(m.set_parameter("clouds.view", "diffusion").ok());
+  CHECK(m.parameter_value("clouds.view") == "diffusion");
+}
