@@ -58,11 +58,12 @@ NullFrame render_pavilion(std::uint32_t threads, bool fog, bool airlight_enabled
 }  // namespace
 
 TEST_CASE("A fogged frame composes the core lighting, airlight's surface and media passes, tone map; clear air lights the G-buffer only", "[null]") {
+  // The pavilion's lantern casts a shadow: its cube map is drawn after the G-buffer in both cases.
   CHECK(render_pavilion(1, true, true).passes ==
-        std::vector<std::string>{"scene-gbuffer", "scene-light-upload", "scene-light-cull", "scene-lighting",
-                                 "airlight-surface", "airlight-resolve", "scene-tonemap"});
-  const std::vector<std::string> clear_air{"scene-gbuffer", "scene-light-upload", "scene-light-cull", "scene-lighting",
-                                           "scene-tonemap"};
+        std::vector<std::string>{"scene-gbuffer", "scene-shadow-point", "scene-light-upload", "scene-light-cull",
+                                 "scene-lighting", "airlight-surface", "airlight-resolve", "scene-tonemap"});
+  const std::vector<std::string> clear_air{"scene-gbuffer", "scene-shadow-point", "scene-light-upload", "scene-light-cull",
+                                           "scene-lighting", "scene-tonemap"};
   CHECK(render_pavilion(1, false, true).passes == clear_air);
   CHECK(render_pavilion(1, true, false).passes == clear_air);
 }
