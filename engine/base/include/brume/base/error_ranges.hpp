@@ -21,6 +21,7 @@
   X(clouds, 5100, 5199, "modules/clouds/include/brume/clouds/clouds_error.hpp") \
   X(light_volumes, 5200, 5299, "modules/light_volumes/include/brume/light_volumes/light_volumes_error.hpp") \
   X(sslpv, 5300, 5399, "modules/sslpv/include/brume/sslpv/sslpv_error.hpp") \
+  X(translucent_brdf, 5400, 5499, "modules/translucent_brdf/include/brume/translucent_brdf/translucent_brdf_error.hpp") \
   X(sandbox, 9000, 9099, "sandbox/src/sandbox_error.hpp")                  \
   X(tools, 9100, 9199, "tools and brume-reference front ends")
 

@@ -1,0 +1,27 @@
+# brume_translucent_brdf: technique 5 (BRDF-based subsurface scattering, Wang et al. 2012), its CPU
+# core: Jensen's dipole and its sampler, the material presets, a double reference of each term of
+# Eq. 4. The frame passes build on it in their own library.
+brume_add_library(brume_translucent_brdf
+  SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/translucent_presets.cpp src/brdf_sss_terms.cpp
+  DEPS brume_math brume_base brume_scene)
+
+# The module's frame passes (TranslucentBrdfModule: irradiance, single, multiple, compose), GLSL and
+# their CPU kernels, a library of its own so the CPU core stays free of the render layer.
+if(TARGET brume_render)
+  brume_add_library(brume_translucent_brdf_passes
+    SOURCES src/translucent_brdf_module.cpp src/translucent_brdf_kernels.cpp src/translucent_brdf_passes.cpp
+    src/translucent_brdf_passes_graph.cpp
+    DEPS brume_translucent_brdf brume_render brume_scene brume_ecs)
+  # translucent_brdf_constants.h is included by C++ and GLSL alike.
+  target_include_directories(brume_translucent_brdf_passes PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  install(FILES shaders/translucent_brdf_constants.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # shadow_sampling.hpp: the core's C++ twin of shadow_common.glsl, which the CPU kernels call.
+  target_include_directories(brume_translucent_brdf_passes PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)
+  brume_add_shaders(brume_translucent_brdf_passes NAMESPACE brume::translucent_brdf::shaders
+    HEADER brume/translucent_brdf/translucent_brdf_passes_shaders.hpp
+    FILES shaders/translucent_brdf_irradiance.frag shaders/translucent_brdf_single.frag
+    shaders/translucent_brdf_multiple.frag shaders/translucent_brdf_compose.frag
+    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+endif()

@@ -1,0 +1,132 @@
+// What every translucent-brdf pass shares: the block, the pixel's material, the ownership rule, Fresnel,
+// Snell, the dipole, the frame's lights, and the image-space neighbour a gather sample lands on.
+// The C++ twin of each function is in src/translucent_brdf_kernel_math.hpp (same statements, float).
+#include "render_common.glsl"
+#include "gbuffer_inputs.glsl"
+#include "lights.glsl"
+#include "shadow_common.glsl"
+#include "translucent_brdf_constants.h"
+
+// Mirror: translucent_brdf::TranslucentBrdfBlock (translucent_brdf_passes.hpp).
+layout(std140, binding = BRUME_UBO_PASS) uniform TranslucentBrdfBlock {
+  ivec4 u_info;   // x materials, y samples per channel, z debug view, w gather mode
+  ivec4 u_flags;  // x LpvVolume boxes, y ShadowMaps bound, z sky present, w naive radius (px)
+  vec4 u_lambda;
+  vec4 u_lambda_sm;
+  vec4 u_sky_zenith;
+  vec4 u_sky_horizon;
+  vec4 u_lpv_min[BRUME_TBRDF_MAX_LPV_VOLUMES];
+  vec4 u_lpv_max[BRUME_TBRDF_MAX_LPV_VOLUMES];
+  vec4 u_sigma_a_eta[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_sigma_s_g[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_sigma_tr_fdr[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_zr[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_zv[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_alpha_prime[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_rd_total[BRUME_TBRDF_MAX_MATERIALS];
+  vec4 u_radii[BRUME_TBRDF_MAX_MATERIALS * BRUME_TBRDF_MAX_SAMPLES];
+};
+
+const float kTbrdfPi = 3.14159265358979;
+
+// The pixel's translucent material, or -1 (sky, opaque, or an index the block does not hold).
+int tbrdf_material(float surface_id) {
+  int m = brume_translucent_index(surface_id);
+  return m < u_info.x ? m : -1;
+}
+
+// A translucent point inside an LpvVolume box is SSLPV's; every other one is this module's.
+bool tbrdf_owned(vec3 p) {
+  for (int i = 0; i < u_flags.x; ++i)
+    if (all(greaterThanEqual(p, u_lpv_min[i].xyz)) && all(lessThanEqual(p, u_lpv_max[i].xyz))) return false;
+  return true;
+}
+
+// Unpolarised Fresnel transmittance from outside (index 1) into relative index eta >= 1, cos_i in [0, 1].
+float tbrdf_fresnel_t(float eta, float cos_i) {
+  float c = clamp(cos_i, 0.0, 1.0);
+  float sin_t2 = (1.0 - c * c) / (eta * eta);
+  float cos_t = sqrt(max(1.0 - sin_t2, 0.0));
+  float rs = (c - eta * cos_t) / (c + eta * cos_t);
+  float rp = (eta * c - cos_t) / (eta * c + cos_t);
+  return 1.0 - 0.5 * (rs * rs + rp * rp);
+}
+
+// Snell: the direction inside the medium of light crossing along -w (w away from the surface, n outward).
+vec3 tbrdf_refract_inward(vec3 w, vec3 n, float eta) {
+  float c = dot(w, n);
+  float sin_t2 = max(1.0 - c * c, 0.0) / (eta * eta);
+  float cos_t = sqrt(max(1.0 - sin_t2, 0.0));
+  return -(w - c * n) / eta - cos_t * n;
+}
+
+// Jensen's dipole Rd(r) (1/m^2) of channel c of material m.
+float tbrdf_rd(int m, int c, float r) {
+  float zr = u_zr[m][c];
+  float zv = u_zv[m][c];
+  float s = u_sigma_tr_fdr[m][c];
+  float dr = sqrt(r * r + zr * zr);
+  float dv = sqrt(r * r + zv * zv);
+  float real = zr * (s * dr + 1.0) * exp(-s * dr) / (dr * dr * dr);
+  float virt = zv * (s * dv + 1.0) * exp(-s * dv) / (dv * dv * dv);
+  return u_alpha_prime[m][c] / (4.0 * kTbrdfPi) * (real + virt);
+}
+
+// Irradiance (per unit area normal to the light) of one light at p and the unit direction to it;
+// the core's falloff, window, cone and shadow (lighting.frag).
+vec3 tbrdf_light_irradiance(BrumeLight light, vec3 p, vec3 n, out vec3 l) {
+  if (int(light.direction_type.w) == BRUME_LIGHT_DIRECTIONAL) {
+    l = -light.direction_type.xyz;
+    float e = 1.0;
+    if (u_flags.y != 0) e = brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
+    return light.intensity_shadow.rgb * e;
+  }
+  vec3 to_light = light.position_range.xyz - p;
+  float d2 = max(dot(to_light, to_light), 1e-8);
+  l = to_light * inversesqrt(d2);
+  float e = 1.0 / d2;
+  float range = light.position_range.w;
+  if (range > 0.0) {
+    float q = d2 / (range * range);
+    float w = clamp(1.0 - q * q, 0.0, 1.0);
+    e *= w * w;
+  }
+  if (int(light.direction_type.w) == BRUME_LIGHT_SPOT) {
+    float cd = -dot(l, light.direction_type.xyz);
+    float t = clamp((cd - light.cone_cull.x) / max(light.cone_cull.y - light.cone_cull.x, 1e-3), 0.0, 1.0);
+    e *= t * t;
+  }
+  if (u_flags.y != 0) e *= brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
+  return light.intensity_shadow.rgb * e;
+}
+
+// lighting.frag's ambient sky irradiance on a surface of normal n.
+vec3 tbrdf_sky_irradiance(vec3 n) {
+  float c = clamp(n.y, -1.0, 1.0);
+  float a = acos(c);
+  float s = sqrt(max(1.0 - c * c, 0.0));
+  return kTbrdfPi * u_sky_horizon.rgb + (u_sky_zenith.rgb - u_sky_horizon.rgb) * ((2.0 / 3.0) * ((kTbrdfPi - a) * c + s));
+}
+
+// The G-buffer texel under world point q, if it shows material m facing like n, no further than
+// `reject` from q: its uv (texel centre) and rebuilt world point.
+bool tbrdf_neighbour(vec3 q, vec3 n, int m, float reject, out vec2 uv, out vec3 x) {
+  vec4 clip = u_view_proj * vec4(q, 1.0);
+  if (clip.w <= 0.0) return false;
+  vec2 s = (clip.xy / clip.w * 0.5 + 0.5) * u_viewport.xy;
+  if (s.x < 0.0 || s.y < 0.0 || s.x >= u_viewport.x || s.y >= u_viewport.y) return false;
+  uv = (floor(s) + 0.5) / u_viewport.xy;
+  vec4 nk = texture(t_normal, uv);
+  if (brume_translucent_index(nk.w) != m) return false;
+  if (dot(normalize(nk.xyz), n) < BRUME_TBRDF_NORMAL_REJECT_COS) return false;
+  x = brume_world_from_depth(uv, texture(t_depth, uv).r);
+  vec3 dq = x - q;
+  return dot(dq, dq) <= reject * reject;
+}
+
+// A unit tangent frame around n.
+void tbrdf_tangents(vec3 n, out vec3 t, out vec3 b) {
+  vec3 a = abs(n.y) < 0.999 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  t = normalize(cross(a, n));
+  b = cross(n, t);
+}

@@ -1,0 +1,150 @@
+// C++ float twins of translucent_brdf_common.glsl, statement by statement, for the passes' CPU kernels.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "brume/render/gbuffer_surface.hpp"
+#include "brume/render/light_records.hpp"
+#include "brume/render/uniform_blocks.hpp"
+#include "brume/rhi/cpu_kernel.hpp"
+#include "brume/rhi/cpu_sampling.hpp"
+#include "brume/translucent_brdf/translucent_brdf_passes.hpp"
+
+namespace brume::translucent_brdf::kernel {
+
+inline constexpr float kPi = 3.14159265358979f;
+
+inline glm::vec4 vec(const rhi::Float4& v) { return {v[0], v[1], v[2], v[3]}; }
+inline rhi::Float4 arr(const glm::vec4& v) { return {v.x, v.y, v.z, v.w}; }
+
+// GLSL normalize / inversesqrt: v * (1 / sqrt(dot(v, v))).
+inline glm::vec3 normalize(const glm::vec3& v) { return v * (1.0f / std::sqrt(glm::dot(v, v))); }
+
+// The pass block in place (the bound uniform bytes), without copying its 9 KiB per pixel.
+inline const TranslucentBrdfBlock& block_of(const rhi::KernelBindings& b) {
+  const auto bytes = b.uniform_buffers[BRUME_UBO_PASS];
+  BRUME_ASSERT(bytes.size() >= sizeof(TranslucentBrdfBlock), "translucent-brdf: pass block not bound");
+  BRUME_ASSERT(reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(TranslucentBrdfBlock) == 0,
+               "translucent-brdf: misaligned pass block");
+  return *reinterpret_cast<const TranslucentBrdfBlock*>(bytes.data());
+}
+
+inline glm::vec4 tex(const rhi::KernelBindings& b, int slot, glm::vec2 uv) {
+  return vec(rhi::sample(b, static_cast<std::uint32_t>(slot), uv.x, uv.y));
+}
+
+// render_common.glsl's brume_world_from_depth.
+inline glm::vec3 world_from_depth(const render::CameraBlock& cam, glm::vec2 uv, float depth) {
+  const glm::vec4 ndc(uv.x * 2.0f - 1.0f, uv.y * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
+  const glm::vec4 w = cam.inv_view_proj * ndc;
+  return glm::vec3(w) / w.w;
+}
+
+inline int material(const TranslucentBrdfBlock& blk, float surface_id) {
+  const int m = render::translucent_index_of(surface_id);
+  return m < blk.info.x ? m : -1;
+}
+
+inline bool owned(const TranslucentBrdfBlock& blk, const glm::vec3& p) {
+  for (int i = 0; i < blk.flags.x; ++i) {
+    const glm::vec3 lo(blk.lpv_min[i]), hi(blk.lpv_max[i]);
+    if (p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z) return false;
+  }
+  return true;
+}
+
+inline float fresnel_t(float eta, float cos_i) {
+  const float c = std::clamp(cos_i, 0.0f, 1.0f);
+  const float sin_t2 = (1.0f - c * c) / (eta * eta);
+  const float cos_t = std::sqrt(std::max(1.0f - sin_t2, 0.0f));
+  const float rs = (c - eta * cos_t) / (c + eta * cos_t);
+  const float rp = (eta * c - cos_t) / (eta * c + cos_t);
+  return 1.0f - 0.5f * (rs * rs + rp * rp);
+}
+
+inline glm::vec3 refract_inward(const glm::vec3& w, const glm::vec3& n, float eta) {
+  const float c = glm::dot(w, n);
+  const float sin_t2 = std::max(1.0f - c * c, 0.0f) / (eta * eta);
+  const float cos_t = std::sqrt(std::max(1.0f - sin_t2, 0.0f));
+  return -(w - c * n) / eta - cos_t * n;
+}
+
+inline float rd(const TranslucentBrdfBlock& blk, int m, int c, float r) {
+  const auto mi = static_cast<std::size_t>(m);
+  const float zr = blk.zr[mi][c];
+  const float zv = blk.zv[mi][c];
+  const float s = blk.sigma_tr_fdr[mi][c];
+  const float dr = std::sqrt(r * r + zr * zr);
+  const float dv = std::sqrt(r * r + zv * zv);
+  const float real = zr * (s * dr + 1.0f) * std::exp(-s * dr) / (dr * dr * dr);
+  const float virt = zv * (s * dv + 1.0f) * std::exp(-s * dv) / (dv * dv * dv);
+  return blk.alpha_prime[mi][c] / (4.0f * kPi) * (real + virt);
+}
+
+// tbrdf_light_irradiance; `shadow` is render::shadow_visibility over the bindings.
+template <class Shadow>
+glm::vec3 light_irradiance(const TranslucentBrdfBlock& blk, const render::LightRecord& light, const glm::vec3& p,
+                           const glm::vec3& n, glm::vec3& l, const Shadow& shadow) {
+  if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_DIRECTIONAL) {
+    l = -glm::vec3(light.direction_type);
+    float e = 1.0f;
+    if (blk.flags.y != 0) e = shadow(static_cast<int>(light.intensity_shadow.a), p, n);
+    return glm::vec3(light.intensity_shadow) * e;
+  }
+  const glm::vec3 to_light = glm::vec3(light.position_range) - p;
+  const float d2 = std::max(glm::dot(to_light, to_light), 1e-8f);
+  l = to_light * (1.0f / std::sqrt(d2));
+  float e = 1.0f / d2;
+  const float range = light.position_range.w;
+  if (range > 0.0f) {
+    const float q = d2 / (range * range);
+    const float w = std::clamp(1.0f - q * q, 0.0f, 1.0f);
+    e *= w * w;
+  }
+  if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_SPOT) {
+    const float cd = -glm::dot(l, glm::vec3(light.direction_type));
+    const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
+    e *= t * t;
+  }
+  if (blk.flags.y != 0) e *= shadow(static_cast<int>(light.intensity_shadow.a), p, n);
+  return glm::vec3(light.intensity_shadow) * e;
+}
+
+inline glm::vec3 sky_irradiance(const TranslucentBrdfBlock& blk, const glm::vec3& n) {
+  const float c = std::clamp(n.y, -1.0f, 1.0f);
+  const float a = std::acos(c);
+  const float s = std::sqrt(std::max(1.0f - c * c, 0.0f));
+  const glm::vec3 h(blk.sky_horizon), z(blk.sky_zenith);
+  return kPi * h + (z - h) * ((2.0f / 3.0f) * ((kPi - a) * c + s));
+}
+
+// tbrdf_neighbour.
+inline bool neighbour(const rhi::KernelBindings& b, const render::CameraBlock& cam, const glm::vec3& q,
+                      const glm::vec3& n, int m, float reject, glm::vec2& uv, glm::vec3& x) {
+  const glm::vec4 clip = cam.view_proj * glm::vec4(q, 1.0f);
+  if (clip.w <= 0.0f) return false;
+  const glm::vec2 vp(cam.viewport.x, cam.viewport.y);
+  const glm::vec2 s = (glm::vec2(clip.x, clip.y) / clip.w * 0.5f + 0.5f) * vp;
+  if (s.x < 0.0f || s.y < 0.0f || s.x >= vp.x || s.y >= vp.y) return false;
+  uv = (glm::vec2(std::floor(s.x), std::floor(s.y)) + 0.5f) / vp;
+  const glm::vec4 nk = tex(b, BRUME_TEX_GBUFFER_NORMAL, uv);
+  if (render::translucent_index_of(nk.w) != m) return false;
+  if (glm::dot(normalize(glm::vec3(nk)), n) < static_cast<float>(BRUME_TBRDF_NORMAL_REJECT_COS)) return false;
+  x = world_from_depth(cam, uv, tex(b, BRUME_TEX_GBUFFER_DEPTH, uv).x);
+  const glm::vec3 dq = x - q;
+  return glm::dot(dq, dq) <= reject * reject;
+}
+
+inline void tangents(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
+  const glm::vec3 a = std::abs(n.y) < 0.999f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
+  t = normalize(glm::cross(a, n));
+  b = glm::cross(n, t);
+}
+
+}  // namespace brume::translucent_brdf::kernel
