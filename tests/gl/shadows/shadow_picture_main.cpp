@@ -28,22 +28,11 @@ using namespace brume;
 namespace {
 
 Status picture(std::string_view name, const std::string& out, std::uint32_t w, std::uint32_t h) {
-  const scene::ProceduralScene* ps = scene::find_procedural_scene(name);
-  if (ps == nullptr) return make_error(render::RenderErrc::invalid_desc, "no procedural scene '{}'", name);
-  const scene::SceneData data = ps->build(1);
-  ecs::Registry registry;
-  auto inst = render::spawn_scene(data, registry);
-  BRUME_TRY(inst);
-  BRUME_TRY(render::update_world_transforms(registry));
-  render::FrameView view;
-  BRUME_TRY(render::extract_frame(registry, {inst->camera, w, h, 0, 0.0}, view));
-  jobs::JobSystem jobs({.worker_threads = 2});
-  auto device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
-  render::GpuScene gpu;
-  BRUME_TRY(gpu.upload(*device, data));
-  auto frame = shadow_test::try_render_shadows(*device, &jobs, gpu, view);
-  gpu.release(*device);
-  BRUME_TRY(frame);
+  auto shadows = shadow_test::render_procedural_shadows(name, w, h);
+  BRUME_TRY(shadows);
+  const scene::SceneData& data = shadows->data;
+  const render::FrameView& view = shadows->view;
+  shadow_test::ShadowFrame* frame = &shadows->frame;
   const std::vector<int> index = render::shadow_indices(view);
   const rhi::KernelImage img = shadow_test::image_of(*frame);
   const rhi::SamplerDesc sampler = shadow_test::compare_sampler();

@@ -1,4 +1,4 @@
-// Shadow frame kit (no test framework): run only the shadow passes and read the maps back; a brute-force ray caster over a view's triangles.
+// Shadow frame kit (no test framework): run only the shadow passes and read the maps back; a brute-force ray caster over a view's triangles; a procedural scene's first frame of maps.
 #pragma once
 
 #include <algorithm>
@@ -18,7 +18,12 @@
 #include "brume/render/gpu_scene.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/render/shadow_maps.hpp"
+#include "brume/render/render_error.hpp"
+#include "brume/render/scene_instance.hpp"
+#include "brume/render/extract.hpp"
 #include "brume/render/shadow_passes.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "brume/scene/procedural_scenes.hpp"
 #include "brume/scene/scene_data.hpp"
 
 namespace brume::shadow_test {
@@ -53,22 +58,11 @@ class RayCaster {
   [[nodiscard]] std::optional<Hit> closest(glm::dvec3 o, glm::dvec3 dir, double t_max = 1e30) const {
     std::optional<Hit> best;
     for (const auto& t : tris_) {
-      const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-      const glm::dvec3 pv = glm::cross(dir, e2);
-      const double det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-14) continue;
-      const double inv = 1.0 / det;
-      const glm::dvec3 tv = o - t[0];
-      const double u = glm::dot(tv, pv) * inv;
-      if (u < 0.0 || u > 1.0) continue;
-      const glm::dvec3 qv = glm::cross(tv, e1);
-      const double w = glm::dot(dir, qv) * inv;
-      if (w < 0.0 || u + w > 1.0) continue;
-      const double dist = glm::dot(e2, qv) * inv;
-      if (dist > 1e-6 && dist < t_max && (!best || dist < best->t)) {
-        glm::dvec3 n = glm::normalize(glm::cross(e1, e2));
+      const std::optional<double> dist = distance_along(t, o, dir);
+      if (dist && *dist < t_max && (!best || *dist < best->t)) {
+        glm::dvec3 n = glm::normalize(glm::cross(t[1] - t[0], t[2] - t[0]));
         if (glm::dot(n, dir) > 0.0) n = -n;
-        best = Hit{dist, n};
+        best = Hit{*dist, n};
       }
     }
     return best;
@@ -77,20 +71,8 @@ class RayCaster {
   [[nodiscard]] bool occluded(glm::dvec3 o, glm::dvec3 dir, double t_max) const {
     for (std::size_t ti = 0; ti < tris_.size(); ++ti) {
       if (!casts_[ti]) continue;
-      const auto& t = tris_[ti];
-      const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-      const glm::dvec3 pv = glm::cross(dir, e2);
-      const double det = glm::dot(e1, pv);
-      if (std::abs(det) < 1e-14) continue;
-      const double inv = 1.0 / det;
-      const glm::dvec3 tv = o - t[0];
-      const double u = glm::dot(tv, pv) * inv;
-      if (u < 0.0 || u > 1.0) continue;
-      const glm::dvec3 qv = glm::cross(tv, e1);
-      const double w = glm::dot(dir, qv) * inv;
-      if (w < 0.0 || u + w > 1.0) continue;
-      const double dist = glm::dot(e2, qv) * inv;
-      if (dist > 1e-6 && dist < t_max) return true;
+      const std::optional<double> dist = distance_along(tris_[ti], o, dir);
+      if (dist && *dist < t_max) return true;
     }
     return false;
   }
@@ -103,6 +85,25 @@ class RayCaster {
   }
 
  private:
+  // Moller-Trumbore: the ray's distance to the triangle, when it hits at t > 1e-6.
+  [[nodiscard]] static std::optional<double> distance_along(const std::array<glm::dvec3, 3>& t, glm::dvec3 o,
+                                                            glm::dvec3 dir) {
+    const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    const glm::dvec3 pv = glm::cross(dir, e2);
+    const double det = glm::dot(e1, pv);
+    if (std::abs(det) < 1e-14) return std::nullopt;
+    const double inv = 1.0 / det;
+    const glm::dvec3 tv = o - t[0];
+    const double u = glm::dot(tv, pv) * inv;
+    if (u < 0.0 || u > 1.0) return std::nullopt;
+    const glm::dvec3 qv = glm::cross(tv, e1);
+    const double w = glm::dot(dir, qv) * inv;
+    if (w < 0.0 || u + w > 1.0) return std::nullopt;
+    const double dist = glm::dot(e2, qv) * inv;
+    if (dist > 1e-6) return dist;
+    return std::nullopt;
+  }
+
   std::vector<std::array<glm::dvec3, 3>> tris_;
   std::vector<bool> casts_;
 };
@@ -176,6 +177,34 @@ inline rhi::KernelImage image_of(ShadowFrame& f) {
 
 inline rhi::SamplerDesc compare_sampler() {
   return {.name = "shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal};
+}
+
+// A procedural scene's first frame and its shadow maps, rendered on the null device.
+struct ProceduralShadowFrame {
+  scene::SceneData data;
+  render::FrameView view;
+  ShadowFrame frame;
+};
+
+inline Result<ProceduralShadowFrame> render_procedural_shadows(std::string_view name, std::uint32_t w, std::uint32_t h) {
+  const scene::ProceduralScene* ps = scene::find_procedural_scene(name);
+  if (ps == nullptr) return make_error(render::RenderErrc::invalid_desc, "no procedural scene '{}'", name);
+  ProceduralShadowFrame out;
+  out.data = ps->build(1);
+  ecs::Registry registry;
+  auto inst = render::spawn_scene(out.data, registry);
+  BRUME_TRY(inst);
+  BRUME_TRY(render::update_world_transforms(registry));
+  BRUME_TRY(render::extract_frame(registry, {inst->camera, w, h, 0, 0.0}, out.view));
+  jobs::JobSystem jobs({.worker_threads = 2});
+  auto device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
+  render::GpuScene gpu;
+  BRUME_TRY(gpu.upload(*device, out.data));
+  auto frame = try_render_shadows(*device, &jobs, gpu, out.view);
+  gpu.release(*device);
+  BRUME_TRY(frame);
+  out.frame = std::move(*frame);
+  return out;
 }
 
 }  // namespace brume::shadow_test
