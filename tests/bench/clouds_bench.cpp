@@ -226,16 +226,19 @@ BENCHMARK(clouds_diffusion_gauss_seidel_serial)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
-// clouds/pipeline/100x80x60/480x360: the whole CPU pipeline on the cloudscape for one colour
-// channel (green; the medium is grey, so each channel is the same work): the bake (incident
-// radiance over the sun and 96 sky bins, assembly, multigrid to 1e-8) and one gather at 480 x 360
-// from the scene's first camera keyframe. Counters: each stage's wall time (ms) and the cycles.
-void clouds_pipeline(benchmark::State& state) {
+// The cloudscape's cloud, sun (green channel) and first camera keyframe.
+struct CloudscapeSetup {
+  CloudMedium medium;
+  CloudLighting lighting;
+  CloudCamera camera;
+};
+
+bool cloudscape_setup(benchmark::State& state, CloudscapeSetup& out) {
   const brume::scene::SceneData scene = brume::scene::build_cloudscape(1);
   auto medium = medium_from_scene(scene.cloud_volumes[0], scene.grids[0]);
   if (!medium.ok() || !scene.sky) {
     state.SkipWithError("the cloudscape has no valid cloud or sky");
-    return;
+    return false;
   }
   const brume::scene::Node* sun = nullptr;
   const brume::scene::Node* cam = nullptr;
@@ -246,26 +249,66 @@ void clouds_pipeline(benchmark::State& state) {
   const auto* light = sun ? std::get_if<brume::scene::DirectionalLight>(&scene.lights[static_cast<std::size_t>(sun->light)].value) : nullptr;
   if (!light || !cam) {
     state.SkipWithError("the cloudscape has no directional sun or no camera");
-    return;
+    return false;
   }
   const glm::dvec3 travel = glm::normalize(glm::dvec3(sun->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
   auto lighting = lighting_channel(*light, travel, *scene.sky, 1);
-  CloudCamera camera;
-  camera.position_m = glm::dvec3(cam->local.translation_m);
-  camera.forward = glm::normalize(glm::dvec3(cam->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
-  camera.vertical_fov_rad = scene.cameras[static_cast<std::size_t>(cam->camera)].vertical_fov_rad;
-  camera.width = 480;
-  camera.height = 360;
+  if (!lighting.ok()) {
+    state.SkipWithError(lighting.error().message.c_str());
+    return false;
+  }
+  out.medium = std::move(medium.value());
+  out.lighting = *lighting;
+  out.camera.position_m = glm::dvec3(cam->local.translation_m);
+  out.camera.forward = glm::normalize(glm::dvec3(cam->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
+  out.camera.vertical_fov_rad = scene.cameras[static_cast<std::size_t>(cam->camera)].vertical_fov_rad;
+  out.camera.width = 480;
+  out.camera.height = 360;
+  return true;
+}
+
+// clouds/incident/100x80x60: step 2 alone on the cloudscape (the sun and 96 sky bins), on 2
+// threads (wall) and serial (the calling thread's CPU time is the whole work: cpu_ms).
+void run_incident(benchmark::State& state, std::uint32_t workers) {
+  CloudscapeSetup setup;
+  if (!cloudscape_setup(state, setup)) return;
+  brume::jobs::JobSystem js({.worker_threads = workers});
+  const brume::jobs::ParallelFor parallel = workers ? brume::jobs::ParallelFor(js) : brume::jobs::ParallelFor();
+  double cpu = 0.0;
+  for (auto _ : state) {
+    const double c0 = thread_cpu_ms();
+    auto r = compute_incident_radiance(setup.medium, setup.lighting, IncidentRadianceSettings{}, parallel);
+    cpu += thread_cpu_ms() - c0;
+    if (!r.ok()) {
+      state.SkipWithError(r.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(r->q0.data());
+  }
+  state.counters["cpu_ms"] = benchmark::Counter(cpu, benchmark::Counter::kAvgIterations);
+}
+void clouds_incident(benchmark::State& state) { run_incident(state, 1); }
+BENCHMARK(clouds_incident)->Name("clouds/incident/100x80x60")->Unit(benchmark::kMillisecond)->Iterations(1);
+void clouds_incident_serial(benchmark::State& state) { run_incident(state, 0); }
+BENCHMARK(clouds_incident_serial)->Name("clouds/incident/100x80x60/serial")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// clouds/pipeline/100x80x60/480x360: the whole CPU pipeline on the cloudscape for one colour
+// channel (green; the medium is grey, so each channel is the same work): the bake (incident
+// radiance over the sun and 96 sky bins, assembly, multigrid to 1e-8) and one gather at 480 x 360
+// from the scene's first camera keyframe. Counters: each stage's wall time (ms) and the cycles.
+void clouds_pipeline(benchmark::State& state) {
+  CloudscapeSetup setup;
+  if (!cloudscape_setup(state, setup)) return;
   brume::jobs::JobSystem js({.worker_threads = 1});
   double incident = 0.0, assemble = 0.0, solve = 0.0, gather = 0.0, cycles = 0.0;
   for (auto _ : state) {
-    auto bake = bake_cloud(*medium, *lighting, CloudBakeSettings{}, &js);
+    auto bake = bake_cloud(setup.medium, setup.lighting, CloudBakeSettings{}, &js);
     if (!bake.ok()) {
       state.SkipWithError(bake.error().message.c_str());
       return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    auto img = gather_cloud(*medium, *lighting, *bake, camera, GatherSettings{}, brume::jobs::ParallelFor(js));
+    auto img = gather_cloud(setup.medium, setup.lighting, *bake, setup.camera, GatherSettings{}, brume::jobs::ParallelFor(js));
     gather += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(img.ok());
     incident += bake->timings.incident_ms;

@@ -164,18 +164,18 @@ TEST_CASE("Bake: progress reports the incident walk, then the solve, never going
   light.sun_travel = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
   light.sun_irradiance = 1.0;
   light.sky_zenith = 0.1;
-  light.sky_horizon = 0.1;  // sun + all 96 bins: 97 directions, 13 batches of 8
+  light.sky_horizon = 0.1;  // sun + all 96 bins: 97 directions, one call each
   std::vector<std::pair<std::string, double>> calls;
   CloudBakeSettings s;
   s.progress = [&](std::string_view stage, double f) { calls.emplace_back(std::string(stage), f); };
   auto bake = bake_cloud(m, light, s);
   REQUIRE(bake.ok());
-  REQUIRE(calls.size() == 13 + 2);
-  for (std::size_t i = 0; i < 13; ++i) {
+  REQUIRE(calls.size() == 97 + 2);
+  for (std::size_t i = 0; i < 97; ++i) {
     CHECK(calls[i].first == "incident");
     CHECK(calls[i].second > (i == 0 ? 0.0 : calls[i - 1].second));
   }
-  CHECK(calls[12].second == 1.0);
-  CHECK(calls[13] == std::pair<std::string, double>{"solve", 0.0});
-  CHECK(calls[14] == std::pair<std::string, double>{"solve", 1.0});
+  CHECK(calls[96].second == 1.0);
+  CHECK(calls[97] == std::pair<std::string, double>{"solve", 0.0});
+  CHECK(calls[98] == std::pair<std::string, double>{"solve", 1.0});
 }

@@ -202,6 +202,11 @@ TEST_CASE("Incident radiance: bad input is refused by name", "[null]") {
   };
   CHECK_THAT(message(m, light, with_rays(1.0)), Catch::Contains("rays_per_voxel"));
   CHECK_THAT(message(m, light, with_rays(std::nan(""))), Catch::Contains("rays_per_voxel"));
+  IncidentRadianceSettings sky_rays;
+  sky_rays.sky_rays_per_voxel = 1.4;
+  CHECK_THAT(message(m, light, sky_rays), Catch::Contains("sky_rays_per_voxel: 1.4"));
+  sky_rays.sky_rays_per_voxel = std::numeric_limits<double>::infinity();
+  CHECK_THAT(message(m, light, sky_rays), Catch::Contains("sky_rays_per_voxel: inf"));
   CloudMedium bad = m;
   bad.extinction[3] = -1.0f;
   CHECK_THAT(message(bad, light, {}), Catch::Contains("extinction[3]"));

@@ -37,8 +37,12 @@ struct IncidentRadianceSettings {
   // Rays per smallest voxel edge. Above sqrt(2) every voxel is crossed by at least one ray (a
   // voxel's shadow on the ray plane contains a disk of half its smallest edge).
   double rays_per_voxel = 2.0;
-  // Called on the calling thread after each batch of directions with the fraction walked (0, 1];
-  // empty: none.
+  // The same for the sky bins. A bin stands for 0.13 sr (about 20 degrees across) by its mean
+  // direction, which displaces its light by ~0.17 of the path length across the cloud: far more
+  // than a finer lattice would resolve, so the bins take the coarsest lattice that still crosses
+  // every voxel (the sun, the one sharp light, keeps rays_per_voxel).
+  double sky_rays_per_voxel = 1.5;
+  // Called on the calling thread after each direction with the fraction walked (0, 1]; empty: none.
   std::function<void(double fraction)> progress;
 };
 
@@ -53,7 +57,7 @@ struct IncidentRadiance {
   std::vector<glm::vec3> sky_flux;
 };
 
-// Errors: rays_per_voxel not finite or < 1.5 (named), and validate(medium), validate(lighting).
+// Errors: rays_per_voxel or sky_rays_per_voxel not finite or < 1.5 (named), and validate(medium), validate(lighting).
 [[nodiscard]] Status validate(const IncidentRadianceSettings& s);
 
 // Voxel-average transmittance of light entering the box with radiance 1 and travelling along
@@ -61,8 +65,9 @@ struct IncidentRadiance {
 [[nodiscard]] std::vector<double> voxel_transmittance(const CloudMedium& m, const glm::dvec3& travel,
                                                       const IncidentRadianceSettings& s);
 
-// Directions run in parallel through `parallel` (serial without one); each voxel sums its
-// directions in a fixed order, so the result is bit-identical for every thread count.
+// One direction at a time, its rays in parallel through `parallel` (serial without one) in a fixed
+// number of row groups that every voxel sums in a fixed order, then its directions in a fixed
+// order: the result is bit-identical for every thread count.
 [[nodiscard]] Result<IncidentRadiance> compute_incident_radiance(const CloudMedium& m, const CloudLighting& l,
                                                                  const IncidentRadianceSettings& s,
                                                                  const jobs::ParallelFor& parallel = {});
