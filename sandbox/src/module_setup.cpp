@@ -2,12 +2,14 @@
 #include "module_setup.hpp"
 
 #include "brume/airlight/airlight_module.hpp"
+#include "brume/clouds/clouds_module.hpp"
 
 namespace brume::sandbox {
 
 std::vector<std::unique_ptr<render::RenderModule>> make_sandbox_modules() {
   std::vector<std::unique_ptr<render::RenderModule>> modules;
   modules.push_back(std::make_unique<airlight::AirlightModule>());
+  modules.push_back(std::make_unique<clouds::CloudsModule>());
   return modules;
 }
 

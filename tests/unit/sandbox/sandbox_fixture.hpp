@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "brume/airlight/airlight_module.hpp"
+#include "brume/clouds/clouds_module.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "cli_options.hpp"
@@ -38,6 +39,7 @@ struct SandboxFixture {
     o.sets = sets;
     std::vector<std::unique_ptr<render::RenderModule>> modules;
     modules.push_back(small_airlight());
+    modules.push_back(std::make_unique<clouds::CloudsModule>());  // the sandbox's list, in its order
     auto p = std::make_unique<ProbeModule>();
     probe = p.get();
     modules.push_back(std::move(p));
