@@ -4,8 +4,20 @@
 # parameter checks (airlight_params.hpp): math only, never the airlight RenderModule.
 brume_add_library(brume_light_volumes
   SOURCES src/lit_interval.cpp src/sun_special_function.cpp src/lit_inscatter.cpp src/directional_inscatter.cpp
-    src/shadow_face.cpp src/light_volume_mesh.cpp src/shadow_march.cpp
+    src/shadow_face.cpp src/light_volume_mesh.cpp src/shadow_march.cpp src/light_volume_draw.cpp
   DEPS brume_airlight brume_render brume_math brume_base)
+
+# The frame-graph side (LightVolumesModule: light-volumes-accumulate, light-volumes-compose), a library of its
+# own as airlight's passes are: the CPU reference above stays free of pipelines. Its fragment stage
+# evaluates F through airlight_math.glsl (brume_airlight's shader directory).
+brume_add_library(brume_light_volumes_passes
+  SOURCES src/light_volumes_module.cpp src/light_volumes_kernels.cpp
+  DEPS brume_light_volumes brume_airlight brume_render brume_scene brume_jobs)
+brume_add_shaders(brume_light_volumes_passes NAMESPACE brume::light_volumes::shaders
+  HEADER brume/light_volumes/light_volumes_shaders.hpp
+  FILES shaders/light_volume_block.glsl shaders/light_volume.vert shaders/light_volume.frag
+    shaders/light_volumes_compose.frag
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/modules/airlight/shaders)
 
 # The light-volume subcommand of brume-reference (the dispatcher is tools/reference).
 add_library(brume_light_volumes_reference STATIC tools/light_volume_reference.cpp)

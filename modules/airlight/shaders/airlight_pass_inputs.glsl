@@ -13,5 +13,5 @@ layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
   vec4 u_w_lo;    // (2k+1) g^k, k = 0..3 (exact mode: 1, 0, 0, 0)
   vec4 u_w_hi;    // k = 4..7
   vec4 u_params;  // x: g, y: 1 in exact mode, z: ray-march samples per ray, w: 1 = La only (debug view)
-  vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not)
+  vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not); w: 0 = leave shadowed point lights out of La
 };

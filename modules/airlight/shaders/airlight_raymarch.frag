@@ -40,6 +40,7 @@ void main() {
   vec3 transmittance = hit ? exp(-u_kt.rgb * d_vp) : vec3(equal(u_kt.rgb, vec3(0.0)));
   vec3 color = u_params.w > 0.5 ? vec3(0.0) : transmittance * texture(t_scene_color, v_uv).rgb;
   for (int i = 0; i < u_light_counts.y; ++i) {
+    if (u_albedo.w < 0.5 && u_lights[i].intensity_shadow.a >= 0.0) continue;  // a shadowed light: not ours
     vec3 lpos = u_lights[i].position_range.xyz;
     vec3 I = u_lights[i].intensity_shadow.rgb;
     vec3 la = vec3(0.0);

@@ -34,6 +34,7 @@ void main() {
   // One channel serves all three when kt and albedo are grey (the common case): 1/3 of the lookups.
   int channels = u_kt.w > 0.5 ? 1 : 3;
   for (int i = 0; i < u_light_counts.y; ++i) {
+    if (u_albedo.w < 0.5 && u_lights[i].intensity_shadow.a >= 0.0) continue;  // a shadowed light: not ours
     vec3 s = u_lights[i].position_range.xyz - eye;
     float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
     float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));

@@ -227,7 +227,9 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
     BRUME_TRY(out);
     return {};
   }
-  // T SceneColor + albedo La; the pass republishes SceneColor.
+  // T SceneColor + albedo La; the pass republishes SceneColor. albedo.w = 0: shadowed point lights'
+  // in-scatter is another module's (AirlightShadowedLightsExcluded).
+  if (graph.blackboard().find<AirlightShadowedLightsExcluded>() != nullptr) block.albedo.w = 0.0f;
   auto out = gpu_->pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
   BRUME_TRY(graph.blackboard().add(AirlightLuts{out->inputs[0], out->inputs[1], out->inputs[2], out->inputs[3], exact}));

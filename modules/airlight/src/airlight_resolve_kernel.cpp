@@ -82,10 +82,11 @@ KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings
   k.tables = exact ? tables.exact.get() : tables.legendre.get();
   BRUME_ASSERT(k.tables != nullptr, "airlight kernel: no tables for the block's phase mode");
   // Points are the first records (light_records.hpp); spots and directionals carry no airlight here.
-  k.lights.resize(static_cast<std::size_t>(std::max(lights.points(), 0)));
-  for (std::size_t i = 0; i < k.lights.size(); ++i) {
-    const render::LightRecord r = lights.light(static_cast<int>(i));
-    k.lights[i] = {math::DVec3(glm::vec3(r.position_range)), {r.intensity_shadow.x, r.intensity_shadow.y, r.intensity_shadow.z}};
+  const bool skip_shadowed = block.albedo.w < 0.5f;
+  for (int i = 0; i < lights.points(); ++i) {
+    const render::LightRecord r = lights.light(i);
+    if (skip_shadowed && r.intensity_shadow.w >= 0.0f) continue;  // a shadowed light: another module's
+    k.lights.push_back({math::DVec3(glm::vec3(r.position_range)), {r.intensity_shadow.x, r.intensity_shadow.y, r.intensity_shadow.z}});
   }
   return k;
 }

@@ -23,7 +23,7 @@ struct AirlightPassBlock {
   glm::vec4 w_lo;    // (2k+1) g^k, k = 0..3 (exact mode: 1, 0, 0, 0)
   glm::vec4 w_hi;    // k = 4..7
   glm::vec4 params;  // x: g, y: 1 in exact mode, z: ray-march samples, w: 1 = La only (debug view)
-  glm::vec4 albedo;  // rgb: sigma_s / kappa_t per channel
+  glm::vec4 albedo;  // rgb: sigma_s / kappa_t per channel; w: 0 = leave shadowed point lights out of La
 };
 static_assert(sizeof(AirlightPassBlock) == 80, "AirlightPassBlock must match std140 in airlight_pass_inputs.glsl");
 

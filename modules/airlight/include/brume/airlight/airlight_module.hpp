@@ -23,6 +23,13 @@
 
 namespace brume::airlight {
 
+// Blackboard entry, added before the media stage by a module that adds the in-scatter of every
+// shadowed light itself (light volumes): airlight-resolve and airlight-raymarch then leave point
+// lights with a shadow map out of La, so no light is counted twice.
+struct AirlightShadowedLightsExcluded {
+  static constexpr std::string_view kBlackboardName = "airlight-shadowed-lights-excluded";
+};
+
 // Blackboard entry: the tables as graph textures (imported, read-only).
 struct AirlightLuts {
   static constexpr std::string_view kBlackboardName = "airlight-luts";

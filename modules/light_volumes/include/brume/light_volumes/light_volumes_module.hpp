@@ -1,0 +1,75 @@
+// LightVolumesModule: technique 2 in the frame — in-scatter over the lit parts of each view ray from polygonal light volumes.
+//
+// Media stage, after the airlight (engine/render/README.md's composition): for every light with a
+// shadow map (render::ShadowMaps) — spot (one face, or six for wide cones), point (six cube faces),
+// directional (its last, widest cascade) — each face's light-volume mesh is built on the GPU from
+// the shadow map (light_volume_draw.hpp: a grid of one vertex per `mesh_step` texels, displaced to
+// the stored depth, closed by the side faces) and rasterised from the camera into the rgba32f
+// `light-volumes-inscatter` with additive blending: +F(t) on back faces, −F(t) on front faces, t
+// the fragment's eye distance clamped to the pixel's scene depth, depth clamp on (the near plane
+// clips nothing). F is the airlight along the ray from the eye with the exact-HG H table for the
+// medium's g (airlight's table and GLSL), so anisotropic scattering is the default; a spot light
+// also clamps t to the ray's stretch inside its cone. `light-volumes-compose` then adds the target
+// onto SceneColor. Lights without a shadow map are not drawn here (the airlight's unshadowed La
+// covers point lights); point lights with one are left out of airlight-resolve's La through
+// airlight::AirlightShadowedLightsExcluded, which the module publishes in the surfaces stage.
+// On the null device both passes run their CPU twins (light_volumes_kernels.hpp).
+#pragma once
+
+#include <memory>
+
+#include "brume/render/module_parameters.hpp"
+#include "brume/render/render_module.hpp"
+
+namespace brume::light_volumes {
+
+inline constexpr int kMinMeshStep = 1;
+inline constexpr int kMaxMeshStep = 16;
+
+struct LightVolumesModuleDesc {
+  bool enabled = true;
+  int mesh_step = 1;  // texels per grid cell of the light-volume mesh, kMinMeshStep .. kMaxMeshStep
+  int h_size_a = 512;   // the exact-HG H table (BRUME_AIRLIGHT_H_SIZE_A / _B: airlight's own sizes)
+  int h_size_b = 1024;
+};
+
+// Blackboard entry: the accumulated in-scatter of this frame's light volumes (rgba32f, alpha 0),
+// before it is added onto SceneColor.
+struct LightVolumesInscatter {
+  static constexpr std::string_view kBlackboardName = "light-volumes-inscatter";
+  graph::TextureHandle color;
+  int faces = 0;  // light-volume faces drawn
+};
+
+// Parameters (render::ParameterSet):
+//   light_volumes.enabled    boolean
+//   light_volumes.mesh_step  integer in [1, 16]
+class LightVolumesModule final : public render::RenderModule, public render::ParameterSet {
+ public:
+  explicit LightVolumesModule(const LightVolumesModuleDesc& desc = {});
+  ~LightVolumesModule() override;
+
+  [[nodiscard]] std::string_view name() const override { return "light-volumes"; }
+  Status init(render::ModuleContext& ctx) override;
+  [[nodiscard]] render::StageMask stages() const override {
+    return render::stage_bit(render::Stage::surfaces) | render::stage_bit(render::Stage::media);
+  }
+  Status add_passes(graph::FrameGraph& graph, const render::FrameView& view, render::ModuleContext& ctx,
+                    render::Stage stage) override;
+  render::ParameterSet* parameters() override { return this; }
+
+  [[nodiscard]] std::vector<render::ParameterInfo> parameter_infos() const override;
+  [[nodiscard]] std::string parameter_value(std::string_view name) const override;
+  Status set_parameter(std::string_view name, std::string_view value) override;
+
+  [[nodiscard]] const LightVolumesModuleDesc& desc() const { return desc_; }
+
+ private:
+  struct Gpu;
+  Status ensure_table(render::ModuleContext& ctx, double g);
+
+  LightVolumesModuleDesc desc_;
+  std::unique_ptr<Gpu> gpu_;
+};
+
+}  // namespace brume::light_volumes

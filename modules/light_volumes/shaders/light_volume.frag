@@ -1,0 +1,71 @@
+#version 450 core
+// light-volumes-accumulate, fragment stage: +G(t) on back faces, -G(t) on front faces (additive
+// blending into an rgba32f target), G(x) = F(clamp(x, lo, hi)), F the in-scatter from the eye to
+// distance x along the pixel's ray, t the fragment's eye distance clamped to the pixel's scene
+// depth, [lo, hi] the ray's stretch inside a spot light's cone or a directional cascade's view-depth
+// slab (else [0, inf)). The faces then sum to the lit integral over [lo, hi] plus inside(eye) G(0):
+// a face's eye term (grid.z = 0, full screen) subtracts F(lo) where its volume holds the eye
+// (F(0) = 0, so only lo > 0 needs it). CPU twin: light_volume_fragment_kernel.
+#include "render_common.glsl"
+#define BRUME_AIRLIGHT_HARDWARE_FILTER 1
+#include "airlight_math.glsl"
+#include "gbuffer_inputs.glsl"
+#include "light_volume_block.glsl"
+
+layout(binding = BRUME_TEX_MODULE_FIRST + 0) uniform sampler2D t_h_exact;        // airlight's exact-HG H table for g
+layout(binding = BRUME_TEX_MODULE_FIRST + 1) uniform sampler2DArray t_shadow_depth;  // window depth, nearest
+
+layout(location = 0) in vec4 v_world;
+layout(location = 0) out vec4 o_color;
+
+// The directional model of directional_inscatter.hpp: E0 e^{-kt s} from the entry plane, no 1/d^2.
+float lv_directional(vec3 eye, vec3 dir, float t, float kt, float e0, float phase) {
+  vec3 travel = u_light.xyz;
+  float s0 = dot(eye - u_entry.xyz, travel);
+  float k = kt * (1.0 + dot(dir, travel));
+  float kx = k * t;
+  // (1 - e^{-k t}) / k; its series where the difference would cancel.
+  float len = kx < 1e-2 ? t * (1.0 - kx * (0.5 - kx * (1.0 / 6.0 - kx * (1.0 / 24.0)))) : (1.0 - exp(-kx)) / k;
+  return kt * phase * e0 * exp(-kt * s0) * len;
+}
+
+void main() {
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec2 uv = gl_FragCoord.xy / u_viewport.xy;
+  vec3 eye = u_camera_pos.xyz;
+  vec3 dir = brume_view_dir(uv);
+  bool eye_term = u_grid.z == 0;
+  float t = length(v_world.xyz - eye);
+  if (texelFetch(t_normal, px, 0).w > 0.5)
+    t = min(t, length(brume_world_from_depth(uv, texelFetch(t_depth, px, 0).r) - eye));
+  float lo = 0.0;
+  float hi = uintBitsToFloat(0x7f800000u);
+  bool lit = true;
+  if (u_cone.w >= -1.0) lit = lv_cone_interval(eye, dir, u_light.xyz, u_cone.xyz, u_cone.w, lo, hi);
+  if (u_slab.y > 0.0) {
+    float df = dot(dir, u_forward.xyz);
+    lit = df > 0.0;
+    lo = u_slab.x / df;
+    hi = u_slab.y / df;
+  }
+  if (eye_term) {
+    lit = lit && lv_eye_inside(t_shadow_depth);
+    t = lo;
+  }
+  t = clamp(t, lo, hi);
+  vec3 f = vec3(0.0);
+  int channels = u_albedo.w > 0.5 ? 1 : 3;
+  AirlightPhaseGpu ph = AirlightPhaseGpu(true, u_kt.w, vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0));
+  if (lit && u_light.w > 0.5) {
+    float phase = airlight_phase(ph, -dot(u_light.xyz, dir));
+    for (int c = 0; c < channels; ++c) f[c] = lv_directional(eye, dir, t, u_kt[c], channels == 1 ? 1.0 : u_intensity[c], phase);
+  } else if (lit) {
+    vec3 s = u_light.xyz - eye;
+    float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
+    float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
+    for (int c = 0; c < channels; ++c)
+      f[c] = airlight_la(t_h_exact, t_h_exact, ph, dsv, gamma, u_kt[c], t, channels == 1 ? 1.0 : u_intensity[c]);
+  }
+  vec3 la = (channels == 1 ? f.x * u_intensity.rgb : f) * u_albedo.rgb;
+  o_color = vec4(gl_FrontFacing || eye_term ? -la : la, 0.0);
+}

@@ -1,0 +1,145 @@
+// The light-volume passes on the CPU: the vertex-id mesh, ±F per fragment and the compose, in the shaders' float arithmetic.
+#include "light_volumes_kernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "brume/airlight/airlight_ray.hpp"
+#include "brume/airlight/airlight_tabulated.hpp"
+#include "brume/base/assert.hpp"
+#include "brume/light_volumes/light_volume_draw.hpp"
+#include "brume/render/shader_bindings.h"
+#include "brume/render/uniform_blocks.hpp"
+#include "brume/rhi/cpu_sampling.hpp"
+
+namespace brume::light_volumes {
+namespace {
+
+glm::vec3 world_from_depth(const glm::mat4& inv_view_proj, float u, float v, float depth) {
+  const glm::vec4 w = inv_view_proj * glm::vec4(u * 2.0f - 1.0f, v * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
+  return glm::vec3(w) / w.w;
+}
+
+// lv_directional() of light_volume.frag.
+float directional_f(const LightVolumeDrawBlock& blk, glm::vec3 eye, glm::vec3 dir, float t, float kt, float e0,
+                    float phase) {
+  const glm::vec3 travel(blk.light);
+  const float s0 = glm::dot(eye - glm::vec3(blk.entry), travel);
+  const float k = kt * (1.0f + glm::dot(dir, travel));
+  const float kx = k * t;
+  const float len = kx < 1e-2f ? t * (1.0f - kx * (0.5f - kx * (1.0f / 6.0f - kx * (1.0f / 24.0f))))
+                               : (1.0f - std::exp(-kx)) / k;
+  return kt * phase * e0 * std::exp(-kt * s0) * len;
+}
+
+float hg(float g, float mu) {
+  const float d = 1.0f + g * g - 2.0f * g * mu;
+  return (1.0f - g * g) * 0.0795774715459477f / (d * std::sqrt(d));
+}
+
+}  // namespace
+
+rhi::CpuVertexKernel light_volume_vertex_kernel() {
+  return [](const rhi::KernelBindings& b, const rhi::VertexInput& in, rhi::VertexOutput& out) {
+    const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
+    const auto blk = b.uniform<LightVolumeDrawBlock>(BRUME_UBO_PASS);
+    if (blk.grid.z == 0) {
+      // The face's eye term: fullscreen.vert's triangle.
+      const float qx = static_cast<float>((in.vertex_id << 1) & 2u), qy = static_cast<float>(in.vertex_id & 2u);
+      out.position = {qx * 2.0f - 1.0f, qy * 2.0f - 1.0f, 0.0f, 1.0f};
+      out.varyings[0] = {camera.camera_pos.x, camera.camera_pos.y, camera.camera_pos.z, 1.0f};
+      return;
+    }
+    const LightVolumeCorner c =
+        light_volume_corner(static_cast<int>(in.vertex_id), blk.grid.z, blk.grid.w != 0, blk.intensity.w > 0.5f);
+    glm::vec4 w;
+    if (c.kind == CornerKind::apex) {
+      w = blk.inv_view_proj * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+    } else {
+      const int tx = node_texel(c.i, blk.grid.x, blk.grid.y), ty = node_texel(c.j, blk.grid.x, blk.grid.y);
+      float depth = 0.0f;
+      if (c.kind == CornerKind::surface) {
+        const rhi::KernelImage& map = b.texture(BRUME_TEX_MODULE_FIRST + 1);
+        depth = rhi::texel_fetch(map, blk.tile.x + tx, blk.tile.y + ty, blk.tile.z)[0];
+      }
+      const float r = static_cast<float>(blk.grid.x);
+      const float u = (static_cast<float>(tx) + 0.5f) / r, v = (static_cast<float>(ty) + 0.5f) / r;
+      w = blk.inv_view_proj * glm::vec4(u * 2.0f - 1.0f, v * 2.0f - 1.0f, depth * 2.0f - 1.0f, 1.0f);
+    }
+    const glm::vec3 world = glm::vec3(w) / w.w;
+    const glm::vec4 clip = camera.view_proj * glm::vec4(world, 1.0f);
+    out.position = {clip.x, clip.y, clip.z, clip.w};
+    out.varyings[0] = {world.x, world.y, world.z, 1.0f};
+  };
+}
+
+rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightVolumeKernelTable> table) {
+  return [table = std::move(table)](const rhi::KernelBindings& b, const rhi::FragmentInput& in,
+                                    rhi::FragmentOutput& out) {
+    const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
+    const auto blk = b.uniform<LightVolumeDrawBlock>(BRUME_UBO_PASS);
+    const auto px = static_cast<std::int32_t>(in.x), py = static_cast<std::int32_t>(in.y);
+    const float u = in.x / camera.viewport.x, v = in.y / camera.viewport.y;
+    const glm::vec3 eye(camera.camera_pos);
+    const glm::vec3 dir = glm::normalize(world_from_depth(camera.inv_view_proj, u, v, 1.0f) - eye);
+    const glm::vec3 world(in.varyings[0][0], in.varyings[0][1], in.varyings[0][2]);
+    const bool eye_term = blk.grid.z == 0;
+    float t = glm::length(world - eye);
+    if (rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_NORMAL), px, py)[3] > 0.5f) {
+      const float depth = rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_DEPTH), px, py)[0];
+      t = std::min(t, glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye));
+    }
+    float lo = 0.0f, hi = std::numeric_limits<float>::infinity();
+    bool lit = true;
+    if (blk.cone.w >= -1.0f) lit = spot_cone_interval(eye, dir, glm::vec3(blk.light), glm::vec3(blk.cone), blk.cone.w, lo, hi);
+    if (blk.slab.y > 0.0f) {
+      const float df = glm::dot(dir, glm::vec3(blk.forward));
+      lit = df > 0.0f;
+      lo = blk.slab.x / df;
+      hi = blk.slab.y / df;
+    }
+    if (eye_term) {
+      const rhi::KernelImage& map = b.texture(BRUME_TEX_MODULE_FIRST + 1);
+      lit = lit && eye_inside_face(blk, [&](int x, int y) {
+              return rhi::texel_fetch(map, blk.tile.x + x, blk.tile.y + y, blk.tile.z)[0];
+            });
+      t = lo;
+    }
+    t = std::clamp(t, lo, hi);
+    const bool grey = blk.albedo.w > 0.5f;
+    const int channels = grey ? 1 : 3;
+    glm::vec3 f(0.0f);
+    const float g = blk.kt.w;
+    if (lit && blk.light.w > 0.5f) {
+      const float phase = hg(g, -glm::dot(glm::vec3(blk.light), dir));
+      for (int c = 0; c < channels; ++c) f[c] = directional_f(blk, eye, dir, t, blk.kt[c], grey ? 1.0f : blk.intensity[c], phase);
+    } else if (lit) {
+      BRUME_ASSERT(table->h_exact != nullptr, "light-volume kernel: no exact-HG table");
+      const glm::vec3 s = glm::vec3(blk.light) - eye;
+      const float dsv = std::max(glm::length(s), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
+      const float gamma = std::acos(std::clamp(glm::dot(dir, s / dsv), -1.0f, 1.0f));
+      const airlight::AirlightPhase phase{airlight::PhaseMode::kExact, g, 0};
+      for (int c = 0; c < channels; ++c) {
+        const airlight::AirlightRay ray{dsv, gamma, blk.kt[c], t, grey ? 1.0 : static_cast<double>(blk.intensity[c])};
+        f[c] = t == 0.0f ? 0.0f : airlight::airlight_tabulated(ray, phase, *table->h_exact);
+      }
+    }
+    glm::vec3 la = (grey ? f.x * glm::vec3(blk.intensity) : f) * glm::vec3(blk.albedo);
+    if (in.front_facing || eye_term) la = -la;
+    out.colors[0] = {la.x, la.y, la.z, 0.0f};
+  };
+}
+
+rhi::CpuFragmentKernel light_volumes_compose_kernel() {
+  return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
+    const rhi::Float4 s = rhi::texel_fetch(b.texture(BRUME_TEX_MODULE_FIRST + 0), static_cast<std::int32_t>(in.x),
+                                           static_cast<std::int32_t>(in.y));
+    out.colors[0] = {s[0], s[1], s[2], 0.0f};
+  };
+}
+
+}  // namespace brume::light_volumes

@@ -1,0 +1,325 @@
+// LightVolumesModule: the exact-HG table for g, one light-volume draw per shadow face into the in-scatter target, the compose.
+#include "brume/light_volumes/light_volumes_module.hpp"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <string>
+#include <vector>
+
+#include "brume/airlight/airlight_module.hpp"
+#include "brume/airlight/h_table.hpp"
+#include "brume/base/log.hpp"
+#include "brume/jobs/parallel_for.hpp"
+#include "brume/light_volumes/light_volume_draw.hpp"
+#include "brume/light_volumes/light_volume_mesh.hpp"
+#include "brume/light_volumes/light_volumes_error.hpp"
+#include "brume/light_volumes/light_volumes_shaders.hpp"
+#include "brume/light_volumes/shadow_face.hpp"
+#include "brume/render/blackboard_entries.hpp"
+#include "brume/render/fullscreen_pass.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/shader_bindings.h"
+#include "brume/render/shadow_maps.hpp"
+#include "brume/render/texture_upload.hpp"
+#include "brume/scene/participating_medium.hpp"
+#include "light_volumes_kernels.hpp"
+
+namespace brume::light_volumes {
+namespace {
+
+constexpr std::string_view kEnabled = "light_volumes.enabled";
+constexpr std::string_view kMeshStep = "light_volumes.mesh_step";
+
+// Whether the face's mesh, as build_light_volume_mesh winds it before its orientation check, has
+// negative signed volume (so every triangle must be flipped): decided on the unoccluded 2x2 face,
+// whose orientation every face of the same matrix shares (the window -> world map keeps its
+// handedness over the frustum).
+bool face_needs_flip(const glm::mat4& view_proj, bool orthographic, glm::vec3 light) {
+  const float depth[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  auto face = make_shadow_face(view_proj, 2, depth, orthographic, glm::dvec3(light), "light-volumes face");
+  if (!face) return false;
+  ShadowFace f = *face;
+  // build_light_volume_mesh orients the mesh itself; compare its first surface triangle with the unflipped order.
+  const LightVolumeMesh m = build_light_volume_mesh(f);
+  return m.triangles.front()[1] != 1;
+}
+
+struct DrawData {
+  render::SceneGBuffer gbuffer;
+  graph::TextureHandle h_exact, shadow_depth, color;
+  std::uint32_t framebuffer = 0;
+};
+
+struct ComposeData {
+  graph::TextureHandle inscatter, color;
+  std::uint32_t framebuffer = 0;
+};
+
+}  // namespace
+
+struct LightVolumesModule::Gpu {
+  rhi::Device* device = nullptr;
+  rhi::ShaderHandle volume_shader;
+  rhi::PipelineHandle volume_pipeline;
+  render::FullscreenPipeline compose;
+  rhi::TextureHandle h_exact;
+  std::optional<double> table_g;
+  std::shared_ptr<LightVolumeKernelTable> cpu_table = std::make_shared<LightVolumeKernelTable>();
+
+  ~Gpu() {
+    if (device == nullptr) return;
+    (void)device->destroy(volume_pipeline);
+    (void)device->destroy(volume_shader);
+    render::destroy_fullscreen_pipeline(*device, compose);
+    (void)device->destroy(h_exact);
+  }
+};
+
+LightVolumesModule::LightVolumesModule(const LightVolumesModuleDesc& desc) : desc_(desc) {}
+LightVolumesModule::~LightVolumesModule() = default;
+
+Status LightVolumesModule::init(render::ModuleContext& ctx) {
+  if (desc_.mesh_step < kMinMeshStep || desc_.mesh_step > kMaxMeshStep)
+    return make_error(LightVolumesErrc::invalid_desc, "LightVolumesModuleDesc.mesh_step: {} is outside [{}, {}]",
+                      desc_.mesh_step, kMinMeshStep, kMaxMeshStep);
+  if (desc_.h_size_a < 2 || desc_.h_size_b < 2)
+    return make_error(LightVolumesErrc::invalid_desc, "LightVolumesModuleDesc.h_size_a/h_size_b: {}x{}, both must be >= 2",
+                      desc_.h_size_a, desc_.h_size_b);
+  if (!ctx.device.capabilities().depth_clamp)
+    return make_error(LightVolumesErrc::invalid_desc,
+                      "light volumes need depth clamp (Capabilities::depth_clamp): volumes crossing the near plane");
+  gpu_ = std::make_unique<Gpu>();
+  gpu_->device = &ctx.device;
+  rhi::ShaderDesc sd{.name = "light-volumes-accumulate",
+                     .vertex = {shaders::light_volume_vert, shaders::light_volume_vert_files},
+                     .fragment = {shaders::light_volume_frag, shaders::light_volume_frag_files}};
+  sd.cpu_raster = {.vertex = light_volume_vertex_kernel(), .fragment = light_volume_fragment_kernel(gpu_->cpu_table),
+                   .varyings = 1};
+  auto shader = ctx.device.create_shader(sd);
+  BRUME_TRY(shader);
+  gpu_->volume_shader = *shader;
+  rhi::GraphicsPipelineDesc pd{.name = "light-volumes-accumulate", .shader = *shader};
+  pd.raster.cull = rhi::CullMode::none;  // front faces subtract, back faces add
+  pd.depth.clamp = true;
+  pd.blend[0] = rhi::BlendMode::additive;
+  auto pipeline = ctx.device.create_graphics_pipeline(pd);
+  BRUME_TRY(pipeline);
+  gpu_->volume_pipeline = *pipeline;
+  auto compose = render::create_fullscreen_pipeline(
+      ctx.device, "light-volumes-compose", {shaders::light_volumes_compose_frag, shaders::light_volumes_compose_frag_files},
+      light_volumes_compose_kernel(), rhi::BlendMode::additive);
+  BRUME_TRY(compose);
+  gpu_->compose = *compose;
+  return {};
+}
+
+Status LightVolumesModule::ensure_table(render::ModuleContext& ctx, double g) {
+  if (gpu_->table_g && *gpu_->table_g == g) return {};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto table = std::make_shared<airlight::HTable>(
+      airlight::build_h_table(desc_.h_size_a, desc_.h_size_b, true, g, jobs::ParallelFor(ctx.jobs)));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BRUME_LOG_INFO("light-volumes: exact-HG H table for g = {} built in {:.2f} s", g, s);
+  auto tex = render::create_float_table(ctx.device,
+                                        {.name = "light-volumes-h-exact",
+                                         .width = static_cast<std::uint32_t>(table->size_a),
+                                         .height = static_cast<std::uint32_t>(table->size_b),
+                                         .channels = table->channels,
+                                         .first_channel = 0},
+                                        table->texels);
+  BRUME_TRY(tex);
+  (void)ctx.device.destroy(gpu_->h_exact);
+  gpu_->h_exact = *tex;
+  gpu_->cpu_table->h_exact = std::move(table);
+  gpu_->table_g = g;
+  return {};
+}
+
+Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::FrameView& view,
+                                      render::ModuleContext& ctx, render::Stage stage) {
+  if (!desc_.enabled || !view.medium.present) return {};
+  const scene::ParticipatingMedium& m = view.medium.medium;
+  BRUME_TRY(scene::validate(m));
+  const glm::vec3 kt = m.extinction_per_m;
+  if (kt.x <= 0.0f && kt.y <= 0.0f && kt.z <= 0.0f) return {};
+  const render::ShadowMaps* maps = graph.blackboard().find<render::ShadowMaps>();
+  if (maps == nullptr || maps->records_host.empty()) return {};
+  if (stage == render::Stage::surfaces) {
+    // Published before the media stage, where airlight-resolve reads it.
+    return graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{});
+  }
+  if (stage != render::Stage::media) return {};
+  BRUME_TRY(ensure_table(ctx, static_cast<double>(m.g)));
+
+  const glm::vec3 alb = m.albedo;
+  const bool grey = kt.x == kt.y && kt.y == kt.z && alb.x == alb.y && alb.y == alb.z;
+  std::vector<LightVolumeDrawBlock> blocks;
+  const glm::mat4& cam_view = view.camera.view;
+  const glm::vec3 forward = glm::normalize(glm::vec3(-cam_view[0][2], -cam_view[1][2], -cam_view[2][2]));
+  for (const render::ShadowRecord& rec : maps->records_host) {
+    const int type = rec.info.y, light = rec.info.x;
+    const auto li = static_cast<std::size_t>(light);
+    LightVolumeDrawBlock blk;
+    blk.kt = glm::vec4(kt, m.g);
+    blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
+    const bool ortho = type == BRUME_SHADOW_DIRECTIONAL;
+    const int first = 0, count = rec.info.z;
+    if (type == BRUME_SHADOW_POINT) {
+      blk.light = glm::vec4(view.point_lights.position_m[li], 0.0f);
+      blk.intensity = glm::vec4(view.point_lights.intensity_w_per_sr[li], 0.0f);
+    } else if (type == BRUME_SHADOW_SPOT) {
+      blk.light = glm::vec4(view.spot_lights.position_m[li], 0.0f);
+      blk.intensity = glm::vec4(view.spot_lights.intensity_w_per_sr[li], 0.0f);
+      blk.cone = glm::vec4(glm::normalize(view.spot_lights.direction[li]), view.spot_lights.cos_outer[li]);
+    } else {
+      const glm::vec3 travel = glm::normalize(view.directional_lights.direction[li]);
+      blk.light = glm::vec4(travel, 1.0f);
+      blk.intensity = glm::vec4(view.directional_lights.irradiance_w_per_m2[li], 0.0f);
+    }
+    const int r = static_cast<int>(rec.extent.x);
+    const int nodes = grid_nodes(r, desc_.mesh_step);
+    for (int f = first; f < first + count; ++f) {
+      const glm::mat4& vp = rec.view_proj[f];
+      if (ortho) {
+        // Cascade f covers view depths [splits[f - 1], splits[f]]; the first from the eye itself, so
+        // that F(lo) = 0 where the eye lies in it. Cascades overlap in space: each keeps its slab.
+        blk.slab = glm::vec4(f == 0 ? 0.0f : rec.splits[f - 1], rec.splits[f], 0.0f, 0.0f);
+        blk.forward = glm::vec4(forward, 0.0f);
+      }
+      const glm::vec4 clip = vp * glm::vec4(view.camera.position_m, 1.0f);
+      const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+      const auto rf = static_cast<float>(rec.extent.x);
+      blk.eye_face = glm::vec4((ndc.x * 0.5f + 0.5f) * rf, (ndc.y * 0.5f + 0.5f) * rf, ndc.z * 0.5f + 0.5f,
+                               ortho || clip.w > 0.0f ? 1.0f : 0.0f);
+      const glm::mat4 inv = glm::mat4(glm::inverse(glm::dmat4(vp)));
+      blk.inv_view_proj = inv;
+      if (ortho) {
+        const glm::vec4 e = inv * glm::vec4(0.0f, 0.0f, -1.0f, 1.0f);
+        blk.entry = glm::vec4(glm::vec3(e) / e.w, 1.0f);
+      }
+      blk.intensity.w = face_needs_flip(vp, ortho, glm::vec3(blk.light)) ? 1.0f : 0.0f;
+      const render::ShadowTile tile = render::shadow_tile(rec, f);
+      blk.grid = glm::ivec4(r, desc_.mesh_step, nodes, ortho ? 1 : 0);
+      blk.tile = glm::ivec4(static_cast<int>(tile.origin_texel.x), static_cast<int>(tile.origin_texel.y),
+                            static_cast<int>(tile.layer), light_volume_vertex_count(nodes, ortho));
+      blocks.push_back(blk);
+      // The eye term of a face whose clamp may start beyond the eye, where the eye lies over its
+      // texel square (which of its depths holds it, the shader's lv_eye_inside reads).
+      const bool clamps = blk.cone.w >= -1.0f || (ortho && f > 0);
+      const float lastc = rf - 0.5f;
+      if (clamps && blk.eye_face.w > 0.5f && blk.eye_face.x >= 0.5f && blk.eye_face.y >= 0.5f &&
+          blk.eye_face.x <= lastc && blk.eye_face.y <= lastc) {
+        LightVolumeDrawBlock term = blk;
+        term.grid.z = 0;
+        term.tile.w = 3;
+        blocks.push_back(term);
+      }
+    }
+  }
+  if (blocks.empty()) return {};
+
+  const render::SceneGBuffer* gb = graph.blackboard().find<render::SceneGBuffer>();
+  const render::SceneColor* scene_color = graph.blackboard().find<render::SceneColor>();
+  if (gb == nullptr || scene_color == nullptr)
+    return make_error(LightVolumesErrc::missing_input, "light-volumes-accumulate needs scene-gbuffer and scene-color on the blackboard");
+  auto h_info = ctx.device.texture_info(gpu_->h_exact);
+  if (!h_info) return make_error(LightVolumesErrc::missing_input, "light-volumes: the exact-HG table is not a live texture");
+  auto h_desc = render::graph_desc_of(*h_info);
+  BRUME_TRY(h_desc);
+  const rhi::TextureHandle h_tex = gpu_->h_exact;
+  const rhi::PipelineHandle pipeline = gpu_->volume_pipeline;
+  const render::CameraBlock camera = ctx.camera;
+  const rhi::SamplerHandle nearest = ctx.nearest_clamp, linear = ctx.linear_clamp;
+  const render::FramebufferCache* framebuffers = &ctx.framebuffers;
+  const graph::TextureDesc hd = *h_desc;
+
+  const auto& acc = graph.add_pass<DrawData>(
+      "light-volumes-accumulate",
+      [&](graph::PassBuilder& b, DrawData& d) {
+        d.gbuffer = render::read_gbuffer(b, *gb);
+        d.h_exact = b.read(b.import_texture("light-volumes-h-exact", hd, render::id_of(h_tex)), graph::TextureUsage::sampled);
+        d.shadow_depth = b.read(maps->depth, graph::TextureUsage::sampled);
+        graph::TextureDesc out;
+        out.width = view.camera.width;
+        out.height = view.camera.height;
+        out.format = graph::TextureFormat::kRGBA32F;
+        d.color = b.write(b.create_texture("light-volumes-inscatter", out), graph::TextureUsage::color_target);
+        d.framebuffer = ctx.framebuffers.request({d.color});
+      },
+      [pipeline, camera, nearest, linear, framebuffers, blocks](const DrawData& d, const graph::PassResources& res,
+                                                                graph::ExecuteContext& ectx) {
+        auto& cl = ectx.commands<rhi::CommandList>();
+        rhi::RenderPassDesc rp;
+        rp.framebuffer = framebuffers->get(d.framebuffer);
+        rp.colors[0].op = rhi::LoadOp::clear;
+        cl.begin_render_pass(rp);
+        cl.bind_pipeline(pipeline);
+        cl.push_uniforms(BRUME_UBO_CAMERA, camera);
+        render::bind_gbuffer(cl, res, d.gbuffer, nearest);
+        cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.h_exact)), linear);
+        cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
+        for (const LightVolumeDrawBlock& blk : blocks) {
+          cl.push_uniforms(BRUME_UBO_PASS, blk);
+          cl.draw(static_cast<std::uint32_t>(blk.tile.w));
+        }
+        cl.end_render_pass();
+      });
+  const graph::TextureHandle inscatter = acc.color;
+  BRUME_TRY(graph.blackboard().add(LightVolumesInscatter{inscatter, static_cast<int>(blocks.size())}));
+
+  const rhi::PipelineHandle compose = gpu_->compose.pipeline;
+  const graph::TextureHandle scene = scene_color->color;
+  const auto& comp = graph.add_pass<ComposeData>(
+      "light-volumes-compose",
+      [&](graph::PassBuilder& b, ComposeData& d) {
+        d.inscatter = b.read(inscatter, graph::TextureUsage::sampled);
+        d.color = b.write(b.read(scene, graph::TextureUsage::color_target), graph::TextureUsage::color_target);
+        d.framebuffer = ctx.framebuffers.request({d.color});
+      },
+      [compose, nearest, framebuffers](const ComposeData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
+        auto& cl = ectx.commands<rhi::CommandList>();
+        render::begin_fullscreen(cl, framebuffers->get(d.framebuffer), compose, rhi::LoadOp::load);
+        cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.inscatter)), nearest);
+        render::draw_fullscreen(cl);
+      });
+  return graph.blackboard().replace(render::SceneColor{comp.color});
+}
+
+std::vector<render::ParameterInfo> LightVolumesModule::parameter_infos() const {
+  using Kind = render::ParameterInfo::Kind;
+  return {
+      {std::string(kEnabled), Kind::boolean, 0, 0, {}, "in-scatter of shadowed lights through their light volumes"},
+      {std::string(kMeshStep), Kind::integer, kMinMeshStep, kMaxMeshStep, {},
+       "shadow-map texels per cell of the light-volume mesh (1: one vertex per texel)"},
+  };
+}
+
+std::string LightVolumesModule::parameter_value(std::string_view name) const {
+  if (name == kEnabled) return desc_.enabled ? "true" : "false";
+  if (name == kMeshStep) return std::to_string(desc_.mesh_step);
+  return {};
+}
+
+Status LightVolumesModule::set_parameter(std::string_view name, std::string_view value) {
+  const auto infos = parameter_infos();
+  const render::ParameterInfo* info = render::find_parameter(infos, name);
+  if (info == nullptr)
+    return make_error(LightVolumesErrc::unknown_parameter, "{}: no such light-volumes parameter (known: {}, {})", name,
+                      kEnabled, kMeshStep);
+  if (name == kEnabled) {
+    auto on = render::parse_boolean_parameter(*info, value);
+    BRUME_TRY(on);
+    desc_.enabled = *on;
+  } else {
+    auto n = render::parse_integer_parameter(*info, value);
+    BRUME_TRY(n);
+    desc_.mesh_step = *n;
+  }
+  return {};
+}
+
+}  // namespace brume::light_volumes
