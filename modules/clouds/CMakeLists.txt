@@ -17,6 +17,11 @@ if(TARGET brume_render)
   brume_add_shaders(brume_clouds_passes NAMESPACE brume::clouds::shaders HEADER brume/clouds/clouds_passes_shaders.hpp
     FILES shaders/clouds_pass_inputs.glsl shaders/clouds_gather.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+  # brume-clouds-frame-figures: the cloudscape through the whole frame into docs/clouds/.
+  if(TARGET brume_rhi_gl)
+    brume_add_executable(brume-clouds-frame-figures SOURCES src/clouds_module_figures.cpp
+      DEPS brume_clouds_passes brume_render brume_rhi_gl brume_rhi_null brume_scene brume_scene_ecs brume_jobs brume_figure_kit)
+  endif()
 endif()
 
 # brume_clouds_reference: `brume-reference diffusion PROBLEM.json` as a function for the dispatcher.
