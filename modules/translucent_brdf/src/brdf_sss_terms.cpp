@@ -71,6 +71,8 @@ PhongTerms phong_terms(const PhongParams& p, glm::dvec3 n, glm::dvec3 to_eye, gl
 }
 
 double fresnel_reflectance(double eta, double cos_i) {
+  // Grazing light is reflected whole; at eta = 1 the ratios below would be 0/0 there.
+  if (cos_i <= 0.0) return 1.0;
   const double sin2_t = (1.0 - cos_i * cos_i) / (eta * eta);
   const double cos_t = std::sqrt(std::max(0.0, 1.0 - sin2_t));
   const double rs = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);

@@ -15,13 +15,17 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxEta = 3.0;
 
 // One source's share of 2 pi integral_R^inf Rd r dr, without the alpha'/2 factor: z e^{-s d}/d.
+// Past r ~ 1e154, r^2 overflows: both functions have fallen to 0 long before, and without the
+// early return inf * 0 would make them NaN.
 double source_tail(double sigma_tr, double z, double radius) {
   const double d = std::sqrt(radius * radius + z * z);
+  if (!std::isfinite(d)) return 0.0;
   return z * std::exp(-sigma_tr * d) / d;
 }
 
 double source_term(double sigma_tr, double z, double r2) {
   const double d = std::sqrt(r2 + z * z);
+  if (!std::isfinite(d)) return 0.0;
   return z * (sigma_tr * d + 1.0) * std::exp(-sigma_tr * d) / (d * d * d);
 }
 

@@ -4,8 +4,11 @@
 // spectralon, wholemilk).
 //
 // The tables give sigma_s' and sigma_a per RGB in 1/mm; TranslucentMaterial holds 1/m, so every
-// coefficient is multiplied by 1000 here. Jensen computed the table's diffuse reflectance with
-// eta = 1.3, and Wang et al. list eta = 1.3 for all four: every preset carries ior = 1.3.
+// coefficient is multiplied by 1000 here. Wang et al. list eta = 1.3 for all four. Jensen's
+// diffuse-reflectance column is the dipole's total reflectance at eta = 1.3 for every row but
+// marble, whose column needs eta = 1.5 (the presets test shows both): marble carries 1.5, the
+// rest 1.3. Two columns are not the dipole of their own row: chicken1's (= Dinosaur's) blue 0.10
+// (the row gives 0.126 at any eta) and Dragon's 0.81 0.81 0.69 (skimmilk's; the row is skin2's).
 // Names match case-insensitively.
 #pragma once
 
