@@ -1,0 +1,141 @@
+// LightVolumesModule on GL: the rasterised light volumes (mesh built in the vertex stage from the
+// shadow map, ±F per fragment) against the double reference of the same shadow map (read back here),
+// against a brute-force 4096-sample march of that map along a row of pixels, and against the null
+// device's frame of the same scene.
+#include <catch2/catch.hpp>
+
+#include "brume/light_volumes/shadow_march.hpp"
+#include "brume/rhi/gl/gl_device.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "light_volumes_frame.hpp"
+
+using namespace brume;
+using namespace brume::light_volumes;
+
+namespace {
+
+double at(const test::FrameResult& r, std::uint32_t x, std::uint32_t y) {
+  return r.inscatter[(std::size_t{y} * test::kFrameW + x) * 4];
+}
+
+}  // namespace
+
+TEST_CASE("Light volumes on GL equal the double reference of the same shadow map", "[gl]") {
+  // Budget: the float F (airlight's exact-HG table with hardware filtering, 3e-4 of F, and the
+  // difference of two F where an interval holds little of it) and the float mesh against the
+  // double one at shadow edges, where a pixel's ray grazes a side face: mean <= 0.5% of
+  // max(reference, 1% of the frame's peak), the worst pixel stated.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  for (const test::FrameCase& c : test::kFrameCases) {
+    SECTION(c.name) {
+      test::LightVolumesFrame frame(**device, jobs, c.kind);
+      const test::FrameResult r = frame.render(c);
+      const test::FrameReference ref(r, frame.view(), c.g);
+      REQUIRE(ref.faces() > 0);
+      std::vector<double> want;
+      double peak = 0.0;
+      constexpr std::uint32_t kStride = 4;
+      for (std::uint32_t y = 0; y < test::kFrameH; y += kStride)
+        for (std::uint32_t x = 0; x < test::kFrameW; x += kStride) {
+          want.push_back(ref.la(x, y));
+          peak = std::max(peak, want.back());
+        }
+      REQUIRE(peak > 0.0);
+      double mean = 0.0, worst = 0.0;
+      std::uint32_t wx = 0, wy = 0;
+      std::size_t k = 0;
+      for (std::uint32_t y = 0; y < test::kFrameH; y += kStride)
+        for (std::uint32_t x = 0; x < test::kFrameW; x += kStride, ++k) {
+          REQUIRE(std::isfinite(at(r, x, y)));
+          const double e = std::abs(at(r, x, y) - want[k]) / std::max(want[k], 0.01 * peak);
+          mean += e;
+          if (e > worst) worst = e, wx = x, wy = y;
+        }
+      mean /= static_cast<double>(k);
+      INFO("mean " << mean << ", worst " << worst << " at (" << wx << ", " << wy << ")");
+      WARN(c.name << ": GL vs reference, mean " << mean << ", worst " << worst << " at (" << wx << ", " << wy
+                  << "), peak " << peak);
+      CHECK(mean <= 5e-3);
+    }
+  }
+}
+
+TEST_CASE("Light volumes on GL match a 4096-sample march of the same shadow map", "[gl]") {
+  // The point light's six faces, one row of pixels through the shafts: the march reads the mesh's
+  // own surface (ShadowReading::kMesh), 4096 midpoint samples per face over the ray to its scene
+  // depth (sky: 80 m, beyond the maps' far planes). Budget: the march's midpoint error at the
+  // intervals' ends (order 1, bound 2 n dx f_max) plus the GL budget above: mean 0.5%.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  const test::FrameCase& c = test::kFrameCases[0];
+  test::LightVolumesFrame frame(**device, jobs, c.kind);
+  const test::FrameResult r = frame.render(c);
+  const test::FrameReference ref(r, frame.view(), c.g);
+  std::vector<ShadowFace> faces;
+  for (int f = 0; f < 6; ++f) {
+    auto face = shadow_face_from_record(r.maps.records_host[0], f, r.shadow, r.maps.size, "march face");
+    REQUIRE(face.ok());
+    faces.push_back(*face);
+  }
+  const glm::dvec3 light(frame.view().point_lights.position_m[0]);
+  const double intensity = frame.view().point_lights.intensity_w_per_sr[0].x;
+  const std::uint32_t y = test::kFrameH * 2 / 3;
+  double mean = 0.0, worst = 0.0, peak = 0.0;
+  std::vector<double> march;
+  for (std::uint32_t x = 0; x < test::kFrameW; x += 4) {
+    glm::dvec3 dir;
+    double d_vp = 0.0;
+    ref.ray(x, y, dir, d_vp);
+    const double len = std::isinf(d_vp) ? 80.0 : d_vp;
+    const PointLightRay ray{glm::dvec3(r.camera.position_m), dir, light, test::kKt, intensity};
+    double sum = 0.0;
+    for (const ShadowFace& f : faces) sum += march_point_inscatter(ray, exact_hg(c.g), f, ShadowReading::kMesh, len, 4096);
+    march.push_back(sum);
+    peak = std::max(peak, sum);
+  }
+  REQUIRE(peak > 0.0);
+  std::size_t k = 0;
+  for (std::uint32_t x = 0; x < test::kFrameW; x += 4, ++k) {
+    const double e = std::abs(at(r, x, y) - march[k]) / std::max(march[k], 0.01 * peak);
+    mean += e;
+    worst = std::max(worst, e);
+  }
+  mean /= static_cast<double>(k);
+  WARN("GL vs 4096-sample march, row " << y << ": mean " << mean << ", worst " << worst);
+  CHECK(mean <= 5e-3);
+}
+
+TEST_CASE("The light-volume frame on GL and on the null device agree pixel by pixel", "[gl]") {
+  // The same scene through the same Renderer; GL runs the GLSL, the null device the CPU twins.
+  // Budget: GL's hardware table filtering (3e-4), the two rasterisers' shadow-map depths and
+  // edge coverage (a pixel whose ray grazes a volume side lands on either side of it): the mean
+  // over every pixel 0.5% of max(null, 1% of the peak), the worst stated.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  auto null = rhi::create_null_device({.jobs = &jobs});
+  for (const test::FrameCase& c : test::kFrameCases) {
+    SECTION(c.name) {
+      test::LightVolumesFrame gl_frame(**gl, jobs, c.kind);
+      test::LightVolumesFrame null_frame(*null, jobs, c.kind);
+      const test::FrameResult a = gl_frame.render(c);
+      const test::FrameResult b = null_frame.render(c);
+      double peak = 0.0;
+      for (std::size_t i = 0; i < b.inscatter.size(); i += 4) peak = std::max(peak, static_cast<double>(b.inscatter[i]));
+      REQUIRE(peak > 0.0);
+      double mean = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < a.inscatter.size(); i += 4) {
+        const double e = std::abs(static_cast<double>(a.inscatter[i]) - b.inscatter[i]) /
+                         std::max(static_cast<double>(b.inscatter[i]), 0.01 * peak);
+        mean += e;
+        worst = std::max(worst, e);
+      }
+      mean /= static_cast<double>(a.inscatter.size() / 4);
+      WARN(c.name << ": GL vs null, mean " << mean << ", worst " << worst);
+      CHECK(mean <= 5e-3);
+    }
+  }
+}
