@@ -37,12 +37,13 @@ struct BakeKey {
   glm::vec3 sky_zenith{0.0f}, sky_horizon{0.0f};
   double rays_per_voxel = 2.0;
 
-  bool operator==(const BakeKey& o) const {
+  // Everything but the densities.
+  [[nodiscard]] bool same_parameters(const BakeKey& o) const {
     const scene::CloudVolume& a = volume;
     const scene::CloudVolume& b = o.volume;
     return a.bounds_min_m == b.bounds_min_m && a.bounds_max_m == b.bounds_max_m && a.extinction_per_m == b.extinction_per_m &&
            a.albedo == b.albedo && a.g == b.g && size[0] == o.size[0] && size[1] == o.size[1] && size[2] == o.size[2] &&
-           values == o.values && sun_travel == o.sun_travel && sun_irradiance == o.sun_irradiance &&
+           sun_travel == o.sun_travel && sun_irradiance == o.sun_irradiance &&
            sky_zenith == o.sky_zenith && sky_horizon == o.sky_horizon && rays_per_voxel == o.rays_per_voxel;
   }
 };
@@ -219,10 +220,7 @@ Status CloudsModule::extract(const ecs::Registry& registry, const render::FrameV
   key.rays_per_voxel = s.desc.bake.incident.rays_per_voxel;
   // Compare before copying the densities (the common frame: nothing changed).
   const auto same_as = [&](const std::optional<BakeKey>& k) {
-    if (!k) return false;
-    BakeKey probe = key;
-    probe.values = k->values;
-    return probe == *k && grid->values == k->values;
+    return k && key.same_parameters(*k) && grid->values == k->values;
   };
   s.present = true;
   if (same_as(s.in_flight) || (!s.in_flight && same_as(s.drawn))) {
