@@ -25,3 +25,22 @@ if(TARGET brume_render)
     shaders/translucent_brdf_multiple.frag shaders/translucent_brdf_compose.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 endif()
+
+# The dipole subcommand of brume-reference (the dispatcher is tools/reference).
+add_library(brume_translucent_brdf_reference STATIC tools/dipole_reference.cpp)
+target_include_directories(brume_translucent_brdf_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(brume_translucent_brdf_reference PUBLIC brume_translucent_brdf nlohmann_json::nlohmann_json)
+brume_set_warnings(brume_translucent_brdf_reference)
+brume_apply_sanitizers(brume_translucent_brdf_reference)
+
+if(BRUME_BUILD_TESTS)
+  # Every material, channel and radius of the reference file: the closed forms agree with it to
+  # ~1e-12 (tests/unit/translucent_brdf); 1e-9 leaves room for the JSON round trip of the inputs.
+  add_test(NAME translucent_brdf/brume-reference/dipole COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_dipole_reference.py --tool $<TARGET_FILE:brume-reference>
+    --ref ${PROJECT_SOURCE_DIR}/tests/data/reference/dipole.json --rel 1e-9)
+  add_test(NAME translucent_brdf/brume-reference/bad-input COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_dipole_errors.py --tool $<TARGET_FILE:brume-reference>)
+  set_tests_properties(translucent_brdf/brume-reference/dipole translucent_brdf/brume-reference/bad-input
+    PROPERTIES LABELS null)
+endif()

@@ -16,6 +16,9 @@
 #if defined(BRUME_REFERENCE_WITH_LIGHT_VOLUME)
 #include "light_volume_reference.hpp"
 #endif
+#if defined(BRUME_REFERENCE_WITH_DIPOLE)
+#include "dipole_reference.hpp"
+#endif
 
 namespace {
 
@@ -32,6 +35,9 @@ constexpr Technique kTechniques[] = {
 #endif
 #if defined(BRUME_REFERENCE_WITH_LIGHT_VOLUME)
     {"light-volume", "in-scatter over lit intervals of rays (polygonal light volumes) on a JSON file", brume::light_volumes::run_light_volume_reference},
+#endif
+#if defined(BRUME_REFERENCE_WITH_DIPOLE)
+    {"dipole", "Jensen's dipole Rd(r) and Rd_total per material of a JSON file", brume::translucent_brdf::run_dipole_reference},
 #endif
 };
 
