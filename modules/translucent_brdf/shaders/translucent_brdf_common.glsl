@@ -109,7 +109,7 @@ vec3 tbrdf_sky_irradiance(vec3 n) {
 }
 
 // The G-buffer texel under world point q, if it shows material m facing like n, no further than
-// `reject` from q: its uv (texel centre) and rebuilt world point.
+// `reject` from q: its uv (texel centre) and the world point rebuilt from its depth and normal.
 bool tbrdf_neighbour(vec3 q, vec3 n, int m, float reject, out vec2 uv, out vec3 x) {
   vec4 clip = u_view_proj * vec4(q, 1.0);
   if (clip.w <= 0.0) return false;
@@ -119,7 +119,13 @@ bool tbrdf_neighbour(vec3 q, vec3 n, int m, float reject, out vec2 uv, out vec3 
   vec4 nk = texture(t_normal, uv);
   if (brume_translucent_index(nk.w) != m) return false;
   if (dot(normalize(nk.xyz), n) < BRUME_TBRDF_NORMAL_REJECT_COS) return false;
-  x = brume_world_from_depth(uv, texture(t_depth, uv).r);
+  // The point of the texel's tangent plane on the view ray through q's exact projection: on a plane
+  // |x - x_o| is the aimed radius, not the distance to the texel centre (up to a pixel off).
+  vec3 nx = normalize(nk.xyz);
+  vec3 xc = brume_world_from_depth(uv, texture(t_depth, uv).r);
+  vec3 ray = brume_world_from_depth(s / u_viewport.xy, 1.0) - u_camera_pos.xyz;
+  float cr = dot(nx, ray);
+  x = abs(cr) > 1e-6 * length(ray) ? u_camera_pos.xyz + ray * (dot(nx, xc - u_camera_pos.xyz) / cr) : xc;
   vec3 dq = x - q;
   return dot(dq, dq) <= reject * reject;
 }

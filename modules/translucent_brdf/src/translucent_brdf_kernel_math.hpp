@@ -26,13 +26,9 @@ inline rhi::Float4 arr(const glm::vec4& v) { return {v.x, v.y, v.z, v.w}; }
 // GLSL normalize / inversesqrt: v * (1 / sqrt(dot(v, v))).
 inline glm::vec3 normalize(const glm::vec3& v) { return v * (1.0f / std::sqrt(glm::dot(v, v))); }
 
-// The pass block in place (the bound uniform bytes), without copying its 9 KiB per pixel.
-inline const TranslucentBrdfBlock& block_of(const rhi::KernelBindings& b) {
-  const auto bytes = b.uniform_buffers[BRUME_UBO_PASS];
-  BRUME_ASSERT(bytes.size() >= sizeof(TranslucentBrdfBlock), "translucent-brdf: pass block not bound");
-  BRUME_ASSERT(reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(TranslucentBrdfBlock) == 0,
-               "translucent-brdf: misaligned pass block");
-  return *reinterpret_cast<const TranslucentBrdfBlock*>(bytes.data());
+// The pass block (a copy: the bound bytes carry no alignment guarantee for glm types).
+inline TranslucentBrdfBlock block_of(const rhi::KernelBindings& b) {
+  return b.uniform<TranslucentBrdfBlock>(BRUME_UBO_PASS);
 }
 
 inline glm::vec4 tex(const rhi::KernelBindings& b, int slot, glm::vec2 uv) {
@@ -136,7 +132,12 @@ inline bool neighbour(const rhi::KernelBindings& b, const render::CameraBlock& c
   const glm::vec4 nk = tex(b, BRUME_TEX_GBUFFER_NORMAL, uv);
   if (render::translucent_index_of(nk.w) != m) return false;
   if (glm::dot(normalize(glm::vec3(nk)), n) < static_cast<float>(BRUME_TBRDF_NORMAL_REJECT_COS)) return false;
-  x = world_from_depth(cam, uv, tex(b, BRUME_TEX_GBUFFER_DEPTH, uv).x);
+  const glm::vec3 nx = normalize(glm::vec3(nk));
+  const glm::vec3 xc = world_from_depth(cam, uv, tex(b, BRUME_TEX_GBUFFER_DEPTH, uv).x);
+  const glm::vec3 eye(cam.camera_pos);
+  const glm::vec3 ray = world_from_depth(cam, s / vp, 1.0f) - eye;
+  const float cr = glm::dot(nx, ray);
+  x = std::abs(cr) > 1e-6f * glm::length(ray) ? eye + ray * (glm::dot(nx, xc - eye) / cr) : xc;
   const glm::vec3 dq = x - q;
   return glm::dot(dq, dq) <= reject * reject;
 }

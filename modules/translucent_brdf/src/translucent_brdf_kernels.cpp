@@ -86,7 +86,7 @@ glm::vec3 ray(const render::CameraBlock& cam, glm::vec2 uv) {
 
 rhi::CpuFragmentKernel irradiance_kernel() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
-    const TranslucentBrdfBlock& blk = block_of(b);
+    const TranslucentBrdfBlock blk = block_of(b);
     const auto cam = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
     const Pixel px = pixel(b, blk, cam, in);
     if (px.m < 0) {
@@ -110,7 +110,7 @@ rhi::CpuFragmentKernel irradiance_kernel() {
 
 rhi::CpuFragmentKernel single_kernel() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
-    const TranslucentBrdfBlock& blk = block_of(b);
+    const TranslucentBrdfBlock blk = block_of(b);
     const auto cam = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
     const Pixel px = pixel(b, blk, cam, in);
     if (px.m < 0 || !owned(blk, px.p)) {
@@ -142,7 +142,7 @@ rhi::CpuFragmentKernel single_kernel() {
 
 rhi::CpuFragmentKernel multiple_kernel() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
-    const TranslucentBrdfBlock& blk = block_of(b);
+    const TranslucentBrdfBlock blk = block_of(b);
     const auto cam = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
     const Pixel px = pixel(b, blk, cam, in);
     if (px.m < 0 || !owned(blk, px.p)) {
@@ -211,7 +211,7 @@ rhi::CpuFragmentKernel multiple_kernel() {
 
 rhi::CpuFragmentKernel compose_kernel() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
-    const TranslucentBrdfBlock& blk = block_of(b);
+    const TranslucentBrdfBlock blk = block_of(b);
     const auto cam = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
     const glm::vec2 uv(in.varyings[0][0], in.varyings[0][1]);
     const glm::vec4 core = tex(b, BRUME_TEX_SCENE_COLOR, uv);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "brume/render/fullscreen_pass.hpp"
+#include "brume/render/shadow_maps.hpp"
 #include "brume/translucent_brdf/translucent_brdf_error.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes_shaders.hpp"
@@ -150,11 +151,11 @@ Status TranslucentBrdfModule::add_passes(graph::FrameGraph& graph, const render:
 
   auto irradiance = add_graph_pass(graph, view, ctx,
                                    {.name = "translucent-brdf-irradiance", .pipeline = gpu_->irradiance.pipeline,
-                                    .lights = true, .output_name = "translucent-brdf-irradiance"},
+                                    .inputs = {}, .lights = true, .output_name = "translucent-brdf-irradiance"},
                                    shared, compare);
   BRUME_TRY(irradiance);
   auto single = add_graph_pass(graph, view, ctx,
-                               {.name = "translucent-brdf-single", .pipeline = gpu_->single.pipeline, .lights = true,
+                               {.name = "translucent-brdf-single", .pipeline = gpu_->single.pipeline, .inputs = {}, .lights = true,
                                 .output_name = "translucent-brdf-lss"},
                                shared, compare);
   BRUME_TRY(single);
