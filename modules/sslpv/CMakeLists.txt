@@ -1,5 +1,19 @@
 # brume_sslpv: technique 3 (subsurface light propagation volumes, Borlum et al. 2011), its CPU heart:
 # 2-band SH, the transfer matrices by numerical integration, the float propagation kernel, injection math.
 brume_add_library(brume_sslpv
-  SOURCES src/sh2.cpp src/propagation_matrices.cpp src/lpv_grid.cpp src/lpv_medium.cpp src/lpv_propagator.cpp src/rsm_solid_angle.cpp src/interface_optics.cpp src/lpv_injection.cpp
+  SOURCES src/sh2.cpp src/propagation_matrices.cpp src/lpv_grid.cpp src/lpv_medium.cpp src/lpv_propagator.cpp src/rsm_solid_angle.cpp src/interface_optics.cpp src/lpv_injection.cpp src/sslpv_texel_math.cpp
   DEPS brume_math brume_base brume_jobs)
+# sslpv_layout.h is included by C++ and GLSL alike.
+target_include_directories(brume_sslpv PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
+
+# The module's frame-graph side (SslpvModule: sslpv-rsm, -inject, -propagate, -render), a library of its
+# own so the CPU core stays free of the render layer.
+if(TARGET brume_render)
+  brume_add_library(brume_sslpv_passes
+    SOURCES src/sslpv_module.cpp src/sslpv_kernels.cpp
+    DEPS brume_sslpv brume_render brume_scene brume_jobs)
+  brume_add_shaders(brume_sslpv_passes NAMESPACE brume::sslpv::shaders HEADER brume/sslpv/sslpv_shaders.hpp
+    FILES shaders/sslpv_common.glsl shaders/sslpv_rsm_blocks.glsl shaders/sslpv_rsm.vert shaders/sslpv_rsm.frag
+    shaders/sslpv_inject.comp shaders/sslpv_propagate.comp shaders/sslpv_resolve.comp shaders/sslpv_render.frag
+    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+endif()

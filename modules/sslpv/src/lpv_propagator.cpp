@@ -1,6 +1,7 @@
 // The gather kernel: per destination cell, 6 neighbours through their sparse transfer matrices.
 #include "brume/sslpv/lpv_propagator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -111,41 +112,57 @@ void LpvPropagator::accumulate(const LpvGrid& g) {
       }
 }
 
+void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& t, std::size_t first,
+                     std::size_t last, bool accumulate) {
+  RowPointers p{};
+  for (int k = 0; k < 4; ++k) {
+    p.c[k] = g.src[k];
+    p.d[k] = g.dst[k];
+    p.acc[k] = g.acc[k];
+  }
+  p.f0 = g.f0;
+  p.f1 = g.f1;
+  const auto sy = static_cast<std::ptrdiff_t>(d.nx) + 2;
+  const std::ptrdiff_t sz = sy * (static_cast<std::ptrdiff_t>(d.ny) + 2);
+  // Neighbour offsets in SourceSide order: the source at -x of the destination is at index - 1.
+  const std::ptrdiff_t off[6] = {-1, 1, -sy, sy, -sz, sz};
+  const std::size_t row = d.nx, slice = std::size_t{d.nx} * d.ny;
+  std::size_t cell = first;
+  while (cell < last) {
+    const std::size_t x0 = cell % row, y = (cell / row) % d.ny, z = cell / slice;
+    const std::size_t n = std::min(row - x0, last - cell);
+    const std::size_t base = static_cast<std::size_t>((static_cast<std::ptrdiff_t>(z) + 1) * sz +
+                                                      (static_cast<std::ptrdiff_t>(y) + 1) * sy) + x0 + 1;
+    for (int k = 0; k < 4; ++k)
+      for (std::size_t x = 0; x < n; ++x) p.d[k][base + x] = 0.0f;
+    gather_side<3>(p, off[0], t[0], n, base);
+    gather_side<3>(p, off[1], t[1], n, base);
+    gather_side<1>(p, off[2], t[2], n, base);
+    gather_side<1>(p, off[3], t[3], n, base);
+    gather_side<2>(p, off[4], t[4], n, base);
+    gather_side<2>(p, off[5], t[5], n, base);
+    if (accumulate)
+      for (int k = 0; k < 4; ++k)
+        for (std::size_t x = 0; x < n; ++x) p.acc[k][base + x] += p.d[k][base + x];
+    cell += n;
+  }
+}
+
 void LpvPropagator::step(const jobs::ParallelFor& pf) {
   const LpvGrid& src = grids_[cur_];
   LpvGrid& dst = grids_[1 - cur_];
   const GridDims d = src.dims();
   const bool acc = steps_ + 1 >= settings_.skip;
-  RowPointers p{};
+  GridArrays g{};
   for (int k = 0; k < 4; ++k) {
-    p.c[k] = src.data(k);
-    p.d[k] = dst.data(k);
-    p.acc[k] = accum_.data(k);
+    g.src[k] = src.data(k);
+    g.dst[k] = dst.data(k);
+    g.acc[k] = accum_.data(k);
   }
-  p.f0 = medium_.band0();
-  p.f1 = medium_.band1();
-  const auto sy = static_cast<std::ptrdiff_t>(src.stride_y());
-  const auto sz = static_cast<std::ptrdiff_t>(src.stride_z());
-  // Neighbour offsets in SourceSide order: the source at -x of the destination is at index - 1.
-  const std::ptrdiff_t off[6] = {-1, 1, -sy, sy, -sz, sz};
-  const auto& t = sides_;
-  pf(d.nz, 1, [&](std::uint32_t z0, std::uint32_t z1) {
-    for (std::uint32_t z = z0; z < z1; ++z)
-      for (std::uint32_t y = 0; y < d.ny; ++y) {
-        const std::size_t base = src.index(0, y, z);
-        for (int k = 0; k < 4; ++k)
-          for (std::uint32_t x = 0; x < d.nx; ++x) p.d[k][base + x] = 0.0f;
-        gather_side<3>(p, off[0], t[0], d.nx, base);
-        gather_side<3>(p, off[1], t[1], d.nx, base);
-        gather_side<1>(p, off[2], t[2], d.nx, base);
-        gather_side<1>(p, off[3], t[3], d.nx, base);
-        gather_side<2>(p, off[4], t[4], d.nx, base);
-        gather_side<2>(p, off[5], t[5], d.nx, base);
-        if (acc)
-          for (int k = 0; k < 4; ++k)
-            for (std::uint32_t x = 0; x < d.nx; ++x) p.acc[k][base + x] += p.d[k][base + x];
-      }
-  });
+  g.f0 = medium_.band0();
+  g.f1 = medium_.band1();
+  const std::size_t slice = std::size_t{d.nx} * d.ny;
+  pf(d.nz, 1, [&](std::uint32_t z0, std::uint32_t z1) { propagate_cells(g, d, sides_, z0 * slice, z1 * slice, acc); });
   cur_ = 1 - cur_;
   ++steps_;
 }

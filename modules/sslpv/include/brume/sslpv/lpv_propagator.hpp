@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "brume/base/error.hpp"
@@ -29,6 +30,24 @@ struct SideTransfer {
   int axis_index = 0;  // a: 3 for x, 1 for y, 2 for z
   float m00 = 0, m0a = 0, ma0 = 0, maa = 0, mbb = 0;
 };
+
+// One colour channel's grids as padded SoA arrays held elsewhere (a device buffer the null
+// device maps): the source grid, the destination, the accumulation and the medium factors, each
+// laid out as LpvGrid (interior cell (x, y, z) at LpvGrid::index).
+struct GridArrays {
+  const float* src[4];
+  float* dst[4];
+  float* acc[4];
+  const float* f0;
+  const float* f1;
+};
+
+// The step's gather for the interior cells [first, last) (x fastest, then y, then z): each
+// destination cell is zeroed, gets the six sides' transfers in SourceSide order and, with
+// `accumulate`, is added to the accumulation. What LpvPropagator::step runs per z-slice, exposed
+// for kernels that split the grid differently; a cell's float operations are the same either way.
+void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& sides, std::size_t first,
+                     std::size_t last, bool accumulate);
 
 class LpvPropagator {
  public:

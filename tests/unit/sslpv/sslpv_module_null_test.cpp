@@ -1,0 +1,237 @@
+// SslpvModule on the null device: its passes exist only where it applies, its grids are the CPU
+// core's (injection against the double-precision inject_point_light, propagation bit-identical to
+// LpvPropagator), frames are bit-identical for 1 and 3 worker threads, and it adds light only to
+// the translucent pixels inside its grid.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "brume/render/gbuffer_surface.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "brume/sslpv/interface_optics.hpp"
+#include "brume/sslpv/lpv_injection.hpp"
+#include "brume/sslpv/lpv_medium.hpp"
+#include "brume/sslpv/lpv_propagator.hpp"
+#include "brume/sslpv/sh2.hpp"
+#include "brume/sslpv/sslpv_texel_math.hpp"
+#include "sslpv_frame.hpp"
+
+using namespace brume;
+
+namespace {
+
+bool has_sslpv_pass(const std::vector<std::string>& names) {
+  return std::any_of(names.begin(), names.end(), [](const std::string& n) { return n.rfind("sslpv-", 0) == 0; });
+}
+
+// The block's medium as the module builds it: sigma_t = sigma_a, s = 1 - exp(-sigma_s' dx), g = 0.
+sslpv::LpvMedium block_medium(sslpv::GridDims d, double cell, int channel) {
+  const double sa[3] = {2.0, 1.0, 3.0};
+  auto m = sslpv::LpvMedium::homogeneous(d, {.sigma_t = sa[channel], .sigma_s_prime = 1.0 - std::exp(-12.0 * cell), .g = 0.0},
+                                         cell);
+  REQUIRE(m.ok());
+  return std::move(*m);
+}
+
+}  // namespace
+
+TEST_CASE("SSLPV adds no pass and changes no pixel where it does not apply", "[sslpv][null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame without_module(*dev, jobs, false, true);
+  const std::vector<float> ref = without_module.render();
+
+  SECTION("no LpvVolume") {
+    test::SslpvFrame f(*dev, jobs, true, false);
+    const std::vector<float> img = f.render();
+    CHECK_FALSE(has_sslpv_pass(f.pass_names()));
+    CHECK_FALSE(f.module().last_frame().active);
+    // Bit-identical to the frame without the module.
+    REQUIRE(img.size() == ref.size());
+    CHECK(std::memcmp(img.data(), ref.data(), img.size() * sizeof(float)) == 0);
+  }
+  SECTION("sslpv.enabled off") {
+    test::SslpvFrame f(*dev, jobs, true, true);
+    REQUIRE(f.module().set_parameter("sslpv.enabled", "off").ok());
+    const std::vector<float> img = f.render();
+    CHECK_FALSE(has_sslpv_pass(f.pass_names()));
+    CHECK(std::memcmp(img.data(), ref.data(), img.size() * sizeof(float)) == 0);
+  }
+  SECTION("with a volume: the four passes, and light only on translucent pixels inside the grid") {
+    test::SslpvFrame f(*dev, jobs, true, true);
+    const std::vector<float> img = f.render();
+    const auto names = f.pass_names();
+    for (const char* p : {"sslpv-rsm", "sslpv-inject", "sslpv-propagate", "sslpv-render"})
+      CHECK(std::find(names.begin(), names.end(), p) != names.end());
+    REQUIRE(f.module().last_frame().active);
+    const std::vector<float> nrm = f.normals();
+    std::size_t lit = 0, translucent = 0;
+    for (std::size_t i = 0; i < std::size_t{test::kSslpvW} * test::kSslpvH; ++i) {
+      const bool trans = render::translucent_index_of(nrm[4 * i + 3]) >= 0;
+      translucent += trans ? 1 : 0;
+      bool more = false;
+      for (std::size_t c = 0; c < 3; ++c) {
+        const float a = img[4 * i + c], b = ref[4 * i + c];
+        if (!trans) {
+          REQUIRE(a == b);
+        } else {
+          REQUIRE(a >= b);
+          more = more || a > b;
+        }
+      }
+      lit += more ? 1 : 0;
+    }
+    // The camera looks at the block's unlit back and side: light that went through reaches every one
+    // of their pixels (8 steps cross the 6.4 cells of the block's depth).
+    REQUIRE(translucent > 400);
+    CHECK(lit == translucent);
+  }
+}
+
+TEST_CASE("SSLPV injection on the null device equals the double-precision CPU core on the frame's RSM", "[sslpv][null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs);
+  // One step: g_0 stays in array A.
+  REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
+  (void)f.render();
+  const sslpv::SslpvFrameInfo& info = f.module().last_frame();
+  REQUIRE(info.active);
+  REQUIRE(info.faces == 1);  // the light is outside the block: one face aimed at it
+  const auto* rsm = f.renderer().graph().blackboard().find<sslpv::SslpvRsmMaps>();
+  REQUIRE(rsm != nullptr);
+  const std::size_t n = std::size_t{info.rsm_texels} * info.rsm_texels;
+  const auto pos = f.read_floats(f.renderer().graph().resource(rsm->position).backend_id, 4 * n);
+  const auto nor = f.read_floats(f.renderer().graph().resource(rsm->normal).backend_id, 4 * n);
+  const auto flx = f.read_floats(f.renderer().graph().resource(rsm->flux).backend_id, 4 * n);
+  const std::vector<float> buf = f.grids();
+  const sslpv::GridPlacement pl{{info.origin_m.x, info.origin_m.y, info.origin_m.z}, info.cell_m};
+  const sslpv::Dir3 light{test::kLightPos.x, test::kLightPos.y, test::kLightPos.z};
+  std::size_t texels_on_block = 0;
+  for (int ch = 0; ch < 3; ++ch) {
+    std::vector<sslpv::RsmTexel> texels;
+    double entering = 0.0;  // sum of T Phi: the flux that crosses into the block
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pos[4 * i + 3] < 0.5f) continue;
+      sslpv::RsmTexel t;
+      t.position = {pos[4 * i], pos[4 * i + 1], pos[4 * i + 2]};
+      const double nn = std::sqrt(double{nor[4 * i]} * nor[4 * i] + double{nor[4 * i + 1]} * nor[4 * i + 1] +
+                                  double{nor[4 * i + 2]} * nor[4 * i + 2]);
+      t.normal = {nor[4 * i] / nn, nor[4 * i + 1] / nn, nor[4 * i + 2] / nn};
+      t.flux = flx[4 * i + static_cast<std::size_t>(ch)];
+      REQUIRE(nor[4 * i + 3] == Approx(test::kBlockEta));
+      texels.push_back(t);
+    }
+    texels_on_block = texels.size();
+    sslpv::LpvGrid ref(info.dims);
+    auto st = sslpv::inject_point_light(ref, pl, light, test::kBlockEta, texels);
+    REQUIRE(st.ok());
+    REQUIRE(st->injected > 100);
+    const sslpv::LpvGrid got = test::grid_channel(buf, info.dims, SSLPV_GRID_A, ch);
+    double peak = 0.0, worst = 0.0;
+    for (int k = 0; k < 4; ++k)
+      for (std::uint32_t z = 0; z < info.dims.nz; ++z)
+        for (std::uint32_t y = 0; y < info.dims.ny; ++y)
+          for (std::uint32_t x = 0; x < info.dims.nx; ++x) peak = std::max(peak, std::fabs(double{ref.at(k, x, y, z)}));
+    for (int k = 0; k < 4; ++k)
+      for (std::uint32_t z = 0; z < info.dims.nz; ++z)
+        for (std::uint32_t y = 0; y < info.dims.ny; ++y)
+          for (std::uint32_t x = 0; x < info.dims.nx; ++x)
+            worst = std::max(worst, std::fabs(double{got.at(k, x, y, z)} - ref.at(k, x, y, z)));
+    // Float texel math (Fresnel, refraction, SH) summed in float against double: 1e-5 of the peak cell.
+    INFO("channel " << ch << ": worst cell difference " << worst << " of peak " << peak);
+    REQUIRE(peak > 0.0);
+    CHECK(worst <= 1e-5 * peak);
+    // Energy: the grid's flux 2 sqrt(pi) sum c0 is what crossed the surface, sum T Phi.
+    for (const sslpv::RsmTexel& t : texels) {
+      const sslpv::Dir3 w{t.position.x - light.x, t.position.y - light.y, t.position.z - light.z};
+      const double len = std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+      const double ci = -(w.x * t.normal.x + w.y * t.normal.y + w.z * t.normal.z) / len;
+      if (ci > 0.0) entering += sslpv::fresnel_transmittance(ci, test::kBlockEta) * t.flux;
+    }
+    CHECK(2.0 * std::sqrt(M_PI) * got.sum_c0() == Approx(entering).epsilon(1e-5));
+  }
+  CHECK(texels_on_block > 500);
+}
+
+TEST_CASE("SSLPV propagation on the null device is the CPU core's LpvPropagator, bit for bit", "[sslpv][null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs);
+  REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
+  (void)f.render();
+  const std::vector<float> g0 = f.grids();
+  const sslpv::SslpvFrameInfo info0 = f.module().last_frame();
+  for (const int steps : {8, 13}) {
+    for (const int skip : {0, 2}) {
+      REQUIRE(f.module().set_parameter("sslpv.steps", std::to_string(steps)).ok());
+      REQUIRE(f.module().set_parameter("sslpv.skip", std::to_string(skip)).ok());
+      (void)f.render();
+      const std::vector<float> buf = f.grids();
+      const sslpv::SslpvFrameInfo& info = f.module().last_frame();
+      REQUIRE(info.steps == static_cast<std::uint32_t>(steps));
+      for (int ch = 0; ch < 3; ++ch) {
+        auto prop = sslpv::LpvPropagator::create(block_medium(info.dims, info.cell_m, ch),
+                                                 {.skip = static_cast<std::uint32_t>(skip)});
+        REQUIRE(prop.ok());
+        prop->current() = test::grid_channel(g0, info0.dims, SSLPV_GRID_A, ch);
+        prop->reset_steps();
+        prop->run(static_cast<std::uint32_t>(steps));
+        const sslpv::LpvGrid cur = test::grid_channel(buf, info.dims, f.module().current_grid_base(), ch);
+        const sslpv::LpvGrid acc = test::grid_channel(buf, info.dims, SSLPV_GRID_ACCUM, ch);
+        const std::size_t pc = std::size_t{info.dims.nx + 2} * (info.dims.ny + 2) * (info.dims.nz + 2);
+        INFO("steps " << steps << ", skip " << skip << ", channel " << ch);
+        for (int k = 0; k < 4; ++k) {
+          CHECK(std::memcmp(cur.data(k), prop->current().data(k), pc * sizeof(float)) == 0);
+          CHECK(std::memcmp(acc.data(k), prop->accumulated().data(k), pc * sizeof(float)) == 0);
+        }
+        CHECK(acc.sum_c0() > 0.0);
+      }
+    }
+  }
+}
+
+TEST_CASE("SSLPV null frames are bit-identical for 1 and 3 worker threads", "[sslpv][null]") {
+  std::vector<float> img[2], grid[2];
+  for (int r = 0; r < 2; ++r) {
+    jobs::JobSystem jobs({.worker_threads = r == 0 ? 1u : 3u});
+    auto dev = rhi::create_null_device({.jobs = &jobs});
+    test::SslpvFrame f(*dev, jobs);
+    img[r] = f.render();
+    grid[r] = f.grids();
+  }
+  REQUIRE(img[0].size() == img[1].size());
+  CHECK(std::memcmp(img[0].data(), img[1].data(), img[0].size() * sizeof(float)) == 0);
+  REQUIRE(grid[0].size() == grid[1].size());
+  CHECK(std::memcmp(grid[0].data(), grid[1].data(), grid[0].size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("RSM texel solid angles (float) sum to the square frustum's solid angle", "[sslpv]") {
+  // Closed form of a square frustum of half-angle tangent t: 4 asin(t^2 / (1 + t^2)).
+  for (const double half_deg : {5.0, 20.0, 30.0, 45.0, 60.0}) {
+    const double t = std::tan(half_deg * M_PI / 180.0);
+    const double exact = 4.0 * std::asin(t * t / (1.0 + t * t));
+    for (const int n : {64, 128, 256}) {
+      double sum = 0.0;
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+          sum += sslpv::rsm_texel_solid_angle(static_cast<float>(t), static_cast<float>(n), static_cast<float>(x) + 0.5f,
+                                              static_cast<float>(y) + 0.5f);
+      INFO("half-angle " << half_deg << " deg, N " << n);
+      CHECK(std::fabs(sum - exact) / exact < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("SSLPV parameters are range-checked and named in errors", "[sslpv]") {
+  sslpv::SslpvModule m;
+  CHECK(m.parameter_value("sslpv.skip") == "2");
+  CHECK(m.set_parameter("sslpv.steps", "257").error().message.find("sslpv.steps") != std::string::npos);
+  CHECK_FALSE(m.set_parameter("sslpv.skip", "-1").ok());
+  CHECK_FALSE(m.set_parameter("sslpv.rsm_resolution", "8").ok());
+  CHECK_FALSE(m.set_parameter("sslpv.debug_view", "lobes").ok());
+  CHECK(m.set_parameter("sslpv.nope", "1").error().message.find("sslpv.nope") != std::string::npos);
+  REQUIRE(m.set_parameter("sslpv.debug_view", "grid").ok());
+  CHECK(m.parameter_value("sslpv.debug_view") == "grid");
+}
