@@ -2,7 +2,8 @@
 # core: Jensen's dipole and its sampler, the material presets, a double reference of each term of
 # Eq. 4. The frame passes build on it in their own library.
 brume_add_library(brume_translucent_brdf
-  SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/translucent_presets.cpp src/brdf_sss_terms.cpp
+  SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/dipole_plane_gather.cpp src/translucent_presets.cpp
+    src/brdf_sss_terms.cpp
   DEPS brume_math brume_base brume_scene)
 
 # The module's frame passes (TranslucentBrdfModule: irradiance, single, multiple, compose), GLSL and
@@ -44,3 +45,7 @@ if(BRUME_BUILD_TESTS)
   set_tests_properties(translucent_brdf/brume-reference/dipole translucent_brdf/brume-reference/bad-input
     PROPERTIES LABELS null)
 endif()
+
+# brume-translucent-energy-report: regenerates docs/translucent_brdf/energy_vs_samples.{md,png}.
+brume_add_executable(brume-translucent-energy-report SOURCES tools/energy_report_main.cpp
+  DEPS brume_translucent_brdf brume_figure_kit)
