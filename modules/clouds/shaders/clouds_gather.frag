@@ -4,7 +4,7 @@
 // box, stopped at the pixel's scene depth; each voxel segment in `substeps` pieces with exact
 // transmittance and the source at each piece's midpoint: albedo (p_HG(sun . w) E T_s +
 // max(0, R0 + 3 g R1 . w) + I0), T_s, R0, R1 trilinear between all voxel centres, I0 between dense
-// ones (renormalised). s is where the ray enters the box. The arithmetic of
+// ones (renormalised), by the texture unit. s is where the ray enters the box. The arithmetic of
 // clouds::gather_ray (cloud_gather.cpp), in float; CPU twin: clouds_gather_kernel.
 #include "render_common.glsl"
 #include "gbuffer_inputs.glsl"
@@ -39,48 +39,25 @@ bool clip_to_box(vec3 o, vec3 d, float t_max, vec3 lo, vec3 hi, out float t0, ou
   return t0 < t1;
 }
 
-// The source J per channel at p (without the albedo): the stencil of gather_ray's stencil_at.
-vec3 source_at(vec3 p, ivec3 n, bool in_dense, float phase_sun, vec3 towards_camera) {
-  vec3 c = (p - u_origin_albedo.xyz) / u_spacing_g.xyz - 0.5;
-  vec3 x = clamp(c, vec3(0.0), vec3(n - 1));
-  ivec3 i0 = min(ivec3(floor(x)), n - 1);
-  vec3 f = x - vec3(i0);
-  float w_all = 0.0, w_dense = 0.0, ts = 0.0;
-  vec3 i0_sum = vec3(0.0);
-  vec4 sky_r = vec4(0.0), sky_g = vec4(0.0), sky_b = vec4(0.0);
-  bool single = u_terms.x > 0.5, diffusion = u_terms.y > 0.5 && in_dense;
-  for (int corner = 0; corner < 8; ++corner) {
-    ivec3 bit = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-    ivec3 q = i0 + bit;
-    if (any(greaterThanEqual(q, n))) continue;
-    vec3 wv = mix(1.0 - f, f, vec3(bit));
-    float w = wv.x * wv.y * wv.z;
-    if (w == 0.0) continue;
-    vec4 medium = texelFetch(t_cloud_medium, q, 0);
-    if (single) {
-      ts += w * medium.y;
-      sky_r += w * texelFetch(t_cloud_sky_r, q, 0);
-      sky_g += w * texelFetch(t_cloud_sky_g, q, 0);
-      sky_b += w * texelFetch(t_cloud_sky_b, q, 0);
-      w_all += w;
-    }
-    if (diffusion && medium.z > 0.5) {
-      i0_sum += w * texelFetch(t_cloud_i0, q, 0).rgb;
-      w_dense += w;
-    }
-  }
+// The source J per channel at p (without the albedo). The fields are filtered by the sampler
+// (trilinear between voxel centres, clamped at the edges: gather_ray's stencil): T_s, R0 and R1
+// over all voxels; I0 over the dense ones, as the filtered I0 (0 in clear air) over the filtered
+// dense mask, the renormalised average.
+vec3 source_at(vec3 p, bool in_dense, float phase_sun, vec3 towards_camera) {
+  vec3 uvw = (p - u_origin_albedo.xyz) / (u_spacing_g.xyz * vec3(u_size_substeps.xyz));
+  vec4 medium = texture(t_cloud_medium, uvw);
   vec3 J = vec3(0.0);
   float g = u_spacing_g.w;
-  if (single && w_all > 0.0) {
-    sky_r /= w_all;
-    sky_g /= w_all;
-    sky_b /= w_all;
-    J += phase_sun * u_sun_irradiance.rgb * (ts / w_all);
+  if (u_terms.x > 0.5) {
+    vec4 sky_r = texture(t_cloud_sky_r, uvw);
+    vec4 sky_g = texture(t_cloud_sky_g, uvw);
+    vec4 sky_b = texture(t_cloud_sky_b, uvw);
+    J += phase_sun * u_sun_irradiance.rgb * medium.y;
     J += max(vec3(0.0), vec3(sky_r.x + 3.0 * g * dot(sky_r.yzw, towards_camera),
                              sky_g.x + 3.0 * g * dot(sky_g.yzw, towards_camera),
                              sky_b.x + 3.0 * g * dot(sky_b.yzw, towards_camera)));
   }
-  if (diffusion && w_dense > 0.0) J += max(vec3(0.0), i0_sum / w_dense);
+  if (u_terms.y > 0.5 && in_dense && medium.z > 0.0) J += max(vec3(0.0), texture(t_cloud_i0, uvw).rgb / medium.z);
   return J;
 }
 
@@ -125,7 +102,7 @@ void main() {
       float piece = exp(-kappa * dt);
       for (int k = 0; k < substeps; ++k) {
         vec3 p = eye + dir * (t + (float(k) + 0.5) * dt);
-        vec3 J = source_at(p, n, voxel.z > 0.5, phase_sun, towards_camera);
+        vec3 J = source_at(p, voxel.z > 0.5, phase_sun, towards_camera);
         L += u_origin_albedo.w * J * T * (1.0 - piece);
         T *= piece;
       }

@@ -1,5 +1,5 @@
 // What clouds-gather reads besides the G-buffer: the baked fields as five rgba32f 3-D textures at
-// the module's slots (clouds_frame_bake.hpp: kFrameTexelFloats) and the pass block, mirrored in C++
+// the module's slots (clouds_frame_bake.hpp: kFrameTexelFloats), sampled with a linear, clamp-to-edge sampler and the pass block, mirrored in C++
 // by clouds::CloudsPassBlock (clouds_gather_kernel.hpp, size pinned by a static_assert).
 #include "shader_bindings.h"
 

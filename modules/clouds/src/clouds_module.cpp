@@ -276,11 +276,13 @@ Status CloudsModule::add_passes(graph::FrameGraph& graph, const render::FrameVie
   // The media stage attenuated everything behind the fog; the cloud's own light is attenuated
   // by the fog between the eye and the cloud (none when no media module ran: clear air).
   if (ctx.media_active && view.medium.present) block.fog_kt = glm::vec4(view.medium.medium.extinction_per_m, 0.0f);
-  const render::DeferredInput inputs[] = {{"clouds-medium", s.textures[0], ctx.nearest_clamp},
-                                          {"clouds-i0", s.textures[1], ctx.nearest_clamp},
-                                          {"clouds-sky-r", s.textures[2], ctx.nearest_clamp},
-                                          {"clouds-sky-g", s.textures[3], ctx.nearest_clamp},
-                                          {"clouds-sky-b", s.textures[4], ctx.nearest_clamp}};
+  // Trilinear between voxel centres, clamped at the edges: the stencil of gather_ray (the shader
+  // reads kappa per voxel with texelFetch).
+  const render::DeferredInput inputs[] = {{"clouds-medium", s.textures[0], ctx.linear_clamp},
+                                          {"clouds-i0", s.textures[1], ctx.linear_clamp},
+                                          {"clouds-sky-r", s.textures[2], ctx.linear_clamp},
+                                          {"clouds-sky-g", s.textures[3], ctx.linear_clamp},
+                                          {"clouds-sky-b", s.textures[4], ctx.linear_clamp}};
   auto out = s.pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
   return {};

@@ -178,6 +178,66 @@ TEST_CASE("A wall in front of the cloud hides it: the march stops at the scene d
   CHECK(cloud_changed > 1000);
 }
 
+namespace {
+
+// A media-stage module that adds nothing: with it the frame has a media stage (ModuleContext::
+// media_active) and SceneColor is what the core wrote.
+class EmptyMediaModule final : public render::RenderModule {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "empty-media"; }
+  Status init(render::ModuleContext&) override { return {}; }
+  [[nodiscard]] render::StageMask stages() const override { return render::stage_bit(render::Stage::media); }
+  Status add_passes(graph::FrameGraph&, const render::FrameView&, render::ModuleContext&, render::Stage) override { return {}; }
+};
+
+// Where the ray origin + t dir enters the cloud's box (slab method), or -1 if it misses.
+double box_entry(const glm::dvec3& o, const glm::dvec3& d) {
+  double t0 = 0.0, t1 = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    const double ta = (test::kCloudMin[a] - o[a]) / d[a], tb = (test::kCloudMax[a] - o[a]) / d[a];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  return t1 > t0 ? t0 : -1.0;
+}
+
+}  // namespace
+
+TEST_CASE("Fog in front of the cloud dims its light by e^{-kt s}, s where the view ray enters the cloud", "[clouds][module]") {
+  // No sky and nothing behind: SceneColor is 0, so the frame is the cloud's own light, and with a
+  // medium of extinction kt (per channel) in a frame with a media stage it is e^{-kt s} times the
+  // clear-air frame's. Without a media stage the medium is not applied (nothing else was either).
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec clear;
+  clear.sky = false;
+  CloudFrameSpec foggy = clear;
+  foggy.fog_extinction = {0.004f, 0.008f, 0.016f};
+  CloudFrame a(*device, jobs, clear, true, {}, std::make_unique<EmptyMediaModule>());
+  CloudFrame b(*device, jobs, foggy, true, {}, std::make_unique<EmptyMediaModule>());
+  CloudFrame c(*device, jobs, foggy, true);
+  const std::vector<float> ia = a.render_baked();
+  const std::vector<float> ib = b.render_baked();
+  const std::vector<float> ic = c.render_baked();
+  CHECK(ia == ic);
+  std::size_t n = 0;
+  double worst = 0.0;
+  for (std::uint32_t y = 0; y < kCloudH; ++y)
+    for (std::uint32_t x = 0; x < kCloudW; ++x) {
+      const double s = box_entry(glm::dvec3(0.0), a.pixel_dir(x, y));
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        const double clear_l = ia[at(x, y, ch)];
+        if (s < 0.0 || clear_l < 1e-6) continue;
+        ++n;
+        const double ref = clear_l * std::exp(-static_cast<double>(foggy.fog_extinction[static_cast<int>(ch)]) * s);
+        worst = std::max(worst, std::abs(ib[at(x, y, ch)] - ref) / ref);
+      }
+    }
+  REQUIRE(n > 3000);
+  INFO("worst relative deviation from e^{-kt s} L " << worst);
+  CHECK(worst < 1e-5);
+}
+
 TEST_CASE("The cloud's radiance is the sum of its single-scattering and diffusion views", "[clouds][module]") {
   // The gather's source is the sum of the two terms, each integrated against the same transmittance.
   jobs::JobSystem jobs;

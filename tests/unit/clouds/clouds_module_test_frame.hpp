@@ -24,6 +24,7 @@
 #include "brume/scene/cloud_volume.hpp"
 #include "brume/scene/density_grid.hpp"
 #include "brume/scene/directional_light.hpp"
+#include "brume/scene/participating_medium.hpp"
 #include "brume/scene/sky.hpp"
 
 namespace brume::test {
@@ -49,6 +50,7 @@ struct CloudFrameSpec {
   bool back_wall = false;
   float back_wall_emission = 0.0f;
   bool front_wall = false;  // covers x in [0, 6] m at z = -10 (the right part of the cloud)
+  glm::vec3 fog_extinction{0.0f};  // a ParticipatingMedium filling space when > 0
 };
 
 inline scene::DensityGrid cloud_test_grid(CloudShape shape) {
@@ -113,6 +115,11 @@ inline scene::SceneData cloud_test_scene(const CloudFrameSpec& c) {
   camera.camera = 0;
   s.nodes.push_back(camera);
   if (c.sky) s.sky = scene::Sky{{0.05f, 0.1f, 0.3f}, {0.2f, 0.22f, 0.25f}};
+  if (c.fog_extinction != glm::vec3(0.0f)) {
+    scene::ParticipatingMedium fog;
+    fog.extinction_per_m = c.fog_extinction;
+    s.media.push_back(fog);
+  }
   if (c.cloud) {
     s.grids.push_back(cloud_test_grid(c.shape));
     scene::CloudVolume v;
@@ -130,8 +137,9 @@ inline scene::SceneData cloud_test_scene(const CloudFrameSpec& c) {
 // One device's renderer over the cloud scene; `with_module` false renders the frame without it.
 class CloudFrame {
  public:
+  // `before`: a module added ahead of the clouds module (e.g. one in the media stage).
   CloudFrame(rhi::Device& device, jobs::JobSystem& jobs, const CloudFrameSpec& spec, bool with_module = true,
-             clouds::CloudsModuleDesc desc = {})
+             clouds::CloudsModuleDesc desc = {}, std::unique_ptr<render::RenderModule> before = nullptr)
       : device_(device), scene_(cloud_test_scene(spec)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
@@ -140,6 +148,7 @@ class CloudFrame {
     auto r = render::Renderer::create(device, jobs, gpu_, {.width = kCloudW, .height = kCloudH});
     REQUIRE(r.ok());
     renderer_ = std::move(*r);
+    if (before) REQUIRE(renderer_->add_module(std::move(before)).ok());
     if (with_module) {
       const scene::SceneData* sd = &scene_;
       desc.density_grids = [sd](std::int32_t i) -> const scene::DensityGrid* {
