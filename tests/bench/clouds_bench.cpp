@@ -13,7 +13,7 @@
 // threshold T). Without the threshold D = 1 / (3 sigma_tr) spans six decades across the fringe;
 // .../all_voxels measures that case.
 //
-// clouds/diffusion/multigrid/100x80x60: hierarchy setup + V(2,2) cycles to a 1e-6 relative
+// clouds/diffusion/multigrid/100x80x60: hierarchy setup + the default cycles to a 1e-6 relative
 // residual, per iteration. Counters: cycles, the mean and last convergence factor per cycle.
 // clouds/diffusion/gauss_seidel/100x80x60: red-black sweeps, capped at kGaussSeidelCap; the sweep
 // count to 1e-6 is extrapolated from the convergence rate per sweep over the last quarter of the
@@ -141,8 +141,18 @@ void clouds_diffusion_multigrid_serial(benchmark::State& state) { run_multigrid(
 BENCHMARK(clouds_diffusion_multigrid_serial)
     ->Name("clouds/diffusion/multigrid/100x80x60/serial")
     ->Unit(benchmark::kMillisecond);
-// Fewer smoothing sweeps per level: cheaper cycles, more of them (the work ratio to Gauss-Seidel
-// depends on which wins).
+// The default cycle against plain (omega = 1) Gauss-Seidel smoothing, V(2,2) and V(1,1), in the
+// same process: what over-relaxation and the sweep counts buy.
+void clouds_diffusion_multigrid_serial_plain_v22(benchmark::State& state) {
+  MultigridSettings v22;
+  v22.pre_smooth = 2;
+  v22.post_smooth = 2;
+  v22.relaxation = 1.0;
+  run_multigrid(state, cloudscape_system(), 100, 0, v22);
+}
+BENCHMARK(clouds_diffusion_multigrid_serial_plain_v22)
+    ->Name("clouds/diffusion/multigrid/100x80x60/serial/plain_v22")
+    ->Unit(benchmark::kMillisecond);
 void clouds_diffusion_multigrid_serial_v11(benchmark::State& state) {
   MultigridSettings v11;
   v11.pre_smooth = 1;
@@ -152,14 +162,14 @@ void clouds_diffusion_multigrid_serial_v11(benchmark::State& state) {
 BENCHMARK(clouds_diffusion_multigrid_serial_v11)
     ->Name("clouds/diffusion/multigrid/100x80x60/serial/v11")
     ->Unit(benchmark::kMillisecond);
-void clouds_diffusion_multigrid_serial_v21(benchmark::State& state) {
-  MultigridSettings v21;
-  v21.pre_smooth = 2;
-  v21.post_smooth = 1;
-  run_multigrid(state, cloudscape_system(), 100, 0, v21);
+void clouds_diffusion_multigrid_serial_v22(benchmark::State& state) {
+  MultigridSettings v22;
+  v22.pre_smooth = 2;
+  v22.post_smooth = 2;
+  run_multigrid(state, cloudscape_system(), 100, 0, v22);
 }
-BENCHMARK(clouds_diffusion_multigrid_serial_v21)
-    ->Name("clouds/diffusion/multigrid/100x80x60/serial/v21")
+BENCHMARK(clouds_diffusion_multigrid_serial_v22)
+    ->Name("clouds/diffusion/multigrid/100x80x60/serial/v22")
     ->Unit(benchmark::kMillisecond);
 
 void clouds_diffusion_multigrid_all_voxels(benchmark::State& state) {

@@ -122,8 +122,8 @@ std::vector<double> inverse_weights(const DiffusionSystem& fine, const Diffusion
   return inv;
 }
 
-// fine.x += P coarse.x
-void prolongate_add(const DiffusionSystem& fs, const std::vector<double>& inv_weight, const Size3& f,
+// xf = P xc (0 at inactive fine nodes)
+void prolongate(const DiffusionSystem& fs, const std::vector<double>& inv_weight, const Size3& f,
                     const DiffusionSystem& cs, const std::vector<double>& xc, std::vector<double>& xf,
                     jobs::JobSystem* jobs) {
   detail::for_each_slice(jobs, fs.size[2], fs.node_count(), [&](std::uint32_t k) {
@@ -132,7 +132,10 @@ void prolongate_add(const DiffusionSystem& fs, const std::vector<double>& inv_we
       const AxisWeights wy = axis_weights(j, f[1], cs.size[1]);
       for (std::uint32_t i = 0; i < fs.size[0]; ++i) {
         const std::size_t p = fs.index(i, j, k);
-        if (!fs.active[p]) continue;
+        if (!fs.active[p]) {
+          xf[p] = 0.0;
+          continue;
+        }
         const AxisWeights wx = axis_weights(i, f[0], cs.size[0]);
         double acc = 0.0;
         for (int c = 0; c < wz.count; ++c)
@@ -141,7 +144,7 @@ void prolongate_add(const DiffusionSystem& fs, const std::vector<double>& inv_we
               const std::size_t q = cs.index(wx.node[a], wy.node[b], wz.node[c]);
               if (cs.active[q]) acc += wx.weight[a] * wy.weight[b] * wz.weight[c] * xc[q];
             }
-        xf[p] += acc * inv_weight[p];
+        xf[p] = acc * inv_weight[p];
       }
     }
   });
@@ -237,6 +240,11 @@ double energy_step(const DiffusionSystem& s, const std::vector<double>& e, const
 }  // namespace
 
 Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridSettings& settings) {
+  if (!std::isfinite(settings.relaxation) || settings.relaxation <= 0.0 || settings.relaxation >= 2.0)
+    return make_error(code(CloudsErrc::invalid_settings), "multigrid: relaxation: {} (must be in (0, 2))",
+                      settings.relaxation);
+  if (settings.pre_smooth + settings.post_smooth == 0)
+    return make_error(code(CloudsErrc::invalid_settings), "multigrid: pre_smooth + post_smooth: 0 (no smoothing)");
   Multigrid mg;
   mg.settings_ = settings;
   mg.levels_.emplace_back();
@@ -336,7 +344,7 @@ void Multigrid::cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs) 
   }
   Level& l = levels_[level];
   Level& c = levels_[level + 1];
-  for (std::uint32_t s = 0; s < settings_.pre_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, jobs);
+  for (std::uint32_t s = 0; s < settings_.pre_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, settings_.relaxation, jobs);
   {
     // The residual of this level's equation, against this level's right-hand side.
     DiffusionSystem& sys = l.sys;
@@ -362,11 +370,10 @@ void Multigrid::cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs) 
   // only an approximation of the fine one where D jumps by orders of magnitude (thin cloud
   // edges), and the plain correction can then overshoot; the scaled one never increases the
   // energy norm of the error.
-  std::fill(l.e.begin(), l.e.end(), 0.0);
-  prolongate_add(l.sys, l.inv_weight, l.factor, c.sys, c.x, l.e, jobs);
+  prolongate(l.sys, l.inv_weight, l.factor, c.sys, c.x, l.e, jobs);
   const double alpha = energy_step(l.sys, l.e, l.r, l.Ae, jobs);
   for (std::size_t p = 0; p < l.x.size(); ++p) l.x[p] += alpha * l.e[p];
-  for (std::uint32_t s = 0; s < settings_.post_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, jobs);
+  for (std::uint32_t s = 0; s < settings_.post_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, settings_.relaxation, jobs);
 }
 
 SolveReport Multigrid::solve(const SolveSettings& settings, jobs::JobSystem* jobs) {

@@ -7,7 +7,7 @@ namespace brume::clouds {
 namespace {
 
 void sweep_colour(const DiffusionSystem& s, const std::vector<double>& b, std::vector<double>& phi,
-                  std::uint32_t colour, jobs::JobSystem* jobs) {
+                  std::uint32_t colour, double omega, jobs::JobSystem* jobs) {
   const auto [nx, ny, nz] = s.size;
   const std::size_t sy = nx, sz = static_cast<std::size_t>(nx) * ny;
   detail::for_each_slice(jobs, nz, s.node_count(), [&](std::uint32_t k) {
@@ -23,7 +23,11 @@ void sweep_colour(const DiffusionSystem& s, const std::vector<double>& b, std::v
         if (j + 1 < ny) sum += s.link[1][p] * phi[p + sy];
         if (k > 0) sum += s.link[2][p - sz] * phi[p - sz];
         if (k + 1 < nz) sum += s.link[2][p] * phi[p + sz];
-        phi[p] = sum / s.diag[p];
+        if (omega == 1.0) {
+          phi[p] = sum / s.diag[p];
+        } else {
+          phi[p] += omega * (sum / s.diag[p] - phi[p]);
+        }
       }
     }
   });
@@ -33,8 +37,13 @@ void sweep_colour(const DiffusionSystem& s, const std::vector<double>& b, std::v
 
 void red_black_sweep(const DiffusionSystem& s, const std::vector<double>& b, std::vector<double>& phi,
                      jobs::JobSystem* jobs) {
-  sweep_colour(s, b, phi, 0, jobs);
-  sweep_colour(s, b, phi, 1, jobs);
+  red_black_sweep(s, b, phi, 1.0, jobs);
+}
+
+void red_black_sweep(const DiffusionSystem& s, const std::vector<double>& b, std::vector<double>& phi, double omega,
+                     jobs::JobSystem* jobs) {
+  sweep_colour(s, b, phi, 0, omega, jobs);
+  sweep_colour(s, b, phi, 1, omega, jobs);
 }
 
 SolveReport solve_gauss_seidel(const DiffusionSystem& s, const SolveSettings& settings, jobs::JobSystem* jobs) {

@@ -73,7 +73,7 @@ TEST_CASE("Multigrid and Gauss-Seidel agree to the tolerance on a variable-coeff
   CHECK(diff <= 1e-8 * scale);
 }
 
-TEST_CASE("Multigrid V(2,2) reduces the residual by at least 5x per cycle on a 64^3 box with Robin faces", "[null]") {
+TEST_CASE("Multigrid's default V-cycle reduces the residual by at least 5x per cycle on a 64^3 box with Robin faces", "[null]") {
   // The cloud's situation: Marshak (Robin) and reflecting faces, no absorption. (With dirichlet
   // faces the vertex-centred box converges more slowly per V-cycle: modules/clouds/README.md.)
   BoxProblem p;
@@ -163,6 +163,25 @@ TEST_CASE("A system without absorption or a sink boundary is rejected, by valida
   REQUIRE_FALSE(mg.ok());
   CHECK_THAT(mg.error().message, Catch::Contains("singular"));
   CHECK(mg.error().code == code(CloudsErrc::singular_system));
+}
+
+TEST_CASE("Multigrid refuses a relaxation outside (0, 2) and no smoothing, by name", "[null]") {
+  const DiffusionSystem s = assemble_box_problem(rough_problem({8, 8, 8}, 3));
+  for (const double omega : {0.0, -0.5, 2.0, 2.5, std::nan("")}) {
+    auto mg = Multigrid::build(s, {.relaxation = omega});
+    REQUIRE_FALSE(mg.ok());
+    CHECK_THAT(mg.error().message, Catch::Contains("relaxation"));
+    CHECK(mg.error().code == code(CloudsErrc::invalid_settings));
+  }
+  auto none = Multigrid::build(s, {.pre_smooth = 0, .post_smooth = 0});
+  REQUIRE_FALSE(none.ok());
+  CHECK_THAT(none.error().message, Catch::Contains("no smoothing"));
+  // The edges of the range that converges: omega = 1 (Gauss-Seidel) and 1.9.
+  for (const double omega : {1.0, 1.9}) {
+    auto mg = Multigrid::build(s, {.relaxation = omega});
+    REQUIRE(mg.ok());
+    CHECK(mg->solve({.tolerance = 1e-8, .max_iterations = 200}).converged);
+  }
 }
 
 TEST_CASE("Gauss-Seidel stops at max_iterations and says it did not converge", "[null]") {

@@ -34,8 +34,11 @@ enum class CycleType { v, w, f };
 
 struct MultigridSettings {
   CycleType cycle = CycleType::v;
-  std::uint32_t pre_smooth = 2;   // red-black sweeps before the coarse correction
+  // V(1,2) with over-relaxed sweeps: on the cloudscape (clouds_bench) 5 cycles to 1e-6 against
+  // V(2,2) plain Gauss-Seidel's 6, one sweep fewer per cycle (README, "The cloudscape solve").
+  std::uint32_t pre_smooth = 1;   // red-black sweeps before the coarse correction
   std::uint32_t post_smooth = 2;  // and after
+  double relaxation = 1.3;        // each smoothing step moves omega times the Gauss-Seidel step
   std::uint32_t coarsest_max_unknowns = 128;  // coarsen until at most this many (dense solve there)
 };
 

@@ -16,6 +16,10 @@ namespace brume::clouds {
 void red_black_sweep(const DiffusionSystem& s, const std::vector<double>& b, std::vector<double>& phi,
                      jobs::JobSystem* jobs = nullptr);
 
+// The same with each node moved omega times its Gauss-Seidel step (omega = 1: exactly the above).
+void red_black_sweep(const DiffusionSystem& s, const std::vector<double>& b, std::vector<double>& phi, double omega,
+                     jobs::JobSystem* jobs = nullptr);
+
 // Sweeps from phi = 0 until the relative residual reaches settings.tolerance or
 // settings.max_iterations sweeps ran; the history holds the residual after every sweep.
 [[nodiscard]] SolveReport solve_gauss_seidel(const DiffusionSystem& s, const SolveSettings& settings,
