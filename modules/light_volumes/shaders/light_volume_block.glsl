@@ -111,19 +111,25 @@ bool lv_cone_interval(vec3 eye, vec3 dir, vec3 apex, vec3 axis, float cos_outer,
   float qb = 2.0 * (dv * ov - cc * dot(dir, o));
   float qc = ov * ov - cc * dot(o, o);
   float inf = uintBitsToFloat(0x7f800000u);
-  float cuts[4] = float[4](0.0, 0.0, 0.0, inf);
-  int n = 1;
+  // 0, the roots, the apex plane (p.v = 0), infinity: sorted as they are added.
+  float cand[3] = float[3](-1.0, -1.0, -1.0);
   float disc = qb * qb - 4.0 * qa * qc;
   if (qa != 0.0 && disc >= 0.0) {
     float q = -0.5 * (qb + (qb >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
-    float r0 = q / qa;
-    float r1 = q != 0.0 ? qc / q : r0;
-    if (r0 > r1) { float tmp = r0; r0 = r1; r1 = tmp; }
-    if (r0 > 0.0) cuts[n++] = r0;
-    if (r1 > 0.0 && r1 > cuts[n - 1]) cuts[n++] = r1;
+    cand[0] = q / qa;
+    if (q != 0.0) cand[1] = qc / q;
   } else if (qa == 0.0 && qb != 0.0) {
-    float r = -qc / qb;
-    if (r > 0.0) cuts[n++] = r;
+    cand[0] = -qc / qb;
+  }
+  if (dv != 0.0) cand[2] = -ov / dv;
+  float cuts[5] = float[5](0.0, 0.0, 0.0, 0.0, 0.0);
+  int n = 1;
+  for (int m = 0; m < 3; ++m) {
+    float r = cand[m];
+    if (!(r > 0.0) || isinf(r)) continue;
+    int k = n++;
+    for (; k > 1 && cuts[k - 1] > r; --k) cuts[k] = cuts[k - 1];
+    cuts[k] = r;
   }
   cuts[n] = inf;
   bool found = false;

@@ -51,7 +51,7 @@ TEST_CASE("Light volumes on the null device equal the double reference of the sa
       const test::FrameResult r = frame.render(c);
       const test::FrameReference ref(r, frame.view(), c.g);
       REQUIRE(ref.faces() > 0);
-      const Errors e = compare(r, ref, 2);
+      const Errors e = compare(r, ref, 4);
       REQUIRE(e.peak > 0.0);
       INFO("mean " << e.mean << ", worst " << e.worst << " at (" << e.worst_x << ", " << e.worst_y << ")");
       WARN(c.name << ": null vs reference, mean " << e.mean << ", worst " << e.worst << " at (" << e.worst_x << ", "

@@ -97,20 +97,26 @@ bool spot_cone_interval(Vec3 eye, Vec3 dir, Vec3 apex, Vec3 axis, Real cos_outer
   const Real dv = glm::dot(dir, axis), ov = glm::dot(o, axis), cc = cos_outer * cos_outer;
   // f(x) = ((p.v)^2 - c^2 |p|^2) with p = o + x dir: inside where f >= 0 and p.v >= 0.
   const Real qa = dv * dv - cc, qb = Real(2) * (dv * ov - cc * glm::dot(dir, o)), qc = ov * ov - cc * glm::dot(o, o);
-  Real cuts[4] = {Real(0), Real(0), Real(0), std::numeric_limits<Real>::infinity()};
+  // Cuts: 0, the quadratic's roots, the apex plane (p.v = 0, where the nappe and its mirror meet:
+  // the only cut a half-angle of 90 degrees has, whose double root rounding may lose), infinity.
+  Real cuts[5] = {Real(0), Real(0), Real(0), Real(0), Real(0)};
   int n = 1;
+  auto cut = [&](Real r) {
+    if (!(r > Real(0)) || std::isinf(r)) return;
+    int k = n++;
+    for (; k > 1 && cuts[k - 1] > r; --k) cuts[k] = cuts[k - 1];
+    cuts[k] = r;
+  };
   const Real disc = qb * qb - Real(4) * qa * qc;
   if (qa != Real(0) && disc >= Real(0)) {
     // The stable pair of roots (no difference of nearly equal terms).
     const Real q = Real(-0.5) * (qb + std::copysign(std::sqrt(disc), qb));
-    Real r0 = q / qa, r1 = q != Real(0) ? qc / q : r0;
-    if (r0 > r1) std::swap(r0, r1);
-    if (r0 > Real(0)) cuts[n++] = r0;
-    if (r1 > Real(0) && r1 > cuts[n - 1]) cuts[n++] = r1;
+    cut(q / qa);
+    if (q != Real(0)) cut(qc / q);
   } else if (qa == Real(0) && qb != Real(0)) {
-    const Real r = -qc / qb;
-    if (r > Real(0)) cuts[n++] = r;
+    cut(-qc / qb);
   }
+  if (dv != Real(0)) cut(-ov / dv);
   cuts[n] = std::numeric_limits<Real>::infinity();
   bool found = false;
   for (int k = 0; k < n; ++k) {
