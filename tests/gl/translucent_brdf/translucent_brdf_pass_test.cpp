@@ -1,0 +1,61 @@
+// The translucent-brdf passes on GL against the same frame on the null device (the passes' CPU
+// twins), every pixel of the 160x90 floor frame, each term's debug view and the composed frame.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "brume/rhi/gl/gl_device.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "translucent_brdf_module_test_frame.hpp"
+
+using namespace brume;
+using translucent_brdf::DebugView;
+
+TEST_CASE("translucent-brdf on GL matches the null device pixel by pixel", "[gl]") {
+  // Budget per pixel: the drivers' exp/sqrt/pow and the rasterisers' depth32f (the rebuilt points and
+  // so every distance of the gathers): measured <= 2.6e-4 for Lss and Lsm, 9.2e-4 for the composed
+  // frame (the core's rgba16f SceneColor); and a gather sample that lands across a texel edge on one
+  // device fetches the next texel's irradiance: measured 7.3e-3 at one pixel of the lamp-lit Lsm.
+  // Worst 1e-2 relative (or 1% of the view's peak for dim pixels), mean over the frame 1e-3.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  auto null = rhi::create_null_device({.jobs = &jobs});
+  for (const test::TbrdfLight light : {test::TbrdfLight::overhead_sun, test::TbrdfLight::low_point}) {
+    test::TbrdfFrame gl_frame(**gl, jobs, light);
+    test::TbrdfFrame null_frame(*null, jobs, light);
+    for (const DebugView v : {DebugView::irradiance, DebugView::single, DebugView::multiple, DebugView::full}) {
+      DYNAMIC_SECTION((light == test::TbrdfLight::overhead_sun ? "sun" : "lamp") << ", view " << static_cast<int>(v)) {
+        for (test::TbrdfFrame* f : {&gl_frame, &null_frame}) {
+          translucent_brdf::TranslucentBrdfSettings s = f->module().settings();
+          s.view = v;
+          REQUIRE(f->module().set_settings(s).ok());
+        }
+        const std::vector<float> a = gl_frame.render();
+        const std::vector<float> b = null_frame.render();
+        REQUIRE(a.size() == b.size());
+        double peak = 0.0;
+        for (float x : b) peak = std::max(peak, static_cast<double>(x));
+        REQUIRE(peak > 0.0);
+        double worst = 0.0, sum = 0.0;
+        std::size_t worst_at = 0, n = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          if (i % 4 == 3) continue;
+          REQUIRE(std::isfinite(a[i]));
+          const double e = std::abs(static_cast<double>(a[i]) - b[i]) / std::max(static_cast<double>(b[i]), 0.01 * peak);
+          sum += e;
+          ++n;
+          if (e > worst) {
+            worst = e;
+            worst_at = i / 4;
+          }
+        }
+        INFO("worst relative GL vs null " << worst << " at pixel (" << worst_at % test::kTbrdfW << ", "
+                                          << worst_at / test::kTbrdfW << "), mean " << sum / static_cast<double>(n));
+        CHECK(worst < 1e-2);
+        CHECK(sum / static_cast<double>(n) < 1e-3);
+        WARN("GL vs null, worst " << worst << ", mean " << sum / static_cast<double>(n));
+      }
+    }
+  }
+}
