@@ -343,3 +343,19 @@ TEST_CASE("Clouds parameters are validated and name themselves", "[clouds][modul
   REQUIRE(m.set_parameter("clouds.view", "diffusion").ok());
   CHECK(m.parameter_value("clouds.view") == "diffusion");
 }
+
+TEST_CASE("A DensityGrid component on the cloud's entity is the grid the module bakes", "[clouds][module]") {
+  // A host that keeps grids in its ECS puts them on the CloudVolume's entity; it takes precedence
+  // over CloudsModuleDesc::density_grids (which here holds the soft sphere).
+  jobs::JobSystem jobs;
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  CloudFrameSpec spec;
+  CloudFrame frame(*device, jobs, spec);
+  ecs::Entity cloud;
+  frame.registry().view<scene::CloudVolume>().each([&](ecs::Entity e, scene::CloudVolume&) { cloud = e; });
+  frame.registry().emplace<scene::DensityGrid>(cloud, test::cloud_test_grid(test::CloudShape::uniform));
+  (void)frame.render_baked();
+  const auto bake = frame.module().current_bake();
+  REQUIRE(bake != nullptr);
+  for (float k : bake->medium.extinction) REQUIRE(k == spec.extinction_per_m);
+}
