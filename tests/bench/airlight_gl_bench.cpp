@@ -16,18 +16,17 @@
 #include "brume/render/extract.hpp"
 #include "brume/render/renderer.hpp"
 #include "brume/render/scene_instance.hpp"
-#include "brume/rhi/gl/gl_device.hpp"
-#include "brume/rhi/gl/headless_context.hpp"
 #include "brume/scene/camera_path_sampler.hpp"
 #include "brume/scene/pavilion.hpp"
+#include "gl_bench_device.hpp"
 
 namespace {
 
 using namespace brume;
 
 struct GlWorld {
-  std::unique_ptr<gl::HeadlessContext> ctx;
-  std::unique_ptr<rhi::Device> device;
+  bench::GlBenchDevice gl;
+  rhi::Device* device = nullptr;
   std::unique_ptr<jobs::JobSystem> jobs;
   scene::SceneData scene;
   render::GpuScene gpu;
@@ -49,18 +48,13 @@ struct GlWorld {
   }
 
   void init() {
-    auto c = gl::HeadlessContext::create({.debug = false});
-    if (!c) {
-      error = c.error().message;
+    auto g = bench::create_gl_bench_device();
+    if (!g) {
+      error = g.error().message;
       return;
     }
-    ctx = std::move(c).value();
-    auto d = rhi::create_gl_device({});
-    if (!d) {
-      error = d.error().message;
-      return;
-    }
-    device = std::move(d).value();
+    gl = std::move(g).value();
+    device = gl.device.get();
     jobs = std::make_unique<jobs::JobSystem>(jobs::JobSystemDesc{.worker_threads = 1});
     scene = scene::build_pavilion(1);
     if (auto s = gpu.upload(*device, scene); !s) error = s.error().message;
@@ -87,16 +81,7 @@ struct GlWorld {
     if (auto s = renderer->render(registry, view); !s) error = s.error().message;
     device->finish();
     ++frame;
-    const graph::FrameTimings* t = renderer->timings(renderer->graph().frame() - 2);
-    if (t == nullptr) return -1.0;
-    double sum = 0.0;
-    int n = 0;
-    for (const auto& p : t->passes)
-      if (p.name.rfind("airlight-", 0) == 0 && p.gpu_ms) {
-        sum += *p.gpu_ms;
-        ++n;
-      }
-    return n == 2 ? sum : -1.0;
+    return bench::prefixed_gpu_ms(*renderer, "airlight-", 2).value_or(-1.0);
   }
 };
 

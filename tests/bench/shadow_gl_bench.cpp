@@ -19,10 +19,9 @@
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/render/scene_instance.hpp"
 #include "brume/render/shadow_passes.hpp"
-#include "brume/rhi/gl/gl_device.hpp"
-#include "brume/rhi/gl/headless_context.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "brume/scene/cathedral.hpp"
+#include "gl_bench_device.hpp"
 
 namespace {
 
@@ -31,9 +30,10 @@ using namespace brume;
 enum class LightType { point, spot, directional };
 
 struct ShadowWorld {
-  std::unique_ptr<gl::HeadlessContext> ctx;  // GL only
+  bench::GlBenchDevice gl;  // GL only
   std::unique_ptr<jobs::JobSystem> jobs;
-  std::unique_ptr<rhi::Device> device;
+  std::unique_ptr<rhi::Device> null_device;
+  rhi::Device* device = nullptr;
   scene::SceneData scene;
   render::GpuScene gpu;
   render::FrameView base;
@@ -43,33 +43,29 @@ struct ShadowWorld {
   std::unique_ptr<render::ShadowPasses> passes;
   std::string error;
 
-  static ShadowWorld* get(bool gl) {
+  static ShadowWorld* get(bool use_gl) {
     static ShadowWorld* worlds[2] = {nullptr, nullptr};
-    ShadowWorld*& w = worlds[gl ? 1 : 0];
+    ShadowWorld*& w = worlds[use_gl ? 1 : 0];
     if (w == nullptr) {
       w = new ShadowWorld();  // lives for the process: a GL context must outlive every benchmark
-      w->init(gl);
+      w->init(use_gl);
     }
     return w;
   }
 
-  void init(bool gl) {
+  void init(bool use_gl) {
     jobs = std::make_unique<jobs::JobSystem>(jobs::JobSystemDesc{.worker_threads = 1});
-    if (gl) {
-      auto c = gl::HeadlessContext::create({.debug = false});
-      if (!c) {
-        error = c.error().message;
+    if (use_gl) {
+      auto g = bench::create_gl_bench_device();
+      if (!g) {
+        error = g.error().message;
         return;
       }
-      ctx = std::move(c).value();
-      auto d = rhi::create_gl_device({});
-      if (!d) {
-        error = d.error().message;
-        return;
-      }
-      device = std::move(d).value();
+      gl = std::move(g).value();
+      device = gl.device.get();
     } else {
-      device = rhi::create_null_device({.jobs = jobs.get(), .record_trace = false});
+      null_device = rhi::create_null_device({.jobs = jobs.get(), .record_trace = false});
+      device = null_device.get();
     }
     scene = scene::build_cathedral(1);
     if (auto s = gpu.upload(*device, scene); !s) {
