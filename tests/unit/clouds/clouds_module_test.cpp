@@ -68,39 +68,96 @@ TEST_CASE("An optically thin cloud sends the single-scattering closed form a p(t
   // exact single scattering is a p E int_0^l kappa e^{-kappa s} T_s(s) ds; with T_s in
   // [e^{-kappa D}, 1] (D <= 60 m, the longest sun path through the box) the closed form
   // a p E (1 - e^{-kappa l}) is exact to kappa D = 6e-3, plus the trilinear T_s (of the same order).
+  // Over g from -0.9 to 0.95, substeps 1 to 64, a sun with a zero component, and the camera
+  // inside the cloud (l is then the distance to where the ray leaves the box).
+  struct Case {
+    const char* name;
+    float g;
+    int substeps;
+    glm::dvec3 sun;
+    glm::vec3 eye;
+  };
+  const Case cases[] = {
+      {"g -0.9, 1 substep", -0.9f, 1, {0.3, -0.8, -0.52}, glm::vec3(0.0f)},
+      {"g 0, 64 substeps, sun in the y-z plane", 0.0f, 64, {0.0, -1.0, -0.3}, glm::vec3(0.0f)},
+      {"g 0.5, 4 substeps", 0.5f, 4, {0.3, -0.8, -0.52}, glm::vec3(0.0f)},
+      {"g 0.95, the camera inside the cloud", 0.95f, 4, {0.3, -0.8, -0.52}, glm::vec3(2.0f, 1.0f, -45.0f)},
+  };
+  for (const Case& k : cases) {
+    SECTION(k.name) {
+      jobs::JobSystem jobs;
+      auto device = rhi::create_null_device({.jobs = &jobs});
+      CloudFrameSpec spec;
+      spec.shape = test::CloudShape::uniform;
+      spec.extinction_per_m = 1e-4f;
+      spec.sky = false;
+      spec.g = k.g;
+      spec.sun_travel = k.sun;
+      clouds::CloudsModuleDesc desc;
+      desc.substeps = static_cast<std::uint32_t>(k.substeps);
+      CloudFrame frame(*device, jobs, spec, true, desc);
+      frame.registry().get<scene::Transform>(frame.instance().camera).translation_m = k.eye;
+      const std::vector<float> img = frame.render_baked();
+      REQUIRE(has_pass(frame.passes(), "clouds-gather"));
+      const glm::dvec3 travel = glm::normalize(spec.sun_travel);
+      const double kappa = spec.extinction_per_m;
+      std::size_t inside = 0;
+      double worst = 0.0;
+      for (std::uint32_t y = 0; y < kCloudH; ++y)
+        for (std::uint32_t x = 0; x < kCloudW; ++x) {
+          const glm::dvec3 dir = frame.pixel_dir(x, y);
+          const double l = box_chord(glm::dvec3(k.eye), dir);
+          const double p = clouds::hg_phase(spec.g, glm::dot(travel, -dir));
+          for (std::size_t c = 0; c < 3; ++c) {
+            const double ref = spec.albedo * p * spec.sun_irradiance[static_cast<int>(c)] * (1.0 - std::exp(-kappa * l));
+            const double got = img[at(x, y, c)];
+            if (l == 0.0) {
+              CHECK(got == 0.0f);
+              continue;
+            }
+            ++inside;
+            worst = std::max(worst, std::abs(got - ref) / ref);
+          }
+        }
+      REQUIRE(inside > 3000);
+      INFO("worst relative deviation from the thin-cloud closed form " << worst);
+      CHECK(worst < 1e-2);
+      WARN(k.name << ": worst relative deviation from a p E (1 - e^{-kappa l}): " << worst);
+    }
+  }
+}
+
+TEST_CASE("With no sun and no sky the cloud only attenuates: Beer's law e^{-kappa l} through the frame", "[clouds][module]") {
+  // A uniform box (kappa 0.02 /m: chords of 30 .. 50 m, T from 0.55 down to 0.37) before a wall
+  // of emission 1000, lit by nothing the bake sees: the frame is 1000 e^{-kappa l} with l the
+  // analytic chord, to the rgba16f rounding of the wall's SceneColor (2^-11).
   jobs::JobSystem jobs;
   auto device = rhi::create_null_device({.jobs = &jobs});
   CloudFrameSpec spec;
   spec.shape = test::CloudShape::uniform;
-  spec.extinction_per_m = 1e-4f;
+  spec.extinction_per_m = 0.02f;
   spec.sky = false;
+  spec.sun_irradiance = glm::vec3(0.0f);
+  spec.back_wall = true;
+  spec.back_wall_emission = 1000.0f;
   CloudFrame frame(*device, jobs, spec);
   const std::vector<float> img = frame.render_baked();
   REQUIRE(has_pass(frame.passes(), "clouds-gather"));
-  const glm::dvec3 travel = glm::normalize(spec.sun_travel);
-  const double kappa = spec.extinction_per_m;
-  std::size_t inside = 0;
   double worst = 0.0;
+  std::size_t n = 0;
   for (std::uint32_t y = 0; y < kCloudH; ++y)
     for (std::uint32_t x = 0; x < kCloudW; ++x) {
-      const glm::dvec3 dir = frame.pixel_dir(x, y);
-      const double l = box_chord(glm::dvec3(0.0), dir);
-      const double p = clouds::hg_phase(spec.g, glm::dot(travel, -dir));
+      const double l = box_chord(glm::dvec3(0.0), frame.pixel_dir(x, y));
+      if (l == 0.0) continue;
+      ++n;
       for (std::size_t c = 0; c < 3; ++c) {
-        const double ref = spec.albedo * p * spec.sun_irradiance[static_cast<int>(c)] * (1.0 - std::exp(-kappa * l));
-        const double got = img[at(x, y, c)];
-        if (l == 0.0) {
-          CHECK(got == 0.0f);
-          continue;
-        }
-        ++inside;
-        worst = std::max(worst, std::abs(got - ref) / ref);
+        const double ref = 1000.0 * std::exp(-static_cast<double>(spec.extinction_per_m) * l);
+        worst = std::max(worst, std::abs(img[at(x, y, c)] - ref) / ref);
       }
     }
-  REQUIRE(inside > 3000);
-  INFO("worst relative deviation from the thin-cloud closed form " << worst);
-  CHECK(worst < 1e-2);
-  WARN("thin cloud: worst relative deviation from a p E (1 - e^{-kappa l}): " << worst);
+  REQUIRE(n > 1000);
+  INFO("worst relative deviation from 1000 e^{-kappa l} " << worst);
+  CHECK(worst <= std::ldexp(1.0, -11) + 1e-5);
 }
 
 TEST_CASE("An opaque cloud hides what is behind it; beside it the background passes unchanged", "[clouds][module]") {
