@@ -20,3 +20,8 @@ target_include_directories(brume_shadow_tests PRIVATE ${PROJECT_SOURCE_DIR}/engi
 brume_add_test_suite(brume_light_tests
   SOURCES light_cull_test.cpp light_frame_test.cpp light_module_test.cpp gbuffer_surface_test.cpp
   DEPS brume_render brume_rhi_null brume_scene_ecs)
+# Embedding: two renderers side by side, a host scheduler's threads, the host's log sink.
+brume_add_test_suite(brume_embedding_tests
+  SOURCES embedding_test.cpp
+  DEPS brume_render brume_airlight_passes brume_rhi_null brume_scene_ecs)
+target_include_directories(brume_embedding_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/jobs)
