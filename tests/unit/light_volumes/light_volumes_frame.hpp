@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "brume/airlight/airlight_module.hpp"
 #include "brume/ecs/registry.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/light_volumes/directional_inscatter.hpp"
@@ -75,7 +76,7 @@ inline void add_box(scene::SceneData& s, glm::vec3 lo, glm::vec3 hi) {
   s.nodes.push_back(n);
 }
 
-inline scene::SceneData frame_scene(LightKind kind) {
+inline scene::SceneData frame_scene(LightKind kind, bool shadowed = true) {
   scene::SceneData s;
   scene::Material m;
   m.name = "grey";
@@ -95,7 +96,7 @@ inline scene::SceneData frame_scene(LightKind kind) {
     const auto x = static_cast<float>(i);
     add_box(s, {x - 0.25f, 3.1f, -10.0f}, {x + 0.25f, 3.3f, -6.0f});
   }
-  scene::LightShadow shadow{true, kShadowRes};
+  scene::LightShadow shadow{shadowed, kShadowRes};
   scene::Node ln;
   ln.name = "light";
   ln.light = 0;
@@ -135,8 +136,15 @@ struct FrameResult {
 
 class LightVolumesFrame {
  public:
-  LightVolumesFrame(rhi::Device& device, jobs::JobSystem& jobs, LightKind kind, LightVolumesModuleDesc desc = {})
-      : device_(device), scene_(frame_scene(kind)) {
+  struct Options {
+    LightVolumesModuleDesc desc{};
+    bool shadowed = true;        // the light casts a shadow (a map on the blackboard)
+    bool light_volumes = true;   // LightVolumesModule added
+    bool airlight = false;       // AirlightModule added before it, with small tables (its values are not checked here)
+  };
+  LightVolumesFrame(rhi::Device& device, jobs::JobSystem& jobs, LightKind kind) : LightVolumesFrame(device, jobs, kind, Options{}) {}
+  LightVolumesFrame(rhi::Device& device, jobs::JobSystem& jobs, LightKind kind, const Options& o)
+      : device_(device), scene_(frame_scene(kind, o.shadowed)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());
@@ -145,7 +153,12 @@ class LightVolumesFrame {
                                       {.width = kFrameW, .height = kFrameH, .max_shadow_resolution = kShadowRes});
     REQUIRE(r.ok());
     renderer_ = std::move(*r);
-    REQUIRE(renderer_->add_module(std::make_unique<LightVolumesModule>(desc)).ok());
+    if (o.airlight) {
+      airlight::AirlightModuleDesc ad;
+      ad.h_size_a = 32, ad.h_size_b = 64, ad.j_size_a = 8, ad.j_size_b = 16, ad.j_layers = 2;
+      REQUIRE(renderer_->add_module(std::make_unique<airlight::AirlightModule>(ad)).ok());
+    }
+    if (o.light_volumes) REQUIRE(renderer_->add_module(std::make_unique<LightVolumesModule>(o.desc)).ok());
   }
 
   template <class T>
@@ -158,7 +171,8 @@ class LightVolumesFrame {
     return out;
   }
 
-  FrameResult render(const FrameCase& c) {
+  // Renders `c` (the medium's g, the camera) through the whole Renderer.
+  void draw(const FrameCase& c) {
     auto& m = registry_.get<scene::ParticipatingMedium>(inst_.media.front());
     m.g = c.g;
     auto& tr = registry_.get<scene::Transform>(inst_.camera);
@@ -169,6 +183,11 @@ class LightVolumesFrame {
     const Status s = renderer_->render(registry_, view_);
     INFO((s.ok() ? std::string() : s.error().message));
     REQUIRE(s.ok());
+  }
+
+  // draw(), then the in-scatter target, the G-buffer depth and the shadow maps read back.
+  FrameResult render(const FrameCase& c) {
+    draw(c);
     const auto& bb = renderer_->graph().blackboard();
     const auto* lv = bb.find<LightVolumesInscatter>();
     REQUIRE(lv != nullptr);
@@ -189,6 +208,13 @@ class LightVolumesFrame {
   }
 
   [[nodiscard]] const render::FrameView& view() const { return view_; }
+  [[nodiscard]] const render::Renderer& renderer() const { return *renderer_; }
+  // The last frame's SceneColor, rgba32f.
+  std::vector<float> scene_color() {
+    const auto* color = renderer_->graph().blackboard().find<render::SceneColor>();
+    REQUIRE(color != nullptr);
+    return read<float>(color->color);
+  }
 
  private:
   rhi::Device& device_;

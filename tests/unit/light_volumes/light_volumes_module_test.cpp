@@ -2,6 +2,7 @@
 // shadow map, bit-identical frames for 1 and 3 threads, nothing added where nothing casts a shadow,
 // parameters and bad descs.
 #include <catch2/catch.hpp>
+#include <cstring>
 
 #include "brume/airlight/airlight_module.hpp"
 #include "brume/light_volumes/light_volumes_error.hpp"
@@ -59,4 +60,89 @@ TEST_CASE("Light volumes on the null device equal the double reference of the sa
       CHECK(e.mean <= 5e-3);
     }
   }
+}
+
+TEST_CASE("Light-volume frames on the null device are bit-identical for 1 and 3 threads", "[null]") {
+  // The point light's six faces and the spot's eye term: every kernel runs per screen tile.
+  for (const std::size_t ci : {std::size_t{0}, std::size_t{3}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    std::vector<float> frames[2];
+    int k = 0;
+    for (std::uint32_t workers : {0u, 2u}) {
+      jobs::JobSystem jobs({.worker_threads = workers});
+      auto device = rhi::create_null_device({.jobs = &jobs});
+      test::LightVolumesFrame frame(*device, jobs, c.kind);
+      frames[k++] = frame.render(c).inscatter;
+    }
+    INFO(c.name);
+    REQUIRE(frames[0].size() == frames[1].size());
+    CHECK(std::memcmp(frames[0].data(), frames[1].data(), frames[0].size() * sizeof(float)) == 0);
+  }
+}
+
+TEST_CASE("Without a shadow map the module adds no pass and leaves the frame as it was", "[null]") {
+  // Beside the airlight, as in the sandbox (a media-stage module changes how the core lights
+  // surfaces in fog, so the frame without any such module is another frame).
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  const test::FrameCase& c = test::kFrameCases[0];
+  test::LightVolumesFrame with(*device, jobs, c.kind, {.shadowed = false, .airlight = true});
+  test::LightVolumesFrame without(*device, jobs, c.kind, {.shadowed = false, .light_volumes = false, .airlight = true});
+  with.draw(c);
+  without.draw(c);
+  const graph::FrameGraph& g = with.renderer().graph();
+  for (std::uint32_t i = 0; i < g.pass_count(); ++i) CHECK(g.pass(i).name.rfind("light-volumes", 0) != 0);
+  CHECK(g.pass_count() == without.renderer().graph().pass_count());
+  CHECK(g.blackboard().find<LightVolumesInscatter>() == nullptr);
+  const auto a = with.scene_color(), b = without.scene_color();
+  REQUIRE(a.size() == b.size());
+  CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("With light volumes the airlight leaves the shadowed light out of La: no light is counted twice", "[null]") {
+  // The sky (T = 0 through the medium): SceneColor is in-scatter alone. Airlight alone puts the
+  // lamp's unshadowed La there; with light volumes after it, SceneColor is exactly their target.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  const test::FrameCase& c = test::kFrameCases[0];
+  test::LightVolumesFrame both(*device, jobs, c.kind, {.airlight = true});
+  test::LightVolumesFrame airlight(*device, jobs, c.kind, {.light_volumes = false, .airlight = true});
+  const test::FrameResult r = both.render(c);
+  const auto color = both.scene_color();
+  airlight.draw(c);
+  const auto alone = airlight.scene_color();
+  int sky = 0;
+  for (std::size_t p = 0; p < r.depth.size(); ++p) {
+    if (r.depth[p] < 1.0f) continue;
+    ++sky;
+    CHECK(color[p * 4] == r.inscatter[p * 4]);
+    CHECK(alone[p * 4] > 0.0f);
+  }
+  CHECK(sky > 100);
+}
+
+TEST_CASE("Light-volume parameters and descs: ranges checked, errors name the field", "[null]") {
+  LightVolumesModule m;
+  CHECK(m.parameter_value("light_volumes.enabled") == "true");
+  REQUIRE(m.set_parameter("light_volumes.mesh_step", "4").ok());
+  CHECK(m.desc().mesh_step == 4);
+  CHECK_FALSE(m.set_parameter("light_volumes.mesh_step", "17").ok());
+  CHECK_FALSE(m.set_parameter("light_volumes.mesh_step", "0").ok());
+  REQUIRE(m.set_parameter("light_volumes.enabled", "false").ok());
+  CHECK_FALSE(m.desc().enabled);
+  const auto bad = m.set_parameter("light_volumes.nope", "1");
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().code == static_cast<int>(LightVolumesErrc::unknown_parameter));
+  CHECK(bad.error().message.find("light_volumes.nope") != std::string::npos);
+
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  scene::SceneData s = test::frame_scene(test::LightKind::point);
+  render::GpuScene gpu;
+  REQUIRE(gpu.upload(*device, s).ok());
+  auto r = render::Renderer::create(*device, jobs, gpu, {.width = 32, .height = 18});
+  REQUIRE(r.ok());
+  const auto st = (*r)->add_module(std::make_unique<LightVolumesModule>(LightVolumesModuleDesc{.mesh_step = 0}));
+  REQUIRE_FALSE(st.ok());
+  CHECK(st.error().message.find("mesh_step") != std::string::npos);
 }
