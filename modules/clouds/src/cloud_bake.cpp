@@ -74,6 +74,7 @@ CloudDiffusionInput diffusion_input(const CloudMedium& m, const IncidentRadiance
   in.q0 = incident.q0;
   in.q1 = incident.q1;
   in.empty_extinction = s.empty_optical_depth / std::min({m.spacing_m.x, m.spacing_m.y, m.spacing_m.z});
+  in.marshak_A = s.marshak_A;
   return in;
 }
 

@@ -5,7 +5,11 @@
 //   brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]
 //     runs the pipeline (bake + gather) on the same scene and prints, per stage, its error
 //     against the ground truth as one JSON line; --png writes MC / pipeline panels side by side;
-//     --empty-optical-depth sets the bake's clear-air threshold (default CloudBakeSettings')
+//     --empty-optical-depth sets the bake's clear-air threshold, --marshak-a the boundary's A
+//     (defaults CloudBakeSettings')
+// The multiple scattering alone (pipeline: the diffusion's in-scattering, single + diffusion minus
+// single; MC: its orders >= 2) is compared too, over all cloud pixels, over the thin ones (view
+// transmittance >= 0.05: edges) and the opaque ones, to say where the diffusion loses light.
 // Exit 0 done, 1 bad input or failure (the message names it), 2 bad arguments.
 #include <algorithm>
 #include <chrono>
@@ -33,13 +37,14 @@ using namespace brume::clouds;
 
 constexpr const char* kUsage =
     "usage: brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json\n"
-    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]\n";
+    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X] [--marshak-a A]\n";
 
 struct Args {
   std::string command, size = "small", out, mc, png;
   std::uint32_t spp = 0, threads = 2;
   std::uint64_t seed = 1;
   double empty_optical_depth = CloudBakeSettings{}.empty_optical_depth;
+  double marshak_A = CloudBakeSettings{}.marshak_A;
 };
 
 bool parse_number(std::string_view s, std::uint64_t& v) {
@@ -74,6 +79,7 @@ bool parse_args(const std::vector<std::string_view>& a, Args& out) {
     else if (k == "--png") out.png = v;
     else if (k == "--seed" && parse_number(v, n)) out.seed = n;
     else if (k == "--empty-optical-depth" && parse_real(v, out.empty_optical_depth)) {}
+    else if (k == "--marshak-a" && parse_real(v, out.marshak_A)) {}
     else if (k == "--spp" && parse_number(v, n) && n >= 1 && n <= (1u << 20)) out.spp = static_cast<std::uint32_t>(n);
     else if (k == "--threads" && parse_number(v, n) && n >= 1 && n <= 64) out.threads = static_cast<std::uint32_t>(n);
     else return false;
@@ -208,6 +214,7 @@ int compare(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   CloudBakeSettings bake_settings;
   bake_settings.empty_optical_depth = a.empty_optical_depth;
+  bake_settings.marshak_A = a.marshak_A;
   bake_settings.solver.solve.max_iterations = 400;  // a threshold of 0 keeps the thin fringe: slower cycles
   auto bake = bake_cloud(scene.medium, scene.lighting, bake_settings, &js);
   if (!bake.ok()) {
@@ -255,14 +262,33 @@ int compare(const Args& a) {
   const StageError e_full = compare_stage(full_img.radiance, ref_all, cloud);
   const StageError e_ss_vs_all = compare_stage(ss_img.radiance, ref_all, cloud);
   const StageError e_moment = compare_stage(moment_img.radiance, ref_all, cloud);
+  std::vector<float> pipe_ms(np);
+  std::vector<double> ref_ms(np);
+  std::vector<bool> edge(np), core(np);
+  for (std::size_t i = 0; i < np; ++i) {
+    pipe_ms[i] = full_img.radiance[i] - ss_img.radiance[i];
+    ref_ms[i] = ms[i];
+    edge[i] = cloud[i] && full_img.transmittance[i] >= 0.05f;
+    core[i] = cloud[i] && !edge[i];
+  }
+  const StageError e_ms = compare_stage(pipe_ms, ref_ms, cloud);
+  const StageError e_ms_edge = compare_stage(pipe_ms, ref_ms, edge);
+  const StageError e_ms_core = compare_stage(pipe_ms, ref_ms, core);
+  const auto edge_count = static_cast<std::size_t>(std::count(edge.begin(), edge.end(), true));
   std::printf(
       "{\"mc\": \"%s\", \"empty_optical_depth\": %g, \"cloud_pixels\": %zu, \"mc_relative_noise\": %.4f, \"bake_seconds\": %.3f, \"gather_seconds\": %.3f, "
       "\"diffusion_cycles\": %u,\n \"single_scattering_vs_mc_single\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_scattering_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
-      " \"single_plus_diffusion_with_first_moment_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}}\n",
+      " \"single_plus_diffusion_with_first_moment_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
+      " \"marshak_A\": %g, \"edge_pixels\": %zu,\n"
+      " \"diffusion_vs_mc_multiple\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
+      " \"diffusion_vs_mc_multiple_edge\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
+      " \"diffusion_vs_mc_multiple_core\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}}\n",
       a.mc.c_str(), a.empty_optical_depth, count, std::sqrt(noise / sum_all), bake_s, gather_s, bake->cycles, e_ss.rms, e_ss.bias, e_ss.max_abs,
-      e_ss_vs_all.rms, e_ss_vs_all.bias, e_ss_vs_all.max_abs, e_full.rms, e_full.bias, e_full.max_abs, e_moment.rms, e_moment.bias, e_moment.max_abs);
+      e_ss_vs_all.rms, e_ss_vs_all.bias, e_ss_vs_all.max_abs, e_full.rms, e_full.bias, e_full.max_abs, e_moment.rms, e_moment.bias, e_moment.max_abs,
+      a.marshak_A, edge_count, e_ms.rms, e_ms.bias, e_ms.max_abs, e_ms_edge.rms, e_ms_edge.bias, e_ms_edge.max_abs, e_ms_core.rms,
+      e_ms_core.bias, e_ms_core.max_abs);
 
   if (!a.png.empty()) {
     // Panels, left to right: MC all orders, pipeline single + diffusion, MC single, pipeline single.

@@ -179,3 +179,25 @@ TEST_CASE("Bake: progress reports the incident walk, then the solve, never going
   CHECK(calls[97] == std::pair<std::string, double>{"solve", 0.0});
   CHECK(calls[98] == std::pair<std::string, double>{"solve", 1.0});
 }
+
+TEST_CASE("Bake: the Marshak A reaches the solve (a larger A keeps more light in) and 0 is refused by name", "[null]") {
+  // A is the extrapolation length's factor: a larger A lets less diffuse light out through the
+  // faces, so every I0 grows with it.
+  CloudMedium m;
+  m.size = {6, 6, 6};
+  m.spacing_m = glm::dvec3(1.0);
+  m.extinction.assign(m.voxel_count(), 2.0f);
+  CloudLighting light;
+  light.sun_irradiance = 1.0;
+  CloudBakeSettings s;
+  auto one = bake_cloud(m, light, s);
+  s.marshak_A = 2.0;
+  auto two = bake_cloud(m, light, s);
+  REQUIRE(one.ok());
+  REQUIRE(two.ok());
+  for (std::size_t i = 0; i < m.voxel_count(); ++i) CHECK(two->i0[i] > one->i0[i]);
+  s.marshak_A = 0.0;
+  auto bad = bake_cloud(m, light, s);
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.error().message, Catch::Contains("marshak_A"));
+}

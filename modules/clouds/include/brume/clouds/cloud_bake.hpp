@@ -29,6 +29,8 @@ struct CloudBakeSettings {
   // density threshold T), and without it D spans decades across soft fringes and multigrid
   // degrades (README, "The cloudscape solve").
   double empty_optical_depth = 0.1;
+  // The Marshak condition's A in I0 + 2 A D dI0/dn = 0 (1: no diffuse light enters the cloud).
+  double marshak_A = 1.0;
   DiffusionSolverSettings solver = default_solver();
   // Called on the calling thread as the bake advances: ("incident", fraction of directions walked),
   // then ("solve", 0) once the system is assembled and ("solve", 1) when I0 and J are done. The
