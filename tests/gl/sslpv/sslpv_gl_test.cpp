@@ -98,9 +98,9 @@ TEST_CASE("The SSLPV frame on GL matches the null device's", "[gl][sslpv]") {
   }
   REQUIRE(pixels > 400);
   WARN("subsurface radiance GL vs null: relative L1 " << sum_diff / sum << ", worst pixel " << worst << " of the peak");
-  // Budget: the grid difference above (1e-6), GL's trilinear filtering weights (8-bit fractions on
-  // llvmpipe against exact float weights on the CPU: up to 2^-9 of a cell-to-cell step) and the
-  // rgba16f SceneColor on both sides (2^-11 of the pixel). Measured: relative L1 8.1e-4, worst pixel
+  // Budget: the grid difference above (1e-6), GL's trilinear filtering (the driver's weight precision
+  // against the CPU twin's float weights) and the rgba16f SceneColor on both sides (2^-11 of the
+  // pixel). Measured: relative L1 8.1e-4, worst pixel
   // 2.5e-3 of the peak; bounds 3e-3 and 1e-2.
   CHECK(sum_diff / sum < 3e-3);
   CHECK(worst < 1e-2);
