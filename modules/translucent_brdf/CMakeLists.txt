@@ -49,3 +49,12 @@ endif()
 # brume-translucent-energy-report: regenerates docs/translucent_brdf/energy_vs_samples.{md,png}.
 brume_add_executable(brume-translucent-energy-report SOURCES tools/energy_report_main.cpp
   DEPS brume_translucent_brdf brume_figure_kit)
+
+# The subsurface random walk lives in tools/ so that every subsurface technique can share it.
+if(NOT TARGET brume_subsurface_mc)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tools/subsurface_mc ${CMAKE_BINARY_DIR}/tools/subsurface_mc)
+endif()
+
+# brume-translucent-random-walk-report: regenerates docs/translucent_brdf/random_walk_vs_dipole.md.
+brume_add_executable(brume-translucent-random-walk-report SOURCES tools/random_walk_report_main.cpp
+  DEPS brume_translucent_brdf brume_subsurface_mc)

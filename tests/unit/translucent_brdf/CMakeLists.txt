@@ -11,3 +11,8 @@ if(TARGET brume_translucent_brdf_passes)
     SOURCES translucent_brdf_module_test.cpp
     DEPS brume_translucent_brdf_passes brume_render brume_rhi_null brume_scene brume_jobs)
 endif()
+
+# The shared subsurface random walk (tools/subsurface_mc) against exact transport results.
+brume_add_test_suite(brume_subsurface_mc_tests
+  SOURCES random_walk_test.cpp
+  DEPS brume_subsurface_mc brume_translucent_brdf)

@@ -13,7 +13,6 @@ namespace brume::translucent_brdf {
   X(bad_sample, 5402, "a random number, sample list or pdf is not valid")                           \
   X(unknown_preset, 5403, "no translucent material preset has this name")                           \
   X(bad_term_input, 5404, "an input of a BRDF-SSS term (direction, weight, radiance) is not valid")  \
-  X(bad_walk, 5405, "a random-walk setting (geometry, photon count, phase asymmetry) is not valid")   \
   X(tool_input, 5406, "a reference tool's command line or input file is not valid")
 BRUME_ERROR_CATALOGUE(TranslucentBrdfErrc, translucent_brdf, BRUME_TRANSLUCENT_BRDF_ERRORS);
 
