@@ -3,6 +3,7 @@
 
 #include "brume/airlight/airlight_module.hpp"
 #include "brume/clouds/clouds_module.hpp"
+#include "brume/sslpv/sslpv_module.hpp"
 
 namespace brume::sandbox {
 
@@ -10,6 +11,7 @@ std::vector<std::unique_ptr<render::RenderModule>> make_sandbox_modules() {
   std::vector<std::unique_ptr<render::RenderModule>> modules;
   modules.push_back(std::make_unique<airlight::AirlightModule>());
   modules.push_back(std::make_unique<clouds::CloudsModule>());
+  modules.push_back(std::make_unique<sslpv::SslpvModule>());
   return modules;
 }
 

@@ -11,6 +11,7 @@
 #include "brume/clouds/clouds_module.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/rhi/null/null_device.hpp"
+#include "brume/sslpv/sslpv_module.hpp"
 #include "cli_options.hpp"
 #include "probe_module.hpp"
 #include "sandbox_session.hpp"
@@ -40,6 +41,7 @@ struct SandboxFixture {
     std::vector<std::unique_ptr<render::RenderModule>> modules;
     modules.push_back(small_airlight());
     modules.push_back(std::make_unique<clouds::CloudsModule>());  // the sandbox's list, in its order
+    modules.push_back(std::make_unique<sslpv::SslpvModule>());
     auto p = std::make_unique<ProbeModule>();
     probe = p.get();
     modules.push_back(std::move(p));
