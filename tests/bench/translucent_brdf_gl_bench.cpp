@@ -1,0 +1,291 @@
+// translucent_brdf/gl/...: TranslucentBrdfModule on GL (llvmpipe here) over a flat translucent floor
+// (the GL test's frame: zr 2.7..3.8 cm, 1/sigma_tr 6..9 cm) under a lamp 25 cm above it, 1.2 m from
+// the eye.
+//
+// Equal error. The reference Lsm is the naive gather at its widest square (64 px either side) over
+// the 0.2 m square around the frame's centre (four LpvVolume boxes hand the rest to SSLPV, so the
+// reference costs seconds, not minutes); the error of a setting is its mean relative difference
+// from the reference there, all three channels. The importance gather at the default 16 samples
+// per channel sets the target; the naive gather runs at the smallest half-width of 4, 6, ... 64
+// px whose error is no larger. Both are then timed over the whole 640x360 floor; counters:
+// error, half_width_px (naive), lsm_gpu_ms (translucent-brdf-multiple's timer query).
+// translucent_brdf/gl/passes/WxH: each pass's GPU ms at the default settings.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/quaternion.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "brume/ecs/registry.hpp"
+#include "brume/jobs/job_system.hpp"
+#include "brume/render/blackboard_entries.hpp"
+#include "brume/render/extract.hpp"
+#include "brume/render/renderer.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+#include "brume/render/scene_instance.hpp"
+#include "brume/scene/camera_path.hpp"
+#include "brume/scene/lpv_volume.hpp"
+#include "brume/translucent_brdf/translucent_brdf_module.hpp"
+#include "gl_bench_device.hpp"
+
+namespace {
+
+using namespace brume;
+using translucent_brdf::GatherMode;
+
+scene::SceneData floor_scene() {
+  scene::SceneData s;
+  scene::Material m;
+  m.name = "floor";
+  m.base_color_factor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  m.roughness_factor = 0.5f;
+  m.metallic_factor = 0.0f;
+  scene::TranslucentMaterial t;
+  t.sigma_s_reduced_per_m = {25.0f, 30.0f, 35.0f};
+  t.sigma_a_per_m = {1.5f, 2.0f, 2.5f};
+  t.ior = 1.3f;
+  m.translucent = t;
+  s.materials.push_back(m);
+  scene::Primitive p;
+  p.positions = {{-3, 0, -3}, {3, 0, -3}, {3, 0, 3}, {-3, 0, 3}};
+  p.normals.assign(4, glm::vec3(0, 1, 0));
+  p.indices = {0, 2, 1, 0, 3, 2};
+  p.material = 0;
+  s.meshes.push_back({"floor", {p}});
+  scene::Node floor;
+  floor.name = "floor";
+  floor.mesh = 0;
+  s.nodes.push_back(floor);
+  s.lights.push_back({"lamp", scene::PointLight{glm::vec3(0.6f, 0.5f, 0.4f), 0.0f, {}}});
+  scene::Node ln;
+  ln.name = "lamp";
+  ln.light = 0;
+  ln.local.translation_m = glm::vec3(0.15f, 0.25f, -0.9f);
+  s.nodes.push_back(ln);
+  s.cameras.push_back(scene::Camera{});
+  scene::Node cam;
+  cam.name = "camera";
+  cam.camera = 0;
+  s.nodes.push_back(cam);
+  return s;
+}
+
+struct TbrdfGlWorld {
+  bench::GlBenchDevice gl;
+  std::unique_ptr<jobs::JobSystem> jobs;
+  scene::SceneData scene;
+  render::GpuScene gpu;
+  ecs::Registry registry;
+  render::SceneInstance inst;
+  std::unique_ptr<render::Renderer> renderer;
+  translucent_brdf::TranslucentBrdfModule* module = nullptr;
+  render::FrameView view;
+  std::uint32_t width = 0, height = 0;
+  std::uint64_t frame = 0;
+  std::string error;
+
+  void init(std::uint32_t w, std::uint32_t h) {
+    width = w;
+    height = h;
+    auto d = bench::create_gl_bench_device();
+    if (!d) {
+      error = d.error().message;
+      return;
+    }
+    gl = std::move(d).value();
+    jobs = std::make_unique<jobs::JobSystem>(jobs::JobSystemDesc{.worker_threads = 1});
+    scene = floor_scene();
+    if (auto s = gpu.upload(*gl.device, scene); !s) error = s.error().message;
+    auto inst_r = render::spawn_scene(scene, registry);
+    if (!inst_r) {
+      error = inst_r.error().message;
+      return;
+    }
+    inst = *inst_r;
+    auto r = render::Renderer::create(*gl.device, *jobs, gpu, {.width = w, .height = h});
+    if (!r) {
+      error = r.error().message;
+      return;
+    }
+    renderer = std::move(r).value();
+    auto m = std::make_unique<translucent_brdf::TranslucentBrdfModule>();
+    module = m.get();
+    if (auto s = renderer->add_module(std::move(m)); !s) error = s.error().message;
+    auto& tr = registry.get<scene::Transform>(inst.camera);
+    tr.translation_m = glm::vec3(0.0f, 1.2f, 0.0f);
+    tr.rotation = glm::quat(scene::look_at_rotation({0.0, 1.2, 0.0}, {0.0, 0.0, -1.0}));
+  }
+
+  void render_once() {
+    (void)render::update_world_transforms(registry);
+    (void)render::extract_frame(registry, {inst.camera, width, height, frame, 0.0}, view);
+    if (auto s = renderer->render(registry, view); !s) error = s.error().message;
+    gl.device->finish();
+    ++frame;
+  }
+
+  void set(GatherMode g, int half_width, translucent_brdf::DebugView v) {
+    translucent_brdf::TranslucentBrdfSettings s = module->settings();
+    s.gather = g;
+    s.naive_radius_px = half_width;
+    s.view = v;
+    if (auto st = module->set_settings(s); !st) error = st.error().message;
+  }
+
+  std::vector<float> read_scene_color() {
+    const auto* color = renderer->graph().blackboard().find<render::SceneColor>();
+    auto bytes = gl.device->read_texture(render::texture_of(renderer->graph().resource(color->color).backend_id));
+    std::vector<float> out(std::size_t{width} * height * 4);
+    if (!bytes || bytes->size() != out.size() * 4) {
+      error = "SceneColor is not rgba32f";
+      return out;
+    }
+    std::memcpy(out.data(), bytes->data(), bytes->size());
+    return out;
+  }
+};
+
+struct EqualError {
+  double importance_error = 0.0;
+  double naive_error = 0.0;
+  int half_width = 0;
+};
+
+TbrdfGlWorld* world_640() {
+  static TbrdfGlWorld* w = [] {
+    auto* g = new TbrdfGlWorld();  // lives for the process: the GL context must outlive every benchmark
+    g->init(640, 360);
+    return g;
+  }();
+  return w;
+}
+
+// Once per process: the reference, the importance gather's error, the naive half-width that matches it.
+const EqualError& equal_error() {
+  static EqualError e = [] {
+    EqualError out;
+    TbrdfGlWorld* w = world_640();
+    if (!w->error.empty()) return out;
+    std::vector<ecs::Entity> boxes;
+    const scene::LpvVolume b[] = {{{-4, -1, -4}, {-0.1f, 1, 4}, {32, 32, 32}, 8},
+                                  {{0.1f, -1, -4}, {4, 1, 4}, {32, 32, 32}, 8},
+                                  {{-4, -1, -4}, {4, 1, -1.1f}, {32, 32, 32}, 8},
+                                  {{-4, -1, -0.9f}, {4, 1, 4}, {32, 32, 32}, 8}};
+    for (const auto& v : b) {
+      boxes.push_back(w->registry.create());
+      w->registry.emplace<scene::LpvVolume>(boxes.back(), v);
+    }
+    auto lsm = [&](GatherMode g, int half_width) {
+      w->set(g, half_width, translucent_brdf::DebugView::multiple);
+      w->render_once();
+      return w->read_scene_color();
+    };
+    const std::vector<float> ref = lsm(GatherMode::naive, BRUME_TBRDF_MAX_NAIVE_RADIUS_PX);
+    const std::vector<float> base = [&] {
+      w->set(GatherMode::importance, 1, translucent_brdf::DebugView::phong);
+      w->render_once();
+      return w->read_scene_color();
+    }();
+    auto error_of = [&](const std::vector<float>& img) {
+      double sum = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < img.size(); ++i) {
+        if (i % 4 == 3 || ref[i] == base[i]) continue;  // passed through: not the module's pixel
+        sum += std::abs(static_cast<double>(img[i]) - ref[i]) / std::max(static_cast<double>(ref[i]), 1e-12);
+        ++n;
+      }
+      return n > 0 ? sum / n : 0.0;
+    };
+    out.importance_error = error_of(lsm(GatherMode::importance, 1));
+    for (int r = 4; r <= BRUME_TBRDF_MAX_NAIVE_RADIUS_PX; r += 2) {
+      out.half_width = r;
+      out.naive_error = error_of(lsm(GatherMode::naive, r));
+      if (out.naive_error <= out.importance_error) break;
+    }
+    for (ecs::Entity box : boxes) w->registry.destroy(box);
+    w->set(GatherMode::importance, BRUME_TBRDF_DEFAULT_NAIVE_RADIUS_PX, translucent_brdf::DebugView::full);
+    return out;
+  }();
+  return e;
+}
+
+void run_gather(benchmark::State& state, GatherMode g) {
+  TbrdfGlWorld* w = world_640();
+  const EqualError& e = equal_error();
+  if (!w->error.empty()) {
+    state.SkipWithError(w->error.c_str());
+    return;
+  }
+  w->set(g, g == GatherMode::naive ? e.half_width : BRUME_TBRDF_DEFAULT_NAIVE_RADIUS_PX, translucent_brdf::DebugView::full);
+  for (int i = 0; i < 3; ++i) w->render_once();
+  double ms = 0.0;
+  int n = 0;
+  for (auto _ : state) {
+    w->render_once();
+    if (const auto t = bench::prefixed_gpu_ms(*w->renderer, "translucent-brdf-multiple", 1)) {
+      ms += *t;
+      ++n;
+    }
+  }
+  if (!w->error.empty()) state.SkipWithError(w->error.c_str());
+  state.counters["error"] = g == GatherMode::naive ? e.naive_error : e.importance_error;
+  if (g == GatherMode::naive) state.counters["half_width_px"] = e.half_width;
+  if (n > 0) state.counters["lsm_gpu_ms"] = ms / n;
+}
+
+void BM_importance(benchmark::State& state) { run_gather(state, GatherMode::importance); }
+void BM_naive(benchmark::State& state) { run_gather(state, GatherMode::naive); }
+
+void run_passes(benchmark::State& state, std::uint32_t w_px, std::uint32_t h_px) {
+  static TbrdfGlWorld* big = nullptr;
+  TbrdfGlWorld* w = w_px == 640 ? world_640() : big;
+  if (w == nullptr) {
+    big = new TbrdfGlWorld();  // lives for the process, as world_640
+    big->init(w_px, h_px);
+    w = big;
+  }
+  if (!w->error.empty()) {
+    state.SkipWithError(w->error.c_str());
+    return;
+  }
+  w->set(GatherMode::importance, BRUME_TBRDF_DEFAULT_NAIVE_RADIUS_PX, translucent_brdf::DebugView::full);
+  for (int i = 0; i < 3; ++i) w->render_once();
+  const char* names[] = {"translucent-brdf-irradiance", "translucent-brdf-single", "translucent-brdf-multiple",
+                         "translucent-brdf-compose"};
+  double ms[4] = {0, 0, 0, 0};
+  int n = 0;
+  for (auto _ : state) {
+    w->render_once();
+    double t[4];
+    bool all = true;
+    for (int k = 0; k < 4; ++k) {
+      const auto v = bench::prefixed_gpu_ms(*w->renderer, names[k], 1);
+      all = all && v.has_value();
+      t[k] = v.value_or(0.0);
+    }
+    if (all) {
+      for (int k = 0; k < 4; ++k) ms[k] += t[k];
+      ++n;
+    }
+  }
+  if (!w->error.empty()) state.SkipWithError(w->error.c_str());
+  if (n > 0) {
+    state.counters["irradiance_gpu_ms"] = ms[0] / n;
+    state.counters["single_gpu_ms"] = ms[1] / n;
+    state.counters["multiple_gpu_ms"] = ms[2] / n;
+    state.counters["compose_gpu_ms"] = ms[3] / n;
+  }
+}
+
+void BM_passes_640(benchmark::State& state) { run_passes(state, 640, 360); }
+void BM_passes_1280(benchmark::State& state) { run_passes(state, 1280, 720); }
+
+}  // namespace
+
+BENCHMARK(BM_importance)->Name("translucent_brdf/gl/importance/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_naive)->Name("translucent_brdf/gl/naive/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_passes_640)->Name("translucent_brdf/gl/passes/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_passes_1280)->Name("translucent_brdf/gl/passes/1280x720")->Unit(benchmark::kMillisecond)->MinTime(2.0);
