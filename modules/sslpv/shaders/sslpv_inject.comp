@@ -33,8 +33,8 @@ bool texel_rect(mat4 vp, vec3 b0, vec3 b1, int n, out ivec2 lo, out ivec2 hi) {
   }
   for (int a = 0; a < 2; ++a)
     if (mx[a] < -1.0 || mn[a] > float(n) + 1.0) return false;
-  lo = max(ivec2(0), ivec2(floor(mn)) - 1);
-  hi = min(ivec2(n - 1), ivec2(floor(mx)) + 1);
+  lo = max(ivec2(0), ivec2(floor(clamp(mn, -2.0, float(n) + 2.0))) - 1);
+  hi = min(ivec2(n - 1), ivec2(floor(clamp(mx, -2.0, float(n) + 2.0))) + 1);
   return true;
 }
 
@@ -59,7 +59,7 @@ void main() {
         vec4 p4 = texelFetch(t_position, tc, 0);
         if (!(p4.w > 0.5)) continue;
         vec3 g = (p4.xyz - origin) / w_cell;
-        if (!(g.x >= 0.0 && g.y >= 0.0 && g.z >= 0.0)) continue;
+        if (!(all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(d))))) continue;
         if (uvec3(g) != cell) continue;
         vec4 n4 = texelFetch(t_normal, tc, 0);
         vec3 w = int(light.w) == SSLPV_LIGHT_DIRECTIONAL ? light.xyz : normalize(p4.xyz - light.xyz);

@@ -45,8 +45,10 @@ bool texel_rect(const glm::mat4& vp, glm::vec3 b0, glm::vec3 b1, int n, int lo[2
   }
   for (int a = 0; a < 2; ++a) {
     if (mx[a] < -1.0f || mn[a] > static_cast<float>(n) + 1.0f) return false;
-    lo[a] = std::max(0, static_cast<int>(std::floor(mn[a])) - 1);
-    hi[a] = std::min(n - 1, static_cast<int>(std::floor(mx[a])) + 1);
+    // Clamped before the conversion: a corner just in front of the light projects arbitrarily far.
+    const float fn = static_cast<float>(n);
+    lo[a] = std::max(0, static_cast<int>(std::floor(std::clamp(mn[a], -2.0f, fn + 2.0f))) - 1);
+    hi[a] = std::min(n - 1, static_cast<int>(std::floor(std::clamp(mx[a], -2.0f, fn + 2.0f))) + 1);
   }
   return true;
 }
@@ -110,7 +112,9 @@ rhi::CpuKernel inject_kernel() {
             if (!(p4[3] > 0.5f)) continue;
             const glm::vec3 p = xyz(p4);
             const glm::vec3 g = (p - origin) / cell;
-            if (!(g.x >= 0.0f && g.y >= 0.0f && g.z >= 0.0f)) continue;
+            if (!(g.x >= 0.0f && g.y >= 0.0f && g.z >= 0.0f && g.x < static_cast<float>(d.x) &&
+                  g.y < static_cast<float>(d.y) && g.z < static_cast<float>(d.z)))
+              continue;
             if (static_cast<std::uint32_t>(g.x) != x || static_cast<std::uint32_t>(g.y) != y ||
                 static_cast<std::uint32_t>(g.z) != z)
               continue;
