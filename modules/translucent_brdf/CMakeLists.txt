@@ -58,3 +58,9 @@ endif()
 # brume-translucent-random-walk-report: regenerates docs/translucent_brdf/random_walk_vs_dipole.md.
 brume_add_executable(brume-translucent-random-walk-report SOURCES tools/random_walk_report_main.cpp
   DEPS brume_translucent_brdf brume_subsurface_mc)
+
+# brume-translucent-brdf-figures OUT_DIR: the docs/translucent_brdf/spheres_*.png pictures (GL, headless).
+if(TARGET brume_translucent_brdf_passes AND TARGET brume_rhi_gl)
+  brume_add_executable(brume-translucent-brdf-figures SOURCES tools/translucent_brdf_passes_figures_main.cpp
+    DEPS brume_translucent_brdf_passes brume_render brume_rhi_gl brume_scene brume_jobs brume_figure_kit)
+endif()
