@@ -3,6 +3,7 @@
 // result, single scattering only and the diffusion's in-scattering only, one bake, one exposure.
 //
 //   brume-clouds-frame-figures --out docs/clouds [--size 480x270] [--backend gl|null] [--exposure 0.01]
+//                              [--substeps N]
 //
 // Writes cloudscape_frame_{full,single_scattering,diffusion}.png and prints the bake report.
 #include <cstdio>
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   std::string out, backend = "gl";
   unsigned w = 480, h = 270;
   float exposure = 0.01f;
+  std::string substeps = "4";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has = i + 1 < argc;
@@ -51,11 +53,13 @@ int main(int argc, char** argv) {
     } else if (a == "--size" && has) {
       if (std::sscanf(argv[++i], "%ux%u", &w, &h) != 2 || w < 16 || h < 16 || w > 4096 || h > 4096)
         return fail(std::string("--size: '") + argv[i] + "' (expected WxH, 16..4096 each)", 2);
+    } else if (a == "--substeps" && has) {
+      substeps = argv[++i];
     } else if (a == "--exposure" && has) {
       exposure = std::strtof(argv[++i], nullptr);
       if (!(exposure > 0.0f)) return fail("--exposure: must be > 0", 2);
     } else {
-      return fail("usage: brume-clouds-frame-figures --out DIR [--size WxH] [--backend gl|null] [--exposure E]", 2);
+      return fail("usage: brume-clouds-frame-figures --out DIR [--size WxH] [--backend gl|null] [--exposure E] [--substeps N]", 2);
     }
   }
   if (out.empty()) return fail("--out DIR is required", 2);
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
   auto m = std::make_unique<clouds::CloudsModule>(std::move(desc));
   clouds::CloudsModule* module = m.get();
   if (auto s = renderer->add_module(std::move(m)); !s) return fail(s.error().message, 1);
+  if (auto s = module->set_parameter("clouds.substeps", substeps); !s) return fail(s.error().message, 2);
   const scene::CameraPath path = scene::cloudscape_camera_path();
   const auto sample = scene::CameraPathSampler(path).sample(path.start_time_s());
   auto& tr = registry.get<scene::Transform>(inst->camera);
