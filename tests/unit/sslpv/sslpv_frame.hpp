@@ -49,7 +49,10 @@ inline scene::Primitive box_primitive(glm::vec3 h, std::int32_t material) {
   return p;
 }
 
-inline scene::SceneData sslpv_scene(bool with_volume = true) {
+inline constexpr glm::vec3 kSunE{2.0f, 1.5f, 1.0f};
+
+// `directional`: a sun shining straight down (irradiance kSunE) instead of the point light.
+inline scene::SceneData sslpv_scene(bool with_volume = true, bool directional = false) {
   scene::SceneData s;
   scene::Material floor;
   floor.name = "floor";
@@ -82,11 +85,17 @@ inline scene::SceneData sslpv_scene(bool with_volume = true) {
   n1.mesh = 1;
   n1.local.translation_m = kBlockCentre;
   s.nodes.push_back(n1);
-  s.lights.push_back({"key", scene::PointLight{kLightI, 0.0f, {}}});
   scene::Node nl;
   nl.name = "light";
-  nl.local.translation_m = kLightPos;
   nl.light = 0;
+  if (directional) {
+    s.lights.push_back({"sun", scene::DirectionalLight{kSunE, 0.0f, {}}});
+    // Local -Z turned to world -Y.
+    nl.local.rotation = glm::angleAxis(-1.5707963267948966f, glm::vec3(1.0f, 0.0f, 0.0f));
+  } else {
+    s.lights.push_back({"key", scene::PointLight{kLightI, 0.0f, {}}});
+    nl.local.translation_m = kLightPos;
+  }
   s.nodes.push_back(nl);
   s.cameras.push_back(scene::Camera{});
   scene::Node cam;
@@ -107,8 +116,9 @@ inline scene::SceneData sslpv_scene(bool with_volume = true) {
 // One device's renderer over sslpv_scene (with or without the module), camera behind the block.
 class SslpvFrame {
  public:
-  SslpvFrame(rhi::Device& device, jobs::JobSystem& jobs, bool with_module = true, bool with_volume = true)
-      : device_(device), scene_(sslpv_scene(with_volume)) {
+  SslpvFrame(rhi::Device& device, jobs::JobSystem& jobs, bool with_module = true, bool with_volume = true,
+             bool directional = false)
+      : device_(device), scene_(sslpv_scene(with_volume, directional)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());

@@ -155,6 +155,34 @@ TEST_CASE("SSLPV injection on the null device equals the double-precision CPU co
   CHECK(texels_on_block > 500);
 }
 
+TEST_CASE("A sun straight down injects T(0) E times the block's top area", "[sslpv][null]") {
+  // Closed form: every texel of the orthographic face that lands on the top face (0.6 m x 0.4 m,
+  // normal incidence) carries E A_texel and crosses with T = 1 - ((eta - 1) / (eta + 1))^2; the sides
+  // are grazing (cos_i = 0: nothing enters) and the floor is opaque. Budget: the rasterised top face's
+  // texel count against its area, at most half a texel (0.86 mm at 512^2 over the 0.88 m bounding
+  // sphere) along the 2 m rim: 2 x 0.86e-3 / 0.24 = 0.72 %; the face's edges run along texel rows,
+  // so the error does not average out. Measured +0.237 % in every channel; bound 0.75 %.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs, true, true, true);
+  REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
+  REQUIRE(f.module().set_parameter("sslpv.rsm_resolution", "512").ok());
+  (void)f.render();
+  const sslpv::SslpvFrameInfo& info = f.module().last_frame();
+  REQUIRE(info.active);
+  REQUIRE(info.faces == 1);
+  const double r = (test::kBlockEta - 1.0) / (test::kBlockEta + 1.0);
+  const double t = 1.0 - r * r;
+  const double area = 4.0 * double{test::kBlockHalf.x} * test::kBlockHalf.z;
+  const std::vector<float> buf = f.grids();
+  for (int ch = 0; ch < 3; ++ch) {
+    const double flux = 2.0 * std::sqrt(M_PI) * test::grid_channel(buf, info.dims, SSLPV_GRID_A, ch).sum_c0();
+    const double expected = t * double{test::kSunE[ch]} * area;
+    INFO("channel " << ch << ": injected " << flux << " W, closed form " << expected << " W");
+    CHECK(flux == Approx(expected).epsilon(7.5e-3));
+  }
+}
+
 TEST_CASE("SSLPV propagation on the null device is the CPU core's LpvPropagator, bit for bit", "[sslpv][null]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto dev = rhi::create_null_device({.jobs = &jobs});
