@@ -9,7 +9,7 @@ add_library(brume_sandbox_app STATIC
   src/scene_export.cpp)
 target_include_directories(brume_sandbox_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(brume_sandbox_app PUBLIC
-  brume_airlight_passes brume_clouds_passes brume_sslpv_passes brume_render brume_rhi_null brume_rhi_gl brume_scene brume_assets brume_jobs brume_glad glfw
+  brume_airlight_passes brume_light_volumes_passes brume_clouds_passes brume_translucent_brdf_passes brume_sslpv_passes brume_render brume_rhi_null brume_rhi_gl brume_scene brume_assets brume_jobs brume_glad glfw
   brume_figure_kit PkgConfig::IMGUI PkgConfig::STB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 brume_set_warnings(brume_sandbox_app)
 brume_apply_sanitizers(brume_sandbox_app)

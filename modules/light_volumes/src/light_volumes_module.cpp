@@ -1,6 +1,7 @@
 // LightVolumesModule: the exact-HG table for g, one light-volume draw per shadow face into the in-scatter target, the compose.
 #include "brume/light_volumes/light_volumes_module.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -31,8 +32,8 @@
 namespace brume::light_volumes {
 namespace {
 
-constexpr std::string_view kEnabled = "light_volumes.enabled";
-constexpr std::string_view kMeshStep = "light_volumes.mesh_step";
+constexpr std::string_view kEnabled = "light-volumes.enabled";
+constexpr std::string_view kMeshStep = "light-volumes.mesh_step";
 
 // Whether the face's mesh, as build_light_volume_mesh winds it before its orientation check, has
 // negative signed volume (so every triangle must be flipped): decided on the unoccluded 2x2 face,
@@ -60,6 +61,11 @@ struct ComposeData {
 };
 
 }  // namespace
+
+int mesh_step_for(int mesh_step, int resolution) {
+  if (mesh_step > 0) return mesh_step;
+  return std::max(1, (resolution - 1 + kAutoMeshCells - 1) / kAutoMeshCells);
+}
 
 struct LightVolumesModule::Gpu {
   rhi::Device* device = nullptr;
@@ -181,7 +187,8 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       blk.intensity = glm::vec4(view.directional_lights.irradiance_w_per_m2[li], 0.0f);
     }
     const int r = static_cast<int>(rec.extent.x);
-    const int nodes = grid_nodes(r, desc_.mesh_step);
+    const int step = mesh_step_for(desc_.mesh_step, r);
+    const int nodes = grid_nodes(r, step);
     for (int f = first; f < first + count; ++f) {
       const glm::mat4& vp = rec.view_proj[f];
       if (ortho) {
@@ -203,7 +210,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       }
       blk.intensity.w = face_needs_flip(vp, ortho, glm::vec3(blk.light)) ? 1.0f : 0.0f;
       const render::ShadowTile tile = render::shadow_tile(rec, f);
-      blk.grid = glm::ivec4(r, desc_.mesh_step, nodes, ortho ? 1 : 0);
+      blk.grid = glm::ivec4(r, step, nodes, ortho ? 1 : 0);
       blk.tile = glm::ivec4(static_cast<int>(tile.origin_texel.x), static_cast<int>(tile.origin_texel.y),
                             static_cast<int>(tile.layer), light_volume_vertex_count(nodes, ortho));
       blocks.push_back(blk);
@@ -294,7 +301,7 @@ std::vector<render::ParameterInfo> LightVolumesModule::parameter_infos() const {
   return {
       {std::string(kEnabled), Kind::boolean, 0, 0, {}, "in-scatter of shadowed lights through their light volumes"},
       {std::string(kMeshStep), Kind::integer, kMinMeshStep, kMaxMeshStep, {},
-       "shadow-map texels per cell of the light-volume mesh (1: one vertex per texel)"},
+       "shadow-map texels per cell of the light-volume mesh (1: one vertex per texel; 0: auto, at most 128 cells per side)"},
   };
 }
 

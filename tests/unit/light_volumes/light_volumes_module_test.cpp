@@ -123,17 +123,24 @@ TEST_CASE("With light volumes the airlight leaves the shadowed light out of La: 
 
 TEST_CASE("Light-volume parameters and descs: ranges checked, errors name the field", "[null]") {
   LightVolumesModule m;
-  CHECK(m.parameter_value("light_volumes.enabled") == "true");
-  REQUIRE(m.set_parameter("light_volumes.mesh_step", "4").ok());
+  CHECK(m.parameter_value("light-volumes.enabled") == "true");
+  REQUIRE(m.set_parameter("light-volumes.mesh_step", "4").ok());
   CHECK(m.desc().mesh_step == 4);
-  CHECK_FALSE(m.set_parameter("light_volumes.mesh_step", "17").ok());
-  CHECK_FALSE(m.set_parameter("light_volumes.mesh_step", "0").ok());
-  REQUIRE(m.set_parameter("light_volumes.enabled", "false").ok());
+  CHECK_FALSE(m.set_parameter("light-volumes.mesh_step", "17").ok());
+  CHECK_FALSE(m.set_parameter("light-volumes.mesh_step", "-1").ok());
+  REQUIRE(m.set_parameter("light-volumes.mesh_step", "0").ok());
+  CHECK(mesh_step_for(0, 64) == 1);
+  CHECK(mesh_step_for(0, 129) == 1);
+  CHECK(mesh_step_for(0, 130) == 2);
+  CHECK(mesh_step_for(0, 1024) == 8);
+  CHECK(mesh_step_for(0, 4096) == 32);
+  CHECK(mesh_step_for(3, 1024) == 3);
+  REQUIRE(m.set_parameter("light-volumes.enabled", "false").ok());
   CHECK_FALSE(m.desc().enabled);
-  const auto bad = m.set_parameter("light_volumes.nope", "1");
+  const auto bad = m.set_parameter("light-volumes.nope", "1");
   REQUIRE_FALSE(bad.ok());
   CHECK(bad.error().code == static_cast<int>(LightVolumesErrc::unknown_parameter));
-  CHECK(bad.error().message.find("light_volumes.nope") != std::string::npos);
+  CHECK(bad.error().message.find("light-volumes.nope") != std::string::npos);
 
   jobs::JobSystem jobs({.worker_threads = 0});
   auto device = rhi::create_null_device({.jobs = &jobs});
@@ -142,7 +149,7 @@ TEST_CASE("Light-volume parameters and descs: ranges checked, errors name the fi
   REQUIRE(gpu.upload(*device, s).ok());
   auto r = render::Renderer::create(*device, jobs, gpu, {.width = 32, .height = 18});
   REQUIRE(r.ok());
-  const auto st = (*r)->add_module(std::make_unique<LightVolumesModule>(LightVolumesModuleDesc{.mesh_step = 0}));
+  const auto st = (*r)->add_module(std::make_unique<LightVolumesModule>(LightVolumesModuleDesc{.mesh_step = -1}));
   REQUIRE_FALSE(st.ok());
   CHECK(st.error().message.find("mesh_step") != std::string::npos);
 }

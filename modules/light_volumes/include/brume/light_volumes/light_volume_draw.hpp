@@ -6,8 +6,8 @@
 // perspective face; to the near plane, plus the near cap, for an orthographic one). The triangle
 // order and winding are build_light_volume_mesh's (light_volume_mesh.hpp), so at step 1 the GPU
 // mesh is the CPU reference's mesh; `flip` swaps two corners of every triangle (the face matrix's
-// handedness decides it, as the CPU mesh's signed volume does). light_volume_grid.glsl is the
-// GLSL twin of light_volume_corner and spot_cone_interval, the CPU kernels call these.
+// handedness decides it, as the CPU mesh's signed volume does). light_volume_block.glsl is the
+// GLSL twin of light_volume_corner and spot_cone_interval; the CPU kernels call these.
 #pragma once
 
 #include <algorithm>

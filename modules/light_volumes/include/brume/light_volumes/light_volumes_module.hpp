@@ -23,12 +23,20 @@
 
 namespace brume::light_volumes {
 
-inline constexpr int kMinMeshStep = 1;
+inline constexpr int kMinMeshStep = 0;
 inline constexpr int kMaxMeshStep = 16;
+// mesh_step 0 (auto): the smallest step that leaves at most this many grid cells per side of a face.
+inline constexpr int kAutoMeshCells = 128;
+
+// The step a face of r texels gets: `mesh_step`, or for 0 the auto step ceil((r - 1) / kAutoMeshCells).
+[[nodiscard]] int mesh_step_for(int mesh_step, int resolution);
 
 struct LightVolumesModuleDesc {
   bool enabled = true;
-  int mesh_step = 1;  // texels per grid cell of the light-volume mesh, kMinMeshStep .. kMaxMeshStep
+  // Texels per grid cell of the light-volume mesh, kMinMeshStep .. kMaxMeshStep; 0 = auto (one
+  // vertex per texel up to 129^2 texels, coarser above: a 1024^2 face at step 8, 16x fewer
+  // vertices for a rasteriser that runs on the CPU, such as llvmpipe).
+  int mesh_step = 0;
   int h_size_a = 512;   // the exact-HG H table (BRUME_AIRLIGHT_H_SIZE_A / _B: airlight's own sizes)
   int h_size_b = 1024;
 };
@@ -42,8 +50,8 @@ struct LightVolumesInscatter {
 };
 
 // Parameters (render::ParameterSet):
-//   light_volumes.enabled    boolean
-//   light_volumes.mesh_step  integer in [1, 16]
+//   light-volumes.enabled    boolean
+//   light-volumes.mesh_step  integer in [0, 16] (0 = auto)
 class LightVolumesModule final : public render::RenderModule, public render::ParameterSet {
  public:
   explicit LightVolumesModule(const LightVolumesModuleDesc& desc = {});

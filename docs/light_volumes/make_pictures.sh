@@ -1,0 +1,18 @@
+#!/bin/sh
+# The light-volume pictures of docs/light_volumes: the cathedral (sun and spot light, both shadowed)
+# on GL at 320x180, exact HG at g = 0, 0.5, 0.9 with light volumes, and g = 0.5 without them (the
+# airlight's unshadowed point-light in-scatter only: no shafts). Run from the repository root.
+set -e
+exe=${1:-build/release/sandbox/brume-sandbox}
+out=docs/light_volumes
+tmp=$(mktemp -d)
+shot() {  # name, extra --set arguments
+  name=$1; shift
+  "$exe" --headless --scene cathedral --frames 1 --size 320x180 --out "$tmp/$name" --set medium.phase=exact "$@" >/dev/null
+  cp "$tmp/$name/frame_0000.png" "$out/$name.png"
+}
+shot cathedral_g0 --set light-volumes.enabled=true --set medium.g=0
+shot cathedral_g05 --set light-volumes.enabled=true --set medium.g=0.5
+shot cathedral_g09 --set light-volumes.enabled=true --set medium.g=0.9
+shot cathedral_g05_off --set light-volumes.enabled=false --set medium.g=0.5
+rm -rf "$tmp"
