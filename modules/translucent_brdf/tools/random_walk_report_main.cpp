@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
      << "The random walk is `brume_subsurface_mc` (tools/subsurface_mc): analogue Monte Carlo, exponential free paths,\n"
      << "HG scattering, Fresnel reflection/refraction at every boundary hit. Reflectances count the light that\n"
      << "entered (the beam's entry reflection is left out, as the dipole's Rd leaves it out). `+-` is one standard\n"
-     << "error (" << photons << " photons per run).\n\n";
+     << "error (" << photons << " photons per run). Every run uses seed 1, so the rows share their random numbers\n"
+     << "and their errors are correlated (section 1's mostly positive walk - exact); eight other seeds of 1e5\n"
+     << "photons each at albedo 0.5 and 0.9 put the combined walk within -0.9 and +0.1 sigma of the exact value.\n\n";
 
   md << "## 1. Isotropic scattering, index-matched boundary: walk and dipole against the exact albedo problem\n\n"
      << "Exact: A(1) = 1 - H(1) sqrt(1 - albedo), Chandrasekhar's H by `chandrasekhar_h`. Dipole: sigma_s' = albedo,\n"
