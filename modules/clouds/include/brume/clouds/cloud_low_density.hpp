@@ -16,7 +16,8 @@
 //
 // How the gather calls it (per low-density segment of a view ray travelling along `w`):
 //   1. D = the segment's optical depth; place the viewing cube at the point where half of D is
-//      behind (the optical-depth midpoint) and fill ViewingCube::radiance per bin;
+//      behind (the optical-depth midpoint) and fill ViewingCube::radiance per bin
+//      (render_viewing_cube in cloud_viewing_cube.hpp does it from the bake's GatherFields);
 //   2. weights = low_density_weights(D, albedo, g, w, settings)  (depends on D, a, g, w only:
 //      cache or interpolate it over pixels, the paper's 8/4/2 hierarchy);
 //   3. L_segment = apply_weights(weights, cube); add T_front * L_segment to the pixel, where
