@@ -12,6 +12,8 @@ layout(std140, binding = BRUME_UBO_PASS) uniform InjectBlock {
   uvec4 u_dims;    // nx, ny, nz, faces
   vec4 u_origin;   // xyz origin, w cell width
   uvec4 u_rsm;     // x texels per side, y accumulate g_0
+  uvec4 u_cell_lo;  // cells [lo, hi) can hold a translucent texel
+  uvec4 u_cell_hi;
   mat4 u_view_proj[SSLPV_MAX_FACES];
   vec4 u_light[SSLPV_MAX_FACES];
 };
@@ -49,7 +51,8 @@ void main() {
   vec3 b1 = origin + w_cell * vec3(cell + 1u);
   int n = int(u_rsm.x);
   vec4 c[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
-  for (uint f = 0u; f < u_dims.w; ++f) {
+  bool lit = all(greaterThanEqual(cell, u_cell_lo.xyz)) && all(lessThan(cell, u_cell_hi.xyz));
+  for (uint f = 0u; lit && f < u_dims.w; ++f) {
     ivec2 lo, hi;
     if (!texel_rect(u_view_proj[f], b0, b1, n, lo, hi)) continue;
     vec4 light = u_light[f];

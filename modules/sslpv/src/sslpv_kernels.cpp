@@ -101,7 +101,9 @@ rhi::CpuKernel inject_kernel() {
       const glm::vec3 b0 = origin + cell * glm::vec3(x, y, z);
       const glm::vec3 b1 = origin + cell * glm::vec3(x + 1, y + 1, z + 1);
       float c[12] = {};
-      for (std::uint32_t f = 0; f < d.w; ++f) {
+      const bool lit = x >= blk.cell_lo.x && y >= blk.cell_lo.y && z >= blk.cell_lo.z && x < blk.cell_hi.x &&
+                       y < blk.cell_hi.y && z < blk.cell_hi.z;
+      for (std::uint32_t f = 0; lit && f < d.w; ++f) {
         int lo[2], hi[2];
         if (!texel_rect(blk.view_proj[f], b0, b1, n, lo, hi)) continue;
         const glm::vec4 light = blk.light[f];

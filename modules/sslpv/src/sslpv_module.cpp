@@ -427,6 +427,13 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
   ib.dims = glm::uvec4(dims.nx, dims.ny, dims.nz, nf);
   ib.origin = glm::vec4(origin, cell);
   ib.rsm = glm::uvec4(texels, skip == 0 ? 1u : 0u, 0u, 0u);
+  for (int a = 0; a < 3; ++a) {
+    const float lo = std::floor((lit.box.min[a] - origin[a]) / cell), hi = std::floor((lit.box.max[a] - origin[a]) / cell);
+    const float n = static_cast<float>(a == 0 ? dims.nx : a == 1 ? dims.ny : dims.nz);
+    // One cell of margin: an interpolated texel position may round past its mesh's bounds.
+    ib.cell_lo[a] = static_cast<std::uint32_t>(std::clamp(lo - 1.0f, 0.0f, n));
+    ib.cell_hi[a] = static_cast<std::uint32_t>(std::clamp(hi + 2.0f, 0.0f, n));
+  }
   for (std::uint32_t f = 0; f < nf; ++f) {
     ib.view_proj[f] = faces[f].view_proj;
     ib.light[f] = faces[f].light;

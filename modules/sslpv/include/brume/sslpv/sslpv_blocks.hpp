@@ -31,10 +31,13 @@ struct InjectBlock {
   glm::uvec4 dims;    // nx, ny, nz, face count
   glm::vec4 origin;   // xyz grid origin m, w cell width m
   glm::uvec4 rsm;     // x texels per side, y 1 when g_0 is accumulated (skip 0)
+  // The cells [lo, hi) that can hold a translucent texel (the lit draws' box); the others are zeroed.
+  glm::uvec4 cell_lo;
+  glm::uvec4 cell_hi;
   glm::mat4 view_proj[SSLPV_MAX_FACES];
   glm::vec4 light[SSLPV_MAX_FACES];  // as RsmFaceBlock::light
 };
-static_assert(sizeof(InjectBlock) == 48 + 80 * SSLPV_MAX_FACES, "InjectBlock must match std140 in sslpv_common.glsl");
+static_assert(sizeof(InjectBlock) == 80 + 80 * SSLPV_MAX_FACES, "InjectBlock must match std140 in sslpv_common.glsl");
 
 // sslpv-propagate, one step (BRUME_UBO_PASS).
 struct PropagateBlock {
