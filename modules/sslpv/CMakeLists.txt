@@ -4,7 +4,10 @@ brume_add_library(brume_sslpv
   SOURCES src/sh2.cpp src/propagation_matrices.cpp src/lpv_grid.cpp src/lpv_medium.cpp src/lpv_propagator.cpp src/rsm_solid_angle.cpp src/interface_optics.cpp src/lpv_injection.cpp src/sslpv_texel_math.cpp
   DEPS brume_math brume_base brume_jobs)
 # sslpv_layout.h is included by C++ and GLSL alike.
-target_include_directories(brume_sslpv PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
+target_include_directories(brume_sslpv PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/brume/sslpv/shaders>)
+install(FILES shaders/sslpv_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/brume/sslpv/shaders)
 
 # The module's frame-graph side (SslpvModule: sslpv-rsm, -inject, -propagate, -render), a library of its
 # own so the CPU core stays free of the render layer.
