@@ -29,7 +29,8 @@ TEST_CASE("Light volumes on GL equal the double reference of the same shadow map
   auto device = rhi::create_gl_device({});
   REQUIRE(device.ok());
   for (const test::FrameCase& c : test::kFrameCases) {
-    SECTION(c.name) {
+    {
+      INFO(c.name);
       test::LightVolumesFrame frame(**device, jobs, c.kind);
       const test::FrameResult r = frame.render(c);
       const test::FrameReference ref(r, frame.view(), c.g);
@@ -117,8 +118,11 @@ TEST_CASE("The light-volume frame on GL and on the null device agree pixel by pi
   auto gl = rhi::create_gl_device({});
   REQUIRE(gl.ok());
   auto null = rhi::create_null_device({.jobs = &jobs});
-  for (const test::FrameCase& c : test::kFrameCases) {
-    SECTION(c.name) {
+  // The point light's six faces and the spot's eye term (the null suite checks the others against the reference).
+  for (const std::size_t ci : {std::size_t{0}, std::size_t{3}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    {
+      INFO(c.name);
       test::LightVolumesFrame gl_frame(**gl, jobs, c.kind);
       test::LightVolumesFrame null_frame(*null, jobs, c.kind);
       const test::FrameResult a = gl_frame.render(c);

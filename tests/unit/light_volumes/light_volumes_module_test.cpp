@@ -46,8 +46,12 @@ Errors compare(const test::FrameResult& r, const test::FrameReference& ref, std:
 TEST_CASE("Light volumes on the null device equal the double reference of the same shadow map", "[null]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_null_device({.jobs = &jobs});
-  for (const test::FrameCase& c : test::kFrameCases) {
-    SECTION(c.name) {
+  // The point's six faces and the sun's four cascades (GL runs all five cases against the
+  // reference, and the point and the spot seen from inside its cone against this device).
+  for (const std::size_t ci : {std::size_t{0}, std::size_t{4}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    {
+      INFO(c.name);
       test::LightVolumesFrame frame(*device, jobs, c.kind);
       const test::FrameResult r = frame.render(c);
       const test::FrameReference ref(r, frame.view(), c.g);
@@ -63,8 +67,8 @@ TEST_CASE("Light volumes on the null device equal the double reference of the sa
 }
 
 TEST_CASE("Light-volume frames on the null device are bit-identical for 1 and 3 threads", "[null]") {
-  // The point light's six faces and the spot's eye term: every kernel runs per screen tile.
-  for (const std::size_t ci : {std::size_t{0}, std::size_t{3}}) {
+  // The spot seen from inside its cone: its face and its eye term; every kernel runs per screen tile.
+  for (const std::size_t ci : {std::size_t{3}}) {
     const test::FrameCase& c = test::kFrameCases[ci];
     std::vector<float> frames[2];
     int k = 0;

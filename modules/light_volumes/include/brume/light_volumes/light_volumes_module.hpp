@@ -46,7 +46,7 @@ struct LightVolumesModuleDesc {
 struct LightVolumesInscatter {
   static constexpr std::string_view kBlackboardName = "light-volumes-inscatter";
   graph::TextureHandle color;
-  int faces = 0;  // light-volume faces drawn
+  int faces = 0;  // draws: one per shadow face, plus the eye terms
 };
 
 // Parameters (render::ParameterSet):
