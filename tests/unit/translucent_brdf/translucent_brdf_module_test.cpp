@@ -329,3 +329,59 @@ TEST_CASE("translucent-brdf parameters are range-checked and name themselves", "
   bad.naive_radius_px = 0;
   CHECK(m.set_settings(bad).error().message.find("naive_radius_px") != std::string::npos);
 }
+
+TEST_CASE("Under a uniform sun the kernel's Lss is lss_gather over the same samples", "[translucent_brdf]") {
+  // The reference is brdf_sss_terms.hpp's double Eq. 9 (lss_gather, tau = 0) in the paper's unit
+  // (1/mm, mm): per channel, sample k's path length s_k = single_scatter_path_length(x_o, to_eye,
+  // x_k, to_sun, N, eta) with x_k the sample's point on the floor, sigma_tc = combined_extinction,
+  // weight 1/N (0 for samples off the floor or the screen), L_BRDF the sun's Phong radiance at x_o
+  // with the G-buffer's kd 204/255, ks half(0.02), n 30. Budget: the float kernel: 1e-3 relative.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::TbrdfFrame f(*device, jobs, test::TbrdfLight::overhead_sun);
+  set_view(f, DebugView::single);
+  const std::vector<float> lss = f.render();
+  const scene::TranslucentMaterial medium = test::tbrdf_floor_medium();
+  const double eta = medium.ior;
+  const glm::dvec3 sun(2.0, 1.5, 1.0), n(0.0, 1.0, 0.0), to_sun(0.0, 1.0, 0.0);
+  const double kd = 204.0 / 255.0, ks = rhi::half_to_float(rhi::float_to_half(0.02f)), shininess = 30.0;
+  const int samples = BRUME_TBRDF_DEFAULT_SAMPLES;
+  double worst = 0.0;
+  int checked = 0;
+  for (std::uint32_t y = 2; y < f.height(); y += 5)
+    for (std::uint32_t x = 2; x < f.width(); x += 5) {
+      const auto hit = f.floor_hit(x + 0.5, y + 0.5);
+      if (!hit) continue;
+      const glm::dvec3 to_eye = glm::normalize(test::TbrdfFrame::kEye - *hit);
+      const glm::dvec3 r = -to_eye - 2.0 * glm::dot(n, -to_eye) * n;
+      const glm::dvec3 wo = translucent_brdf::refract_inward(to_eye, n, eta);
+      const glm::dvec3 wi = translucent_brdf::refract_inward(to_sun, n, eta);
+      bool skip = false;
+      double expect[3];
+      for (int c = 0; c < 3 && !skip; ++c) {
+        const auto k = translucent_brdf::dipole_coefficients(channel(c));
+        const translucent_brdf::DipoleMaterial mm{medium.sigma_s_reduced_per_m[c] * 1e-3, medium.sigma_a_per_m[c] * 1e-3, eta};
+        const auto med = translucent_brdf::single_scatter_medium(mm, 0.0);
+        const double sigma_tc = translucent_brdf::combined_extinction(med, glm::dot(n, wo), glm::dot(n, wi));
+        const double l_brdf = sun[c] * (kd * 1.0 + ks * std::pow(std::max(glm::dot(r, to_sun), 0.0), shininess));
+        std::vector<translucent_brdf::SingleScatterSample> gather;
+        for (int s = 0; s < samples; ++s) {
+          const glm::dvec3 q = sample_point(*hit, sample_radius(k, s, samples), s);
+          const Landing l = land(f, q);
+          skip = skip || l.near_edge;
+          const bool on = l.on_screen && f.floor_hit(l.texel_centre.x, l.texel_centre.y).has_value();
+          const double path_mm =
+              translucent_brdf::single_scatter_path_length(*hit * 1e3, to_eye, q * 1e3, to_sun, n, eta);
+          gather.push_back({path_mm, sigma_tc, l_brdf, 1.0, on ? 1.0 / samples : 0.0});
+        }
+        expect[c] = translucent_brdf::lss_gather(med, gather, 0.0);
+      }
+      if (skip) continue;
+      ++checked;
+      const std::size_t i = (std::size_t{y} * f.width() + x) * 4;
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, rel(lss[i + c], expect[c]));
+    }
+  REQUIRE(checked > 150);
+  INFO("pixels " << checked << ", worst relative " << worst);
+  CHECK(worst < 1e-3);
+}
