@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "brume/clouds/cloud_clear_air.hpp"
 #include "brume/clouds/clouds_error.hpp"
 #include "brume/jobs/job_system.hpp"
 
@@ -61,6 +62,12 @@ Status validate(const CloudBakeSettings& s) {
   if (!std::isfinite(s.empty_optical_depth) || s.empty_optical_depth < 0.0)
     return make_error(code(CloudsErrc::invalid_settings), "cloud bake: empty_optical_depth: {} (must be finite and >= 0)",
                       s.empty_optical_depth);
+  if (s.clear_air_iterations > 2)
+    return make_error(code(CloudsErrc::invalid_settings), "cloud bake: clear_air_iterations: {} (must be 0, 1 or 2)",
+                      s.clear_air_iterations);
+  if (s.clear_air_cube_subcells < 1 || s.clear_air_cube_subcells > 16)
+    return make_error(code(CloudsErrc::invalid_settings), "cloud bake: clear_air_cube_subcells: {} (must be in 1..16)",
+                      s.clear_air_cube_subcells);
   return {};
 }
 
@@ -88,8 +95,28 @@ Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const
   auto incident = compute_incident_radiance(m, l, incident_settings, parallel);
   if (!incident.ok()) return incident.error();
   const double incident_ms = ms_since(t0);
+  const IncidentRadiance direct = s.clear_air_iterations > 0 ? incident.value() : IncidentRadiance{};
   auto bake = bake_cloud_from_incident(m, std::move(incident.value()), s, jobs);
-  if (bake.ok()) bake->timings.incident_ms = incident_ms;
+  if (!bake.ok()) return bake;
+  bake->timings.incident_ms = incident_ms;
+  // Each iteration replaces the previous one's extra source: its cubes see the whole cloud's
+  // light of the latest solve, which already holds the earlier feedback.
+  const auto t1 = std::chrono::steady_clock::now();
+  for (std::uint32_t it = 0; it < s.clear_air_iterations; ++it) {
+    auto extra = clear_air_source(m, l, *bake, s.clear_air_cube_subcells, parallel);
+    if (!extra.ok()) return extra.error();
+    IncidentRadiance fed = direct;
+    for (std::size_t i = 0; i < fed.q0.size(); ++i) {
+      fed.q0[i] += extra->q0[i];
+      fed.q1[i] += extra->q1[i];
+    }
+    const CloudBakeTimings timings = bake->timings;
+    auto next = bake_cloud_from_incident(m, std::move(fed), s, jobs);
+    if (!next.ok()) return next;
+    next->timings = timings;
+    bake = std::move(next);
+  }
+  bake->timings.clear_air_ms = ms_since(t1);
   return bake;
 }
 

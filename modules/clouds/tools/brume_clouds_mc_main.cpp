@@ -5,8 +5,8 @@
 //   brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]
 //     runs the pipeline (bake + gather) on the same scene and prints, per stage, its error
 //     against the ground truth as one JSON line; --png writes MC / pipeline panels side by side;
-//     --empty-optical-depth sets the bake's clear-air threshold, --marshak-a the boundary's A
-//     (defaults CloudBakeSettings')
+//     --empty-optical-depth sets the bake's clear-air threshold, --marshak-a the boundary's A,
+//     --clear-air N the clear-air iterations (0, 1, 2) (defaults CloudBakeSettings')
 // The multiple scattering alone (pipeline: the diffusion's in-scattering, single + diffusion minus
 // single; MC: its orders >= 2) is compared too, over all cloud pixels, over the thin ones (view
 // transmittance >= 0.05: edges) and the opaque ones, to say where the diffusion loses light.
@@ -37,7 +37,7 @@ using namespace brume::clouds;
 
 constexpr const char* kUsage =
     "usage: brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json\n"
-    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X] [--marshak-a A]\n";
+    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X] [--marshak-a A] [--clear-air N]\n";
 
 struct Args {
   std::string command, size = "small", out, mc, png;
@@ -45,6 +45,7 @@ struct Args {
   std::uint64_t seed = 1;
   double empty_optical_depth = CloudBakeSettings{}.empty_optical_depth;
   double marshak_A = CloudBakeSettings{}.marshak_A;
+  std::uint32_t clear_air = CloudBakeSettings{}.clear_air_iterations;
 };
 
 bool parse_number(std::string_view s, std::uint64_t& v) {
@@ -80,6 +81,7 @@ bool parse_args(const std::vector<std::string_view>& a, Args& out) {
     else if (k == "--seed" && parse_number(v, n)) out.seed = n;
     else if (k == "--empty-optical-depth" && parse_real(v, out.empty_optical_depth)) {}
     else if (k == "--marshak-a" && parse_real(v, out.marshak_A)) {}
+    else if (k == "--clear-air" && parse_number(v, n) && n <= 2) out.clear_air = static_cast<std::uint32_t>(n);
     else if (k == "--spp" && parse_number(v, n) && n >= 1 && n <= (1u << 20)) out.spp = static_cast<std::uint32_t>(n);
     else if (k == "--threads" && parse_number(v, n) && n >= 1 && n <= 64) out.threads = static_cast<std::uint32_t>(n);
     else return false;
@@ -215,6 +217,7 @@ int compare(const Args& a) {
   CloudBakeSettings bake_settings;
   bake_settings.empty_optical_depth = a.empty_optical_depth;
   bake_settings.marshak_A = a.marshak_A;
+  bake_settings.clear_air_iterations = a.clear_air;
   bake_settings.solver.solve.max_iterations = 400;  // a threshold of 0 keeps the thin fringe: slower cycles
   auto bake = bake_cloud(scene.medium, scene.lighting, bake_settings, &js);
   if (!bake.ok()) {
@@ -281,13 +284,13 @@ int compare(const Args& a) {
       " \"single_scattering_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_with_first_moment_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
-      " \"marshak_A\": %g, \"edge_pixels\": %zu,\n"
+      " \"marshak_A\": %g, \"clear_air_iterations\": %u, \"clear_air_seconds\": %.3f, \"edge_pixels\": %zu,\n"
       " \"diffusion_vs_mc_multiple\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"diffusion_vs_mc_multiple_edge\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"diffusion_vs_mc_multiple_core\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}}\n",
       a.mc.c_str(), a.empty_optical_depth, count, std::sqrt(noise / sum_all), bake_s, gather_s, bake->cycles, e_ss.rms, e_ss.bias, e_ss.max_abs,
       e_ss_vs_all.rms, e_ss_vs_all.bias, e_ss_vs_all.max_abs, e_full.rms, e_full.bias, e_full.max_abs, e_moment.rms, e_moment.bias, e_moment.max_abs,
-      a.marshak_A, edge_count, e_ms.rms, e_ms.bias, e_ms.max_abs, e_ms_edge.rms, e_ms_edge.bias, e_ms_edge.max_abs, e_ms_core.rms,
+      a.marshak_A, a.clear_air, bake->timings.clear_air_ms * 1e-3, edge_count, e_ms.rms, e_ms.bias, e_ms.max_abs, e_ms_edge.rms, e_ms_edge.bias, e_ms_edge.max_abs, e_ms_core.rms,
       e_ms_core.bias, e_ms_core.max_abs);
 
   if (!a.png.empty()) {

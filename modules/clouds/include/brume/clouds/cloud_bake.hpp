@@ -31,6 +31,11 @@ struct CloudBakeSettings {
   double empty_optical_depth = 0.1;
   // The Marshak condition's A in I0 + 2 A D dI0/dn = 0 (1: no diffuse light enters the cloud).
   double marshak_A = 1.0;
+  // Clear-air iterations (cloud_clear_air.hpp): 0, 1 or 2 re-solves with the cloud's light fed
+  // back across clear air; each renders a viewing cube of clear_air_cube_subcells^2 rays per bin
+  // at every border voxel (costly on big clouds: off by default).
+  std::uint32_t clear_air_iterations = 0;
+  int clear_air_cube_subcells = 2;
   DiffusionSolverSettings solver = default_solver();
   // Called on the calling thread as the bake advances: ("incident", fraction of directions walked),
   // then ("solve", 0) once the system is assembled and ("solve", 1) when I0 and J are done. The
@@ -49,6 +54,7 @@ struct CloudBakeTimings {
   double incident_ms = 0.0;
   double assemble_ms = 0.0;
   double solve_ms = 0.0;
+  double clear_air_ms = 0.0;  // the viewing cubes and the re-solves of the clear-air iterations
 };
 
 struct CloudBake {
@@ -61,7 +67,8 @@ struct CloudBake {
   CloudBakeTimings timings;
 };
 
-// Errors: the settings (empty_optical_depth finite and >= 0, named) and every validate() below;
+// Errors: the settings (empty_optical_depth finite and >= 0, clear_air_iterations <= 2,
+// clear_air_cube_subcells 1..16, named) and every validate() below;
 // a solve that does not reach its tolerance is an error naming the residual.
 [[nodiscard]] Status validate(const CloudBakeSettings& s);
 
