@@ -5,7 +5,8 @@
 // depth, [lo, hi] the ray's stretch inside a spot light's cone or a directional cascade's view-depth
 // slab (else [0, inf)). The faces then sum to the lit integral over [lo, hi] plus inside(eye) G(0):
 // a face's eye term (grid.z = 0, full screen) subtracts F(lo) where its volume holds the eye
-// (F(0) = 0, so only lo > 0 needs it). CPU twin: light_volume_fragment_kernel.
+// (F(0) = 0, so only lo > 0 needs it). An unshadowed spot light is a full-screen draw with no face
+// (grid.x = 0): F(clamp(d, lo, hi)) - F(lo), its cone's one interval. CPU twin: light_volume_fragment_kernel.
 #include "render_common.glsl"
 #define BRUME_AIRLIGHT_HARDWARE_FILTER 1
 #include "airlight_math.glsl"
@@ -29,13 +30,32 @@ float lv_directional(vec3 eye, vec3 dir, float t, float kt, float e0, float phas
   return kt * phase * e0 * exp(-kt * s0) * len;
 }
 
+// F(t) along the pixel's ray, times albedo, every channel.
+vec3 lv_f(vec3 eye, vec3 dir, float t) {
+  vec3 f = vec3(0.0);
+  int channels = u_albedo.w > 0.5 ? 1 : 3;
+  AirlightPhaseGpu ph = AirlightPhaseGpu(true, u_kt.w, vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0));
+  if (u_light.w > 0.5) {
+    float phase = airlight_phase(ph, -dot(u_light.xyz, dir));
+    for (int c = 0; c < channels; ++c) f[c] = lv_directional(eye, dir, t, u_kt[c], channels == 1 ? 1.0 : u_intensity[c], phase);
+  } else {
+    vec3 s = u_light.xyz - eye;
+    float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
+    float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
+    for (int c = 0; c < channels; ++c)
+      f[c] = airlight_la(t_h_exact, t_h_exact, ph, dsv, gamma, u_kt[c], t, channels == 1 ? 1.0 : u_intensity[c]);
+  }
+  return (channels == 1 ? f.x * u_intensity.rgb : f) * u_albedo.rgb;
+}
+
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec2 uv = gl_FragCoord.xy / u_viewport.xy;
   vec3 eye = u_camera_pos.xyz;
   vec3 dir = brume_view_dir(uv);
   bool eye_term = u_grid.z == 0;
-  float t = length(v_world.xyz - eye);
+  bool cone_term = eye_term && u_grid.x == 0;
+  float t = cone_term ? uintBitsToFloat(0x7f800000u) : length(v_world.xyz - eye);
   if (texelFetch(t_normal, px, 0).w > 0.5)
     t = min(t, length(brume_world_from_depth(uv, texelFetch(t_depth, px, 0).r) - eye));
   float lo = 0.0;
@@ -48,24 +68,16 @@ void main() {
     lo = u_slab.x / df;
     hi = u_slab.y / df;
   }
-  if (eye_term) {
+  // An unshadowed spot light (grid.x = 0, no face): its whole cone interval to the scene depth, +G(t) - G(0).
+  if (eye_term && !cone_term) {
     lit = lit && lv_eye_inside(t_shadow_depth);
     t = lo;
   }
   t = clamp(t, lo, hi);
-  vec3 f = vec3(0.0);
-  int channels = u_albedo.w > 0.5 ? 1 : 3;
-  AirlightPhaseGpu ph = AirlightPhaseGpu(true, u_kt.w, vec4(1.0, 0.0, 0.0, 0.0), vec4(0.0));
-  if (lit && u_light.w > 0.5) {
-    float phase = airlight_phase(ph, -dot(u_light.xyz, dir));
-    for (int c = 0; c < channels; ++c) f[c] = lv_directional(eye, dir, t, u_kt[c], channels == 1 ? 1.0 : u_intensity[c], phase);
-  } else if (lit) {
-    vec3 s = u_light.xyz - eye;
-    float dsv = max(length(s), BRUME_AIRLIGHT_MIN_DISTANCE);
-    float gamma = acos(clamp(dot(dir, s / dsv), -1.0, 1.0));
-    for (int c = 0; c < channels; ++c)
-      f[c] = airlight_la(t_h_exact, t_h_exact, ph, dsv, gamma, u_kt[c], t, channels == 1 ? 1.0 : u_intensity[c]);
+  vec3 la = vec3(0.0);
+  if (lit) {
+    la = lv_f(eye, dir, t);
+    if (cone_term) la -= lv_f(eye, dir, lo);
   }
-  vec3 la = (channels == 1 ? f.x * u_intensity.rgb : f) * u_albedo.rgb;
-  o_color = vec4(gl_FrontFacing || eye_term ? -la : la, 0.0);
+  o_color = vec4((gl_FrontFacing || eye_term) && !cone_term ? -la : la, 0.0);
 }

@@ -41,6 +41,30 @@ float hg(float g, float mu) {
   return (1.0f - g * g) * 0.0795774715459477f / (d * std::sqrt(d));
 }
 
+// lv_f() of light_volume.frag: F(t) along the ray, times albedo.
+glm::vec3 inscatter_f(const LightVolumeKernelTable& table, const LightVolumeDrawBlock& blk, glm::vec3 eye, glm::vec3 dir,
+                      float t) {
+  const bool grey = blk.albedo.w > 0.5f;
+  const int channels = grey ? 1 : 3;
+  glm::vec3 f(0.0f);
+  const float g = blk.kt.w;
+  if (blk.light.w > 0.5f) {
+    const float phase = hg(g, -glm::dot(glm::vec3(blk.light), dir));
+    for (int c = 0; c < channels; ++c) f[c] = directional_f(blk, eye, dir, t, blk.kt[c], grey ? 1.0f : blk.intensity[c], phase);
+  } else {
+    BRUME_ASSERT(table.h_exact != nullptr, "light-volume kernel: no exact-HG table");
+    const glm::vec3 s = glm::vec3(blk.light) - eye;
+    const float dsv = std::max(glm::length(s), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
+    const float gamma = std::acos(std::clamp(glm::dot(dir, s / dsv), -1.0f, 1.0f));
+    const airlight::AirlightPhase phase{airlight::PhaseMode::kExact, g, 0};
+    for (int c = 0; c < channels; ++c) {
+      const airlight::AirlightRay ray{dsv, gamma, blk.kt[c], t, grey ? 1.0 : static_cast<double>(blk.intensity[c])};
+      f[c] = t == 0.0f ? 0.0f : airlight::airlight_tabulated(ray, phase, *table.h_exact);
+    }
+  }
+  return (grey ? f.x * glm::vec3(blk.intensity) : f) * glm::vec3(blk.albedo);
+}
+
 }  // namespace
 
 rhi::CpuVertexKernel light_volume_vertex_kernel() {
@@ -88,7 +112,8 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
     const glm::vec3 dir = glm::normalize(world_from_depth(camera.inv_view_proj, u, v, 1.0f) - eye);
     const glm::vec3 world(in.varyings[0][0], in.varyings[0][1], in.varyings[0][2]);
     const bool eye_term = blk.grid.z == 0;
-    float t = glm::length(world - eye);
+    const bool cone_term = eye_term && blk.grid.x == 0;
+    float t = cone_term ? std::numeric_limits<float>::infinity() : glm::length(world - eye);
     if (rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_NORMAL), px, py)[3] > 0.5f) {
       const float depth = rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_DEPTH), px, py)[0];
       t = std::min(t, glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye));
@@ -102,7 +127,7 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
       lo = blk.slab.x / df;
       hi = blk.slab.y / df;
     }
-    if (eye_term) {
+    if (eye_term && !cone_term) {
       const rhi::KernelImage& map = b.texture(BRUME_TEX_MODULE_FIRST + 1);
       lit = lit && eye_inside_face(blk, [&](int x, int y) {
               return rhi::texel_fetch(map, blk.tile.x + x, blk.tile.y + y, blk.tile.z)[0];
@@ -110,26 +135,12 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
       t = lo;
     }
     t = std::clamp(t, lo, hi);
-    const bool grey = blk.albedo.w > 0.5f;
-    const int channels = grey ? 1 : 3;
-    glm::vec3 f(0.0f);
-    const float g = blk.kt.w;
-    if (lit && blk.light.w > 0.5f) {
-      const float phase = hg(g, -glm::dot(glm::vec3(blk.light), dir));
-      for (int c = 0; c < channels; ++c) f[c] = directional_f(blk, eye, dir, t, blk.kt[c], grey ? 1.0f : blk.intensity[c], phase);
-    } else if (lit) {
-      BRUME_ASSERT(table->h_exact != nullptr, "light-volume kernel: no exact-HG table");
-      const glm::vec3 s = glm::vec3(blk.light) - eye;
-      const float dsv = std::max(glm::length(s), static_cast<float>(BRUME_AIRLIGHT_MIN_DISTANCE));
-      const float gamma = std::acos(std::clamp(glm::dot(dir, s / dsv), -1.0f, 1.0f));
-      const airlight::AirlightPhase phase{airlight::PhaseMode::kExact, g, 0};
-      for (int c = 0; c < channels; ++c) {
-        const airlight::AirlightRay ray{dsv, gamma, blk.kt[c], t, grey ? 1.0 : static_cast<double>(blk.intensity[c])};
-        f[c] = t == 0.0f ? 0.0f : airlight::airlight_tabulated(ray, phase, *table->h_exact);
-      }
+    glm::vec3 la(0.0f);
+    if (lit) {
+      la = inscatter_f(*table, blk, eye, dir, t);
+      if (cone_term) la -= inscatter_f(*table, blk, eye, dir, lo);
     }
-    glm::vec3 la = (grey ? f.x * glm::vec3(blk.intensity) : f) * glm::vec3(blk.albedo);
-    if (in.front_facing || eye_term) la = -la;
+    if ((in.front_facing || eye_term) && !cone_term) la = -la;
     out.colors[0] = {la.x, la.y, la.z, 0.0f};
   };
 }

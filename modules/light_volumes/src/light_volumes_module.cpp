@@ -152,11 +152,15 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   BRUME_TRY(scene::validate(m));
   const glm::vec3 kt = m.extinction_per_m;
   if (kt.x <= 0.0f && kt.y <= 0.0f && kt.z <= 0.0f) return {};
-  const render::ShadowMaps* maps = graph.blackboard().find<render::ShadowMaps>();
-  if (maps == nullptr || maps->records_host.empty()) return {};
+  const render::ShadowMaps* found = graph.blackboard().find<render::ShadowMaps>();
+  const bool shadowed = found != nullptr && !found->records_host.empty();
+  const render::ShadowMaps* maps = shadowed ? found : nullptr;
+  bool unshadowed_spot = false;
+  for (const scene::LightShadow& s : view.spot_lights.shadow) unshadowed_spot = unshadowed_spot || !s.enabled;
+  if (!shadowed && !unshadowed_spot) return {};
   if (stage == render::Stage::surfaces) {
     // Published before the media stage, where airlight-resolve reads it.
-    return graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{});
+    return shadowed ? graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{}) : Status{};
   }
   if (stage != render::Stage::media) return {};
   BRUME_TRY(ensure_table(ctx, static_cast<double>(m.g)));
@@ -166,7 +170,21 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   std::vector<LightVolumeDrawBlock> blocks;
   const glm::mat4& cam_view = view.camera.view;
   const glm::vec3 forward = glm::normalize(glm::vec3(-cam_view[0][2], -cam_view[1][2], -cam_view[2][2]));
-  for (const render::ShadowRecord& rec : maps->records_host) {
+  // Spot lights without a shadow map: one full-screen draw each, the ray's interval in the cone.
+  for (std::size_t li = 0; li < view.spot_lights.size(); ++li) {
+    if (view.spot_lights.shadow[li].enabled) continue;
+    LightVolumeDrawBlock blk;
+    blk.kt = glm::vec4(kt, m.g);
+    blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
+    blk.light = glm::vec4(view.spot_lights.position_m[li], 0.0f);
+    blk.intensity = glm::vec4(view.spot_lights.intensity_w_per_sr[li], 0.0f);
+    blk.cone = glm::vec4(glm::normalize(view.spot_lights.direction[li]), view.spot_lights.cos_outer[li]);
+    blk.grid = glm::ivec4(0);
+    blk.tile = glm::ivec4(0, 0, 0, 3);
+    blocks.push_back(blk);
+  }
+  const std::vector<render::ShadowRecord> no_records;
+  for (const render::ShadowRecord& rec : maps != nullptr ? maps->records_host : no_records) {
     const int type = rec.info.y, light = rec.info.x;
     const auto li = static_cast<std::size_t>(light);
     LightVolumeDrawBlock blk;
@@ -249,7 +267,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       [&](graph::PassBuilder& b, DrawData& d) {
         d.gbuffer = render::read_gbuffer(b, *gb);
         d.h_exact = b.read(b.import_texture("light-volumes-h-exact", hd, render::id_of(h_tex)), graph::TextureUsage::sampled);
-        d.shadow_depth = b.read(maps->depth, graph::TextureUsage::sampled);
+        if (maps != nullptr) d.shadow_depth = b.read(maps->depth, graph::TextureUsage::sampled);
         graph::TextureDesc out;
         out.width = view.camera.width;
         out.height = view.camera.height;
@@ -268,7 +286,8 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         cl.push_uniforms(BRUME_UBO_CAMERA, camera);
         render::bind_gbuffer(cl, res, d.gbuffer, nearest);
         cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.h_exact)), linear);
-        cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
+        if (d.shadow_depth.valid())
+          cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
         for (const LightVolumeDrawBlock& blk : blocks) {
           cl.push_uniforms(BRUME_UBO_PASS, blk);
           cl.draw(static_cast<std::uint32_t>(blk.tile.w));

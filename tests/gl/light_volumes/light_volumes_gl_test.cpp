@@ -143,3 +143,33 @@ TEST_CASE("The light-volume frame on GL and on the null device agree pixel by pi
     }
   }
 }
+
+TEST_CASE("An unshadowed spot light on GL: its cone's interval of each ray", "[gl]") {
+  // One full-screen draw, F(clamp(d, lo, hi)) - F(lo), against point_inscatter over the same
+  // interval in double; the eye outside the cone.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_gl_device({});
+  REQUIRE(device.ok());
+  const test::FrameCase& c = test::kFrameCases[2];
+  test::LightVolumesFrame frame(**device, jobs, c.kind, {.shadowed = false});
+  const test::FrameResult r = frame.render(c);
+  const test::FrameReference ref(r, frame.view(), c.g);
+  double peak = 0.0, mean = 0.0, worst = 0.0;
+  std::vector<double> want;
+  for (std::uint32_t y = 0; y < test::kFrameH; y += 4)
+    for (std::uint32_t x = 0; x < test::kFrameW; x += 4) {
+      want.push_back(ref.unshadowed_spot_la(x, y, frame.view()));
+      peak = std::max(peak, want.back());
+    }
+  REQUIRE(peak > 0.0);
+  std::size_t k = 0;
+  for (std::uint32_t y = 0; y < test::kFrameH; y += 4)
+    for (std::uint32_t x = 0; x < test::kFrameW; x += 4, ++k) {
+      const double e = std::abs(at(r, x, y) - want[k]) / std::max(want[k], 0.01 * peak);
+      mean += e;
+      worst = std::max(worst, e);
+    }
+  mean /= static_cast<double>(k);
+  WARN(c.name << ", unshadowed: GL vs reference, mean " << mean << ", worst " << worst);
+  CHECK(mean <= 5e-3);
+}

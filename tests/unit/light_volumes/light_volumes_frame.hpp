@@ -194,12 +194,13 @@ class LightVolumesFrame {
     const auto* gb = bb.find<render::SceneGBuffer>();
     const auto* maps = bb.find<render::ShadowMaps>();
     REQUIRE(gb != nullptr);
-    REQUIRE(maps != nullptr);
     FrameResult r;
     r.inscatter = read<float>(lv->color);
     r.depth = read<float>(gb->depth);
-    r.shadow = read<float>(maps->depth);
-    r.maps = *maps;
+    if (maps != nullptr) {
+      r.shadow = read<float>(maps->depth);
+      r.maps = *maps;
+    }
     r.camera = view_.camera;
     r.faces = lv->faces;
     REQUIRE(r.inscatter.size() == std::size_t{kFrameW} * kFrameH * 4);
@@ -262,6 +263,22 @@ class FrameReference {
   }
 
   [[nodiscard]] std::size_t faces() const { return faces_.size(); }
+
+  // La through pixel (x, y) of an unshadowed spot light: the ray's one interval in its cone, to the scene depth.
+  [[nodiscard]] double unshadowed_spot_la(std::uint32_t x, std::uint32_t y, const render::FrameView& view) const {
+    glm::dvec3 dir;
+    double d_vp = 0.0;
+    ray(x, y, dir, d_vp);
+    const glm::dvec3 light(view.spot_lights.position_m[0]);
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(view.spot_lights.direction[0]));
+    double lo = 0.0, hi = 0.0;
+    if (!spot_cone_interval(eye_, dir, light, axis, static_cast<double>(view.spot_lights.cos_outer[0]), lo, hi)) return 0.0;
+    hi = std::min(hi, d_vp);
+    if (!(hi > lo)) return 0.0;
+    const LitInterval lit[] = {{lo, hi}};
+    const PointLightRay ray{eye_, dir, light, kKt, view.spot_lights.intensity_w_per_sr[0].x};
+    return point_inscatter(ray, exact_hg(g_), lit);
+  }
 
   // The ray through pixel (x, y)'s centre and its scene depth (inf: sky), as the frame's G-buffer has it.
   void ray(std::uint32_t x, std::uint32_t y, glm::dvec3& dir, double& d_vp) const {

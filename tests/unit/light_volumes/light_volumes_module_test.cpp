@@ -66,6 +66,41 @@ TEST_CASE("Light volumes on the null device equal the double reference of the sa
   }
 }
 
+TEST_CASE("An unshadowed spot light's in-scatter is its cone's interval of each ray (null device)", "[null]") {
+  // No shadow map: one full-screen draw, F(clamp(d, lo, hi)) - F(lo); the reference in double over
+  // the same interval (spot_cone_interval, point_inscatter). The eye outside the cone (lo > 0 on
+  // the rays that meet it) and inside (lo = 0).
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  for (const std::size_t ci : {std::size_t{2}, std::size_t{3}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    INFO(c.name);
+    test::LightVolumesFrame frame(*device, jobs, c.kind, {.shadowed = false});
+    const test::FrameResult r = frame.render(c);
+    CHECK(r.faces == 1);
+    const test::FrameReference ref(r, frame.view(), c.g);
+    double peak = 0.0, mean = 0.0, worst = 0.0;
+    std::vector<double> want;
+    for (std::uint32_t y = 0; y < test::kFrameH; y += 4)
+      for (std::uint32_t x = 0; x < test::kFrameW; x += 4) {
+        want.push_back(ref.unshadowed_spot_la(x, y, frame.view()));
+        peak = std::max(peak, want.back());
+      }
+    REQUIRE(peak > 0.0);
+    std::size_t k = 0;
+    for (std::uint32_t y = 0; y < test::kFrameH; y += 4)
+      for (std::uint32_t x = 0; x < test::kFrameW; x += 4, ++k) {
+        const double got = r.inscatter[(std::size_t{y} * test::kFrameW + x) * 4];
+        const double e = std::abs(got - want[k]) / std::max(want[k], 0.01 * peak);
+        mean += e;
+        worst = std::max(worst, e);
+      }
+    mean /= static_cast<double>(k);
+    WARN(c.name << ", unshadowed: null vs reference, mean " << mean << ", worst " << worst);
+    CHECK(mean <= 5e-3);
+  }
+}
+
 TEST_CASE("Light-volume frames on the null device are bit-identical for 1 and 3 threads", "[null]") {
   // The spot seen from inside its cone: its face and its eye term; every kernel runs per screen tile.
   for (const std::size_t ci : {std::size_t{3}}) {

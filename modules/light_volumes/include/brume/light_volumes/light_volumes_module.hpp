@@ -10,7 +10,8 @@
 // clips nothing). F is the airlight along the ray from the eye with the exact-HG H table for the
 // medium's g (airlight's table and GLSL), so anisotropic scattering is the default; a spot light
 // also clamps t to the ray's stretch inside its cone. `light-volumes-compose` then adds the target
-// onto SceneColor. Lights without a shadow map are not drawn here (the airlight's unshadowed La
+// onto SceneColor. A spot light without a shadow map is one full-screen draw of its cone interval;
+// other lights without a map are not drawn here (the airlight's unshadowed La
 // covers point lights); point lights with one are left out of airlight-resolve's La through
 // airlight::AirlightShadowedLightsExcluded, which the module publishes in the surfaces stage.
 // On the null device both passes run their CPU twins (light_volumes_kernels.hpp).
