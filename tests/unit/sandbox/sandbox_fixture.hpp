@@ -10,8 +10,10 @@
 #include "brume/airlight/airlight_module.hpp"
 #include "brume/clouds/clouds_module.hpp"
 #include "brume/jobs/job_system.hpp"
+#include "brume/light_volumes/light_volumes_module.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "brume/sslpv/sslpv_module.hpp"
+#include "brume/translucent_brdf/translucent_brdf_module.hpp"
 #include "cli_options.hpp"
 #include "probe_module.hpp"
 #include "sandbox_session.hpp"
@@ -39,8 +41,11 @@ struct SandboxFixture {
     o.height = 90;
     o.sets = sets;
     std::vector<std::unique_ptr<render::RenderModule>> modules;
+    // The sandbox's list, in its order.
+    modules.push_back(std::make_unique<translucent_brdf::TranslucentBrdfModule>());
     modules.push_back(small_airlight());
-    modules.push_back(std::make_unique<clouds::CloudsModule>());  // the sandbox's list, in its order
+    modules.push_back(std::make_unique<light_volumes::LightVolumesModule>(light_volumes::LightVolumesModuleDesc{.enabled = false}));
+    modules.push_back(std::make_unique<clouds::CloudsModule>());
     modules.push_back(std::make_unique<sslpv::SslpvModule>());
     auto p = std::make_unique<ProbeModule>();
     probe = p.get();
