@@ -2,6 +2,7 @@
 #include "brume/scene/instantiate.hpp"
 
 #include "brume/scene/camera_path_system.hpp"
+#include "brume/scene/density_grid.hpp"
 #include "brume/scene/mesh_renderer.hpp"
 
 namespace brume::scene {
@@ -36,6 +37,9 @@ Result<InstantiatedScene> instantiate(const SceneData& scene, ecs::Registry& reg
   for (const CloudVolume& c : scene.cloud_volumes) {
     out.media.push_back(registry.create());
     registry.emplace<CloudVolume>(out.media.back(), c);
+    // The grid travels with the volume, so a module reads the cloud from the registry alone.
+    if (c.density_grid >= 0 && static_cast<std::size_t>(c.density_grid) < scene.grids.size())
+      registry.emplace<DensityGrid>(out.media.back(), scene.grids[static_cast<std::size_t>(c.density_grid)]);
   }
   if (scene.sky) {
     out.sky = registry.create();

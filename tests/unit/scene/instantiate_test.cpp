@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "brume/scene/camera_path_system.hpp"
+#include "brume/scene/cloudscape.hpp"
+#include "brume/scene/density_grid.hpp"
 #include "brume/scene/instantiate.hpp"
 #include "brume/scene/mesh_renderer.hpp"
 #include "brume/scene/pavilion.hpp"
@@ -66,4 +68,24 @@ TEST_CASE("drive_camera moves the camera entity along the path", "[null][scene]"
   for (int i = 0; i < 120; ++i) drive_camera(player, reg, cam);
   // After 2 s of walking in, the entity is where the path says it is at t = 2 s.
   CHECK(reg.get<Transform>(cam).translation_m == glm::vec3(sampler.sample(2.0).position_m));
+}
+
+TEST_CASE("instantiate puts each cloud's density grid on the cloud's entity, as the scene holds it", "[null][scene]") {
+  const SceneData s = build_cloudscape(1);
+  REQUIRE_FALSE(s.cloud_volumes.empty());
+  ecs::Registry reg;
+  const auto r = instantiate(s, reg);
+  REQUIRE(r.ok());
+  std::size_t clouds = 0;
+  for (const ecs::Entity e : r->media) {
+    if (!reg.has<CloudVolume>(e)) continue;
+    ++clouds;
+    const CloudVolume& c = reg.get<CloudVolume>(e);
+    REQUIRE(reg.has<DensityGrid>(e));
+    const DensityGrid& g = reg.get<DensityGrid>(e);
+    const DensityGrid& src = s.grids[static_cast<std::size_t>(c.density_grid)];
+    CHECK(g.values == src.values);
+    CHECK(g.size[0] == src.size[0]);
+  }
+  CHECK(clouds == s.cloud_volumes.size());
 }
