@@ -1,5 +1,6 @@
 // The translucent-brdf passes on GL against the same frame on the null device (the passes' CPU
-// twins), every pixel of the 160x90 floor frame, each term's debug view and the composed frame.
+// twins), every pixel of the 160x90 floor frame, each term's debug view and the composed frame,
+// under a sun, a lamp, and a lamp whose shadow map (an opaque card's shadow) the passes sample.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -16,16 +17,22 @@ TEST_CASE("translucent-brdf on GL matches the null device pixel by pixel", "[gl]
   // so every distance of the gathers): measured <= 2.6e-4 for Lss and Lsm, 9.2e-4 for the composed
   // frame (the core's rgba16f SceneColor); and a gather sample that lands across a texel edge on one
   // device fetches the next texel's irradiance: measured 7.3e-3 at one pixel of the lamp-lit Lsm.
-  // Worst 1e-2 relative (or 1% of the view's peak for dim pixels), mean over the frame 1e-3.
+  // Worst 1e-2 relative (or 1% of the view's peak for dim pixels), mean over the frame 1e-3. With the
+  // shadowed lamp the two devices' shadow maps are rasterised differently (the core's shadow tests
+  // allow mismatches within 3 texels of an edge): there, under 1% of the values beyond 1e-2.
   jobs::JobSystem jobs({.worker_threads = 0});
   auto gl = rhi::create_gl_device({});
   REQUIRE(gl.ok());
   auto null = rhi::create_null_device({.jobs = &jobs});
-  for (const test::TbrdfLight light : {test::TbrdfLight::overhead_sun, test::TbrdfLight::low_point}) {
+  for (const test::TbrdfLight light :
+       {test::TbrdfLight::overhead_sun, test::TbrdfLight::low_point, test::TbrdfLight::shadowed_lamp}) {
     test::TbrdfFrame gl_frame(**gl, jobs, light);
     test::TbrdfFrame null_frame(*null, jobs, light);
     for (const DebugView v : {DebugView::irradiance, DebugView::single, DebugView::multiple, DebugView::full}) {
-      DYNAMIC_SECTION((light == test::TbrdfLight::overhead_sun ? "sun" : "lamp") << ", view " << static_cast<int>(v)) {
+      const char* light_name = light == test::TbrdfLight::overhead_sun ? "sun"
+                               : light == test::TbrdfLight::low_point ? "lamp"
+                                                                      : "shadowed lamp";
+      DYNAMIC_SECTION(light_name << ", view " << static_cast<int>(v)) {
         for (test::TbrdfFrame* f : {&gl_frame, &null_frame}) {
           translucent_brdf::TranslucentBrdfSettings s = f->module().settings();
           s.view = v;
@@ -38,13 +45,14 @@ TEST_CASE("translucent-brdf on GL matches the null device pixel by pixel", "[gl]
         for (float x : b) peak = std::max(peak, static_cast<double>(x));
         REQUIRE(peak > 0.0);
         double worst = 0.0, sum = 0.0;
-        std::size_t worst_at = 0, n = 0;
+        std::size_t worst_at = 0, n = 0, over = 0;
         for (std::size_t i = 0; i < a.size(); ++i) {
           if (i % 4 == 3) continue;
           REQUIRE(std::isfinite(a[i]));
           const double e = std::abs(static_cast<double>(a[i]) - b[i]) / std::max(static_cast<double>(b[i]), 0.01 * peak);
           sum += e;
           ++n;
+          over += e > 1e-2 ? 1 : 0;
           if (e > worst) {
             worst = e;
             worst_at = i / 4;
@@ -52,9 +60,14 @@ TEST_CASE("translucent-brdf on GL matches the null device pixel by pixel", "[gl]
         }
         INFO("worst relative GL vs null " << worst << " at pixel (" << worst_at % test::kTbrdfW << ", "
                                           << worst_at / test::kTbrdfW << "), mean " << sum / static_cast<double>(n));
-        CHECK(worst < 1e-2);
+        INFO(over << " of " << n << " values beyond 1e-2");
+        if (light == test::TbrdfLight::shadowed_lamp)
+          CHECK(static_cast<double>(over) < 0.01 * static_cast<double>(n));
+        else
+          CHECK(worst < 1e-2);
         CHECK(sum / static_cast<double>(n) < 1e-3);
-        WARN("GL vs null, worst " << worst << ", mean " << sum / static_cast<double>(n));
+        WARN("GL vs null, worst " << worst << ", mean " << sum / static_cast<double>(n) << ", " << over << " of " << n
+                                  << " beyond 1e-2");
       }
     }
   }

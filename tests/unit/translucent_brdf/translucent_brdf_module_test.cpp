@@ -385,3 +385,39 @@ TEST_CASE("Under a uniform sun the kernel's Lss is lss_gather over the same samp
   INFO("pixels " << checked << ", worst relative " << worst);
   CHECK(worst < 1e-3);
 }
+
+TEST_CASE("The lamp's shadow map reaches the irradiance: the card's shadow is dark, the floor beside it lit", "[translucent_brdf]") {
+  // The card (12 cm, 12 cm under the lamp) shadows a 0.25 m square of the floor centred under the
+  // lamp; the floor has no sky, so E_t is 0 there, and the unshadowed lamp's I cos / d^2 Ft / pi
+  // beside it (float: 1e-4; measured 1.1e-6).
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::TbrdfFrame f(*device, jobs, test::TbrdfLight::shadowed_lamp);
+  set_view(f, DebugView::irradiance);
+  const std::vector<float> irr = f.render();
+  const float eta = test::tbrdf_floor_medium().ior;
+  // The value of the pixel under world point x, and that pixel's own floor point.
+  auto pixel_of = [&](const glm::dvec3& x) {
+    const auto s = f.project(x);
+    REQUIRE(s);
+    return glm::dvec2(std::floor(s->x), std::floor(s->y));
+  };
+  auto at = [&](const glm::dvec3& x, int c) {
+    const glm::dvec2 p = pixel_of(x);
+    const std::size_t i = (static_cast<std::size_t>(p.y) * f.width() + static_cast<std::size_t>(p.x)) * 4;
+    return static_cast<double>(irr[i + static_cast<std::size_t>(c)]);
+  };
+  const glm::dvec3 under(0.15, 0.0, -0.9), lamp_pos(0.15, 0.25, -0.9), lamp(0.6, 0.5, 0.4);
+  // Beside the shadow on the same (-Y) face of the cube, 27 texels from the shadow's edge: a point
+  // near the 45-degree seam between faces reads 12% dark (the core's PCF at the seam, measured).
+  const glm::dvec2 pb = pixel_of({0.34, 0.0, -0.9});
+  const auto beside = f.floor_hit(pb.x + 0.5, pb.y + 0.5);
+  REQUIRE(beside);
+  const glm::dvec3 d = lamp_pos - *beside;
+  const double d2 = glm::dot(d, d), cos_i = d.y / std::sqrt(d2);
+  for (int c = 0; c < 3; ++c) {
+    const double lit = lamp[c] / d2 * cos_i * translucent_brdf::fresnel_transmittance(eta, cos_i) / kPi;
+    CHECK(at(under, c) == 0.0);
+    CHECK(rel(at(*beside, c), lit) < 1e-4);
+  }
+}

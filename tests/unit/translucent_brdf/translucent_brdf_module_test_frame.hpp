@@ -40,7 +40,9 @@ inline scene::TranslucentMaterial tbrdf_floor_medium() {
   return t;
 }
 
-enum class TbrdfLight { overhead_sun, low_point };
+// shadowed_lamp: low_point with a 256^2 shadow cube and an opaque 12 cm card 12 cm under the lamp,
+// whose shadow falls on the floor.
+enum class TbrdfLight { overhead_sun, low_point, shadowed_lamp };
 
 // `translucent`: the floor has the medium (else it is opaque); `opaque_box`: an opaque cube on the floor.
 inline scene::SceneData tbrdf_floor_scene(TbrdfLight light, bool translucent = true) {
@@ -71,8 +73,25 @@ inline scene::SceneData tbrdf_floor_scene(TbrdfLight light, bool translucent = t
     // -Z (the travel direction) turned onto -Y: straight down.
     ln.local.rotation = glm::angleAxis(-1.57079632679f, glm::vec3(1, 0, 0));
   } else {
-    s.lights.push_back({"lamp", scene::PointLight{glm::vec3(0.6f, 0.5f, 0.4f), 0.0f, {}}});
+    const bool shadowed = light == TbrdfLight::shadowed_lamp;
+    s.lights.push_back({"lamp", scene::PointLight{glm::vec3(0.6f, 0.5f, 0.4f), 0.0f, {shadowed, 256}}});
     ln.local.translation_m = glm::vec3(0.15f, 0.25f, -0.9f);
+    if (shadowed) {
+      scene::Material card;
+      card.name = "card";
+      card.base_color_factor = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
+      s.materials.push_back(card);
+      scene::Primitive c;
+      c.positions = {{0.09f, 0.13f, -0.96f}, {0.21f, 0.13f, -0.96f}, {0.21f, 0.13f, -0.84f}, {0.09f, 0.13f, -0.84f}};
+      c.normals.assign(4, glm::vec3(0, 1, 0));
+      c.indices = {0, 2, 1, 0, 3, 2};
+      c.material = 1;
+      s.meshes.push_back({"card", {c}});
+      scene::Node cn;
+      cn.name = "card";
+      cn.mesh = 1;
+      s.nodes.push_back(cn);
+    }
   }
   s.nodes.push_back(ln);
   s.cameras.push_back(scene::Camera{});
