@@ -64,22 +64,10 @@ void main() {
   uint count = brume_tile_light_count(tile);
   for (uint k = 0u; k < count; ++k) {
     BrumeLight light = u_lights[brume_tile_light(tile, k)];
-    vec3 to_light = light.position_range.xyz - p;
-    float d2 = max(dot(to_light, to_light), 1e-8);
+    vec3 l;
+    float d2;
+    float e = brume_light_falloff(light, p, l, d2);
     float inv_d = inversesqrt(d2);
-    vec3 l = to_light * inv_d;
-    float e = 1.0 / d2;
-    float range = light.position_range.w;
-    if (range > 0.0) {
-      float q = d2 / (range * range);
-      float w = clamp(1.0 - q * q, 0.0, 1.0);
-      e *= w * w;
-    }
-    if (int(light.direction_type.w) == BRUME_LIGHT_SPOT) {
-      float cd = -dot(l, light.direction_type.xyz);
-      float t = clamp((cd - light.cone_cull.x) / max(light.cone_cull.y - light.cone_cull.x, 1e-3), 0.0, 1.0);
-      e *= t * t;
-    }
     // The lookup only in frames with maps, on a uniform: llvmpipe runs the inlined lookup's body
     // past its early return otherwise (the pass took 7x as long without any map, measured).
     if (u_lighting_flags.x != 0) e *= brume_shadow_visibility(int(light.intensity_shadow.a), p, n);

@@ -19,6 +19,28 @@ layout(std430, binding = BRUME_SSBO_LIGHTS) readonly buffer BrumeLightBuffer {
   BrumeLight u_lights[];
 };
 
+// The part of a point or spot light's intensity that reaches p per unit area facing it, before
+// shadows and media: inverse square, glTF's range window and spot cone (C++ twin: light_falloff()
+// in light_records.hpp). l: the unit direction to the light; d2: the squared distance.
+float brume_light_falloff(BrumeLight light, vec3 p, out vec3 l, out float d2) {
+  vec3 to_light = light.position_range.xyz - p;
+  d2 = max(dot(to_light, to_light), 1e-8);
+  l = to_light * inversesqrt(d2);
+  float e = 1.0 / d2;
+  float range = light.position_range.w;
+  if (range > 0.0) {
+    float q = d2 / (range * range);
+    float w = clamp(1.0 - q * q, 0.0, 1.0);
+    e *= w * w;
+  }
+  if (int(light.direction_type.w) == BRUME_LIGHT_SPOT) {
+    float cd = -dot(l, light.direction_type.xyz);
+    float t = clamp((cd - light.cone_cull.x) / max(light.cone_cull.y - light.cone_cull.x, 1e-3), 0.0, 1.0);
+    e *= t * t;
+  }
+  return e;
+}
+
 // The cull pass, which writes the grid, declares it itself (BRUME_LIGHTS_NO_GRID).
 #ifndef BRUME_LIGHTS_NO_GRID
 layout(std430, binding = BRUME_SSBO_LIGHT_GRID) readonly buffer BrumeLightGridBuffer {

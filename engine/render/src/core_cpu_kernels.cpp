@@ -133,22 +133,10 @@ rhi::CpuFragmentKernel lighting_fragment() {
     const std::uint32_t count = grid.count(tile);
     for (std::uint32_t k = 0; k < count; ++k) {
       const LightRecord light = lights.light(grid.light(tile, k));
-      const glm::vec3 to_light = glm::vec3(light.position_range) - p;
-      const float d2 = std::max(glm::dot(to_light, to_light), 1e-8f);
+      glm::vec3 l;
+      float d2 = 0.0f;
+      float e = light_falloff(light, p, l, d2);
       const float inv_d = 1.0f / std::sqrt(d2);
-      const glm::vec3 l = to_light * inv_d;
-      float e = 1.0f / d2;
-      const float range = light.position_range.w;
-      if (range > 0.0f) {
-        const float q = d2 / (range * range);
-        const float w = std::clamp(1.0f - q * q, 0.0f, 1.0f);
-        e *= w * w;
-      }
-      if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_SPOT) {
-        const float cd = -glm::dot(l, glm::vec3(light.direction_type));
-        const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
-        e *= t * t;
-      }
       if (block.flags.x != 0) e *= shadow(b, light, p, n);
       const glm::vec3 att = block.extinction.w > 0.5f ? exp3(-glm::vec3(block.extinction) * (d2 * inv_d)) : glm::vec3(1.0f);
       color += glm::vec3(light.intensity_shadow) * att * e * phong(l, n, r, kd, ks_n);

@@ -81,21 +81,8 @@ vec3 tbrdf_light_irradiance(BrumeLight light, vec3 p, vec3 n, out vec3 l) {
     if (u_flags.y != 0) e = brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
     return light.intensity_shadow.rgb * e;
   }
-  vec3 to_light = light.position_range.xyz - p;
-  float d2 = max(dot(to_light, to_light), 1e-8);
-  l = to_light * inversesqrt(d2);
-  float e = 1.0 / d2;
-  float range = light.position_range.w;
-  if (range > 0.0) {
-    float q = d2 / (range * range);
-    float w = clamp(1.0 - q * q, 0.0, 1.0);
-    e *= w * w;
-  }
-  if (int(light.direction_type.w) == BRUME_LIGHT_SPOT) {
-    float cd = -dot(l, light.direction_type.xyz);
-    float t = clamp((cd - light.cone_cull.x) / max(light.cone_cull.y - light.cone_cull.x, 1e-3), 0.0, 1.0);
-    e *= t * t;
-  }
+  float d2;
+  float e = brume_light_falloff(light, p, l, d2);
   if (u_flags.y != 0) e *= brume_shadow_visibility(int(light.intensity_shadow.a), p, n);
   return light.intensity_shadow.rgb * e;
 }

@@ -93,21 +93,8 @@ glm::vec3 light_irradiance(const TranslucentBrdfBlock& blk, const render::LightR
     if (blk.flags.y != 0) e = shadow(static_cast<int>(light.intensity_shadow.a), p, n);
     return glm::vec3(light.intensity_shadow) * e;
   }
-  const glm::vec3 to_light = glm::vec3(light.position_range) - p;
-  const float d2 = std::max(glm::dot(to_light, to_light), 1e-8f);
-  l = to_light * (1.0f / std::sqrt(d2));
-  float e = 1.0f / d2;
-  const float range = light.position_range.w;
-  if (range > 0.0f) {
-    const float q = d2 / (range * range);
-    const float w = std::clamp(1.0f - q * q, 0.0f, 1.0f);
-    e *= w * w;
-  }
-  if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_SPOT) {
-    const float cd = -glm::dot(l, glm::vec3(light.direction_type));
-    const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
-    e *= t * t;
-  }
+  float d2 = 0.0f;
+  float e = render::light_falloff(light, p, l, d2);
   if (blk.flags.y != 0) e *= shadow(static_cast<int>(light.intensity_shadow.a), p, n);
   return glm::vec3(light.intensity_shadow) * e;
 }

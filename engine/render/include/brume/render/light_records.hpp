@@ -8,7 +8,11 @@
 // left pixel (gl_FragCoord's origin). Directional lights reach every pixel and are in no list.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <span>
 
@@ -49,6 +53,28 @@ static_assert(sizeof(LightGridHeader) == 16, "LightGridHeader must match u_light
 }
 [[nodiscard]] constexpr std::uint32_t light_tiles(std::uint32_t pixels) {
   return (pixels + BRUME_LIGHT_TILE_SIZE_PX - 1) / BRUME_LIGHT_TILE_SIZE_PX;
+}
+
+// The part of a point or spot light's intensity that reaches p per unit area facing it, before
+// shadows and media: inverse square, glTF's range window and spot cone (lights.glsl's
+// brume_light_falloff, term for term). l: the unit direction to the light; d2: the squared distance.
+[[nodiscard]] inline float light_falloff(const LightRecord& light, glm::vec3 p, glm::vec3& l, float& d2) {
+  const glm::vec3 to_light = glm::vec3(light.position_range) - p;
+  d2 = std::max(glm::dot(to_light, to_light), 1e-8f);
+  l = to_light * (1.0f / std::sqrt(d2));
+  float e = 1.0f / d2;
+  const float range = light.position_range.w;
+  if (range > 0.0f) {
+    const float q = d2 / (range * range);
+    const float w = std::clamp(1.0f - q * q, 0.0f, 1.0f);
+    e *= w * w;
+  }
+  if (static_cast<int>(light.direction_type.w) == BRUME_LIGHT_SPOT) {
+    const float cd = -glm::dot(l, glm::vec3(light.direction_type));
+    const float t = std::clamp((cd - light.cone_cull.x) / std::max(light.cone_cull.y - light.cone_cull.x, 1e-3f), 0.0f, 1.0f);
+    e *= t * t;
+  }
+  return e;
 }
 
 // The C++ twins of lights.glsl's walkers, over a kernel's bound storage buffers.
