@@ -410,7 +410,9 @@ TEST_CASE("A DensityGrid component on the cloud's entity is the grid the module 
   CloudFrame frame(*device, jobs, spec);
   ecs::Entity cloud;
   frame.registry().view<scene::CloudVolume>().each([&](ecs::Entity e, scene::CloudVolume&) { cloud = e; });
-  frame.registry().emplace<scene::DensityGrid>(cloud, test::cloud_test_grid(test::CloudShape::uniform));
+  // instantiate() already put the scene's grid (the soft sphere) there; the host's own replaces it.
+  if (auto* g = frame.registry().try_get<scene::DensityGrid>(cloud)) *g = test::cloud_test_grid(test::CloudShape::uniform);
+  else frame.registry().emplace<scene::DensityGrid>(cloud, test::cloud_test_grid(test::CloudShape::uniform));
   (void)frame.render_baked();
   const auto bake = frame.module().current_bake();
   REQUIRE(bake != nullptr);
