@@ -67,6 +67,28 @@ TEST_CASE("A 3-D CPU kernel writes every texel of its dispatch grid exactly once
   CHECK(wrong == 0);
 }
 
+TEST_CASE("With execute_kernels off a dispatch is validated, counted and traced, and its kernel writes nothing", "[null][rhi]") {
+  auto run = [](bool execute) {
+    auto dev = create_null_device({.execute_kernels = execute});
+    const TextureHandle img = *dev->create_texture({.name = "ids", .type = TextureType::tex3d, .format = Format::r32ui,
+                                                    .width = 4, .height = 4, .depth_or_layers = 4,
+                                                    .usage = TextureUsage::storage});
+    const ShaderHandle s = *dev->create_shader({.name = "fill", .compute = {kFill3d, {}}, .cpu_kernel = fill_kernel});
+    const PipelineHandle p = *dev->create_compute_pipeline({.name = "fill", .shader = s});
+    CommandList cl("fill");
+    cl.bind_pipeline(p);
+    cl.bind_image(0, img);
+    cl.dispatch(1, 1, 1);
+    REQUIRE(dev->submit(cl).ok());
+    CHECK(dev->dispatch_count() == 1);
+    CHECK(dev->trace().find("dispatch 1x1x1") != std::string_view::npos);
+    const auto out = as_vector<std::uint32_t>(*dev->read_texture(img));
+    return out[(3 * 4 + 3) * 4 + 3];  // the last texel: 3 + 300 + 30000 once the kernel ran
+  };
+  CHECK(run(true) == 30303u);
+  CHECK(run(false) == 0u);
+}
+
 TEST_CASE("KernelGrid splits flat ids into group and local ids", "[null][rhi]") {
   KernelGrid g{{3, 2, 1}, {4, 2, 2}, {12, 4, 2}, 96};
   // flat = x + 12 * (y + 4 * z): flat 61 -> x = 1, y = 1, z = 1.

@@ -1,8 +1,9 @@
 // 10,000 frames of the default scene along its camera path on the null device, as
 // `brume-sandbox --backend null --frames 10000 --size 32x18 --out DIR` runs them: memory stays
-// flat. The null device rasterises every pass on the CPU (~59 ms a frame at 160x90, ~6.5 ms at
-// 32x18 on 2 cores); what could grow is per-frame bookkeeping, which does not depend on the
-// image size, so the soak uses the small image to stay within two minutes. Measured between frame 1,000 (every cache warm, the plot series full) and frame 10,000:
+// flat. What could grow is per-frame bookkeeping (graph, pools, framebuffers, timings, report,
+// trace), which does not depend on the pixels: the device validates and traces every command
+// but runs no draw or dispatch kernel (NullDeviceDesc::execute_kernels), which would otherwise
+// cost ~38 ms a frame even at 32x18 with the lanterns' cube maps capped at 64^2. Measured between frame 1,000 (every cache warm, the plot series full) and frame 10,000:
 // the bytes live through operator new on every thread (counted exactly by this executable's
 // replacement of it), the resident set, and the sizes of what the capture keeps.
 #include <unistd.h>
@@ -46,12 +47,12 @@ TEST_CASE("10,000 null-device frames along the camera path leave memory flat", "
   o.backend = sandbox::BackendKind::null;
   o.width = 32;
   o.height = 18;
-  // The lanterns' cube maps at 64^2: the CPU raster of 24 faces a frame would otherwise dominate.
+  // The lanterns' cube maps at 64^2, so the pools hold small textures.
   o.max_shadow_resolution = 64;
   o.frames = kFrames;
   o.out_dir = out.string();
   jobs::JobSystem jobs({.worker_threads = 2});
-  auto device = rhi::create_null_device({.jobs = &jobs});
+  auto device = rhi::create_null_device({.jobs = &jobs, .execute_kernels = false});
   auto session = sandbox::SandboxSession::create(o, *device, jobs);
   REQUIRE(session.ok());
   auto capture = sandbox::Capture::start(o, **session, device.get(), "null");

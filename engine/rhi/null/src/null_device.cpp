@@ -391,6 +391,7 @@ struct NullDeviceImpl::Executor {
   void operator()(const cmd::Draw& x) {
     ++dev.draws_;
     dev.fast_line("  draw ", x.vertex_count, ' ', x.instance_count, ' ', x.first_vertex, ' ', x.first_instance);
+    if (!dev.desc_.execute_kernels) return;
     dev.rasterizer_.draw(raster, pipeline->graphics, dev.shader_info(pipeline->shader)->cpu_raster, bind,
                          {x.vertex_count, x.instance_count, x.first_vertex, 0, x.first_instance, false});
   }
@@ -398,6 +399,7 @@ struct NullDeviceImpl::Executor {
     ++dev.draws_;
     dev.fast_line("  draw_indexed ", x.index_count, ' ', x.instance_count, ' ', x.first_index, ' ', x.base_vertex, ' ',
                   x.first_instance);
+    if (!dev.desc_.execute_kernels) return;
     dev.rasterizer_.draw(raster, pipeline->graphics, dev.shader_info(pipeline->shader)->cpu_raster, bind,
                          {x.index_count, x.instance_count, x.first_index, x.base_vertex, x.first_instance, true});
   }
@@ -410,6 +412,7 @@ struct NullDeviceImpl::Executor {
     grid.local_size = sh.local_size;
     grid.global_size = {x.groups.x * sh.local_size.x, x.groups.y * sh.local_size.y, x.groups.z * sh.local_size.z};
     grid.invocation_count = grid.global_size.x * grid.global_size.y * grid.global_size.z;
+    if (!dev.desc_.execute_kernels) return;
     const KernelContext ctx{bind, grid};
     const CpuKernel& kernel = sh.cpu_kernel;
     if (dev.desc_.jobs != nullptr)

@@ -26,6 +26,9 @@ struct NullDeviceDesc {
   jobs::JobSystem* jobs = nullptr;     // not owned; nullptr = run kernels on the calling thread
   std::uint32_t kernel_grain = 256;    // invocations per parallel_for chunk
   bool record_trace = true;
+  // false: draws and dispatches are validated and traced but their CPU stages and kernels do not
+  // run (targets keep their clears), for tests of per-frame bookkeeping over many frames.
+  bool execute_kernels = true;
 };
 
 class NullDevice : public Device {
