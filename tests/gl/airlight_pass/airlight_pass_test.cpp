@@ -12,7 +12,9 @@
 
 using namespace brume;
 
-TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[gl]") {
+// [slow]: every case builds its own full-size tables; the sanitizer run skips it and keeps the
+// smaller frames of this suite, which run the same shaders.
+TEST_CASE("airlight-resolve on GL matches the CPU reference pixel by pixel", "[gl][slow]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_gl_device({});
   REQUIRE(device.ok());

@@ -15,7 +15,9 @@
 
 using namespace brume;
 
-TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel by pixel", "[null]") {
+// [slow]: every case builds its own full-size tables; the sanitizer run skips it and keeps the
+// bit-identity frames, which run the same kernels.
+TEST_CASE("airlight-resolve on the null device matches the CPU reference pixel by pixel", "[null][slow]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_null_device({.jobs = &jobs});
   test::FloorFrame frame(*device, jobs);
