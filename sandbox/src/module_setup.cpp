@@ -9,11 +9,15 @@
 
 namespace brume::sandbox {
 
-std::vector<std::unique_ptr<render::RenderModule>> make_sandbox_modules() {
+std::vector<std::unique_ptr<render::RenderModule>> make_sandbox_modules(const SandboxModuleOptions& options) {
   std::vector<std::unique_ptr<render::RenderModule>> modules;
   // First: its compose scales the core's surface radiance (lambda1) before airlight-surface adds to it.
   modules.push_back(std::make_unique<translucent_brdf::TranslucentBrdfModule>());
-  modules.push_back(std::make_unique<airlight::AirlightModule>());
+  airlight::AirlightModuleDesc airlight_desc;
+  if (options.small_airlight_tables) {
+    airlight_desc = {.h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3};
+  }
+  modules.push_back(std::make_unique<airlight::AirlightModule>(airlight_desc));
   // After the airlight: adds the shadowed lights' in-scatter onto its T * SceneColor + La. Off until
   // --set light-volumes.enabled=true: on llvmpipe it costs seconds a frame in the lamp-lit scenes.
   modules.push_back(std::make_unique<light_volumes::LightVolumesModule>(light_volumes::LightVolumesModuleDesc{.enabled = false}));

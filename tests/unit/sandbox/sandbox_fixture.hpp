@@ -7,14 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "brume/airlight/airlight_module.hpp"
-#include "brume/clouds/clouds_module.hpp"
 #include "brume/jobs/job_system.hpp"
-#include "brume/light_volumes/light_volumes_module.hpp"
 #include "brume/rhi/null/null_device.hpp"
-#include "brume/sslpv/sslpv_module.hpp"
-#include "brume/translucent_brdf/translucent_brdf_module.hpp"
 #include "cli_options.hpp"
+#include "module_setup.hpp"
 #include "probe_module.hpp"
 #include "sandbox_session.hpp"
 
@@ -26,12 +22,6 @@ struct SandboxFixture {
   std::unique_ptr<sandbox::SandboxSession> session;
   ProbeModule* probe = nullptr;
 
-  // Small tables: these tests are about parameters reaching the frame, not table accuracy.
-  static std::unique_ptr<airlight::AirlightModule> small_airlight() {
-    return std::make_unique<airlight::AirlightModule>(
-        airlight::AirlightModuleDesc{.h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3});
-  }
-
   // The session's creation result (the error, when --set values are rejected).
   Status open(const std::string& scene, const std::vector<sandbox::ParameterAssignment>& sets = {}) {
     sandbox::CliOptions o;
@@ -40,13 +30,9 @@ struct SandboxFixture {
     o.width = 160;
     o.height = 90;
     o.sets = sets;
-    std::vector<std::unique_ptr<render::RenderModule>> modules;
-    // The sandbox's list, in its order.
-    modules.push_back(std::make_unique<translucent_brdf::TranslucentBrdfModule>());
-    modules.push_back(small_airlight());
-    modules.push_back(std::make_unique<light_volumes::LightVolumesModule>(light_volumes::LightVolumesModuleDesc{.enabled = false}));
-    modules.push_back(std::make_unique<clouds::CloudsModule>());
-    modules.push_back(std::make_unique<sslpv::SslpvModule>());
+    // The sandbox's own list, in its order, with small airlight tables: these tests are about
+    // parameters reaching the frame, not table accuracy.
+    std::vector<std::unique_ptr<render::RenderModule>> modules = sandbox::make_sandbox_modules({.small_airlight_tables = true});
     auto p = std::make_unique<ProbeModule>();
     probe = p.get();
     modules.push_back(std::move(p));
