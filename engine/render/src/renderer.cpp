@@ -8,6 +8,7 @@
 #include "brume/base/log.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/blackboard_entries.hpp"
+#include "brume/render/frame_view_validation.hpp"
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/gbuffer_surface.hpp"
 #include "brume/render/render_shaders.hpp"
@@ -356,6 +357,8 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   if (view.camera.width != desc_.width || view.camera.height != desc_.height)
     return make_error(RenderErrc::frame_view_mismatch, "Renderer::render: FrameView is {}x{} but the renderer is {}x{}", view.camera.width,
                       view.camera.height, desc_.width, desc_.height);
+  // A host may fill the FrameView itself: its columns get the checks extract gives components.
+  BRUME_TRY(validate_frame_view(view, scene_.meshes().size()));
   graph_->reset();
   framebuffers_->new_frame();
 

@@ -25,3 +25,8 @@ brume_add_test_suite(brume_embedding_tests
   SOURCES embedding_test.cpp
   DEPS brume_render brume_airlight_passes brume_rhi_null brume_scene_ecs)
 target_include_directories(brume_embedding_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/jobs)
+# A host-filled FrameView: the boundary check of every column, and the same frame as the registry's.
+brume_add_test_suite(brume_host_frame_view_tests
+  SOURCES frame_view_validation_test.cpp host_frame_view_test.cpp ${PROJECT_SOURCE_DIR}/sandbox/minimal_host/host_world.cpp
+  DEPS Brume::brume)
+target_include_directories(brume_host_frame_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/sandbox/minimal_host)

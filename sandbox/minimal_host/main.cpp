@@ -1,0 +1,212 @@
+// brume-minimal-host: a host engine in one file, embedding Brume through its installed package.
+//
+// It keeps its scene in its own entity store (HostWorld), owns its device (a headless EGL context
+// or the null device) and its threads, and each frame fills Brume's FrameView from its store. It
+// checks what an embedding must give: the host-fed frame equals the registry-fed one (byte hash on
+// null, pixels within a tolerance on GL), and the fog is in the frame (it differs from fog off).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <brume/brume.hpp>
+#include <brume/scene/pavilion.hpp>
+
+#include "host_world.hpp"
+
+namespace {
+
+using namespace brume;
+
+constexpr int kSkip = 77;  // ctest's "skipped": no GL context here
+
+std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
+struct Diff {
+  double mean = 0.0;      // mean |a - b| over every RGB channel, in 8-bit steps
+  int max = 0;            // largest |a - b|
+  double changed = 0.0;   // fraction of pixels with any channel different
+};
+
+Diff diff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  Diff d;
+  std::size_t pixels = a.size() / 4, changed = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    bool any = false;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int e = std::abs(int{a[4 * p + c]} - int{b[4 * p + c]});
+      d.mean += e;
+      d.max = std::max(d.max, e);
+      any = any || e != 0;
+    }
+    changed += any ? 1 : 0;
+  }
+  d.mean /= static_cast<double>(pixels * 3);
+  d.changed = static_cast<double>(changed) / static_cast<double>(pixels);
+  return d;
+}
+
+bool write_ppm(const std::string& path, const std::vector<std::uint8_t>& rgba, std::uint32_t w, std::uint32_t h) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) return false;
+  std::fprintf(f, "P6\n%u %u\n255\n", w, h);
+  for (std::size_t p = 0; p < std::size_t{w} * h; ++p) std::fwrite(&rgba[4 * p], 1, 3, f);
+  return std::fclose(f) == 0;
+}
+
+int fail(const char* what, const Status& s) {
+  std::fprintf(stderr, "minimal host: %s: %s\n", what, s.ok() ? "failed" : s.error().message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string device_name = "null", out;
+  std::uint32_t width = 64, height = 36;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--device" && i + 1 < argc) {
+      device_name = argv[++i];
+    } else if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (a == "--size" && i + 2 < argc) {
+      width = static_cast<std::uint32_t>(std::stoul(argv[++i]));
+      height = static_cast<std::uint32_t>(std::stoul(argv[++i]));
+    } else {
+      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--out frame.ppm]\n");
+      return 2;
+    }
+  }
+  if (device_name != "null" && device_name != "gl") {
+    std::fprintf(stderr, "minimal host: --device %s: expected null or gl\n", device_name.c_str());
+    return 2;
+  }
+
+  int log_lines = 0;
+  const LogSink previous = set_log_sink([&](LogLevel, std::string_view) { ++log_lines; });
+
+  // The host's context comes first: Brume wraps whatever is current.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  std::unique_ptr<rhi::Device> device;
+#if BRUME_WITH_GL
+  std::unique_ptr<gl::HeadlessContext> context;
+  if (device_name == "gl") {
+    auto ctx = gl::HeadlessContext::create({.debug = true});
+    if (!ctx) {
+      std::fprintf(stderr, "minimal host: no GL context (%s): skipped\n", ctx.error().message.c_str());
+      return kSkip;
+    }
+    context = std::move(*ctx);
+    auto dev = rhi::create_gl_device();
+    if (!dev) return fail("create_gl_device", dev.error());
+    device = std::move(*dev);
+  }
+#else
+  if (device_name == "gl") {
+    std::fprintf(stderr, "minimal host: this Brume package has no GL backend: skipped\n");
+    return kSkip;
+  }
+#endif
+  if (device == nullptr) device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
+
+  // The host's assets: Brume's pavilion as plain data, loaded into the host's own entity store.
+  const scene::SceneData assets = scene::build_pavilion(1);
+  const minimal_host::HostWorld world = minimal_host::host_world_from(assets);
+  const std::int32_t camera = minimal_host::first_camera(world);
+  if (camera < 0) return fail("the scene has no camera", Status{});
+  render::GpuScene gpu;
+  if (Status s = gpu.upload(*device, assets); !s) return fail("GpuScene::upload", s);
+  auto created = render::Renderer::create(*device, jobs, gpu, {.width = width, .height = height, .max_shadow_resolution = 64});
+  if (!created) return fail("Renderer::create", created.error());
+  render::Renderer& renderer = **created;
+  // Small airlight tables: this checks the embedding, not the tables' accuracy.
+  if (Status s = renderer.add_module(std::make_unique<airlight::AirlightModule>(
+          airlight::AirlightModuleDesc{.h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3}));
+      !s)
+    return fail("add_module(airlight)", s);
+
+  const ecs::Registry no_components;  // the airlight module reads only the FrameView
+  render::FrameView view;
+  const auto frame = [&](const ecs::Registry& reg, const render::FrameView& v) -> std::vector<std::uint8_t> {
+    if (Status s = renderer.render(reg, v); !s) {
+      (void)fail("render", s);
+      return {};
+    }
+    auto px = renderer.read_output_rgba8();
+    return px ? *px : std::vector<std::uint8_t>{};
+  };
+
+  minimal_host::fill_frame_view(world, camera, width, height, 0, view);
+  const std::vector<std::uint8_t> host_fed = frame(no_components, view);
+  if (host_fed.empty()) return 1;
+  std::string passes;
+  for (std::uint32_t i : renderer.graph().execution_order()) passes += std::string(renderer.graph().pass(i).name) + " ";
+
+  renderer.set_module_enabled("airlight", false);
+  const std::vector<std::uint8_t> fog_off = frame(no_components, view);
+  renderer.set_module_enabled("airlight", true);
+  if (fog_off.empty()) return 1;
+
+  // The same scene through a Brume registry, as the sandbox drives it.
+  ecs::Registry registry;
+  auto inst = render::spawn_scene(assets, registry);
+  if (!inst) return fail("spawn_scene", inst.error());
+  if (Status s = render::update_world_transforms(registry); !s) return fail("update_world_transforms", s);
+  render::FrameView extracted;
+  if (Status s = render::extract_frame(registry, {inst->camera, width, height, 0, 0.0}, extracted); !s)
+    return fail("extract_frame", s);
+  const std::vector<std::uint8_t> registry_fed = frame(registry, extracted);
+  if (registry_fed.empty()) return 1;
+
+  set_log_sink(previous);
+  const Diff same = diff(host_fed, registry_fed);
+  const Diff fog = diff(host_fed, fog_off);
+  std::printf("minimal host on %s, %ux%u: passes %s\n", device->backend_name().data(), width, height, passes.c_str());
+  std::printf("host-fed hash %016llx, registry-fed hash %016llx; host vs registry: mean %.4f max %d\n",
+              static_cast<unsigned long long>(fnv1a(host_fed)), static_cast<unsigned long long>(fnv1a(registry_fed)),
+              same.mean, same.max);
+  std::printf("fog on vs off: mean |diff| %.3f of 255, max %d, %.1f%% of pixels changed; %d log lines in the host's sink\n",
+              fog.mean, fog.max, 100.0 * fog.changed, log_lines);
+  if (!out.empty() && !write_ppm(out, host_fed, width, height)) {
+    std::fprintf(stderr, "minimal host: cannot write %s\n", out.c_str());
+    return 1;
+  }
+  int rc = 0;
+  if (passes.find("airlight-resolve") == std::string::npos) {
+    std::fprintf(stderr, "minimal host: the frame has no airlight-resolve pass\n");
+    rc = 1;
+  }
+  // Null is deterministic: the two fillings must give the same bytes. A GL driver may rasterise the
+  // same inputs the same way too, but only a tolerance is promised there.
+  const bool same_ok = device_name == "null" ? host_fed == registry_fed : same.max <= 2;
+  if (!same_ok) {
+    std::fprintf(stderr, "minimal host: the host-fed frame differs from the registry-fed one\n");
+    rc = 1;
+  }
+  // The pavilion stands in fog: most pixels change when the fog is turned off.
+  if (!(fog.changed > 0.5 && fog.mean > 0.5)) {
+    std::fprintf(stderr, "minimal host: the fog is not in the frame\n");
+    rc = 1;
+  }
+#if BRUME_WITH_GL
+  if (gl::debug_error_count() != 0) {
+    std::fprintf(stderr, "minimal host: %llu KHR_debug errors\n", static_cast<unsigned long long>(gl::debug_error_count()));
+    rc = 1;
+  }
+#endif
+  if (log_lines == 0) {
+    std::fprintf(stderr, "minimal host: nothing reached the host's log sink\n");
+    rc = 1;
+  }
+  return rc;
+}
