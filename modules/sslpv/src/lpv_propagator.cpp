@@ -39,39 +39,73 @@ Result<SideTransfer> sparse_side(const Mat4& m, int side) {
   return t;
 }
 
-struct RowPointers {
-  const float* c[4];
-  const float* f0;
-  const float* f1;
-  float* d[4];
-  float* acc[4];
+// Two opposite sides of one axis share their matrices up to the sign of the band-0 <-> axis
+// entries (the mirror image of the setting), so each axis costs one pass over its two neighbours:
+// with s- the scaled source at the minus side and s+ at the plus side,
+//   dst0 += m00 (s0- + s0+) + m0a (sa- - sa+),  dsta += ma0 (s0- - s0+) + maa (sa- + sa+),
+//   dstb += mbb (sb- + sb+),                     dstc += mbb (sc- + sc+).
+struct AxisTransfer {
+  float m00, m0a, ma0, maa, mbb;
 };
 
-// One side's transfer into a row of n destination cells, the sources' pointers already offset.
-inline void side_row(const float* c0, const float* ca, const float* cb, const float* cc, const float* f0,
-                     const float* f1, float* __restrict d0, float* __restrict da, float* __restrict db,
-                     float* __restrict dc, SideTransfer t, std::size_t n) {
-  const float m00 = t.m00, m0a = t.m0a, ma0 = t.ma0, maa = t.maa, mbb = t.mbb;
-  for (std::size_t x = 0; x < n; ++x) {
-    const float s0 = c0[x] * f0[x];
-    const float sa = ca[x] * f1[x];
-    d0[x] += m00 * s0 + m0a * sa;
-    da[x] += ma0 * s0 + maa * sa;
-    db[x] += mbb * (cb[x] * f1[x]);
-    dc[x] += mbb * (cc[x] * f1[x]);
+AxisTransfer axis_of(const SideTransfer& minus) { return {minus.m00, minus.m0a, minus.ma0, minus.maa, minus.mbb}; }
+
+// One row of m destination cells: all six neighbours, each source scaled by its medium factors,
+// the destination written once (and added to the accumulation). Every pointer is already at the
+// row's first cell; the arrays are distinct (restrict parameters: GCC vectorises the loop over x
+// only when told so through parameters, not through restrict locals).
+// An AVX2 clone beside the SSE2 default on x86-64 (GCC's ifunc dispatch): 8 lanes instead of 4
+// (measured 1.6x per cell-step). AVX2 without FMA does per lane the very float operations of the
+// SSE2 and scalar code, so both clones give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define BRUME_SSLPV_ROW_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define BRUME_SSLPV_ROW_CLONES
+#endif
+
+template <bool kAccumulate>
+BRUME_SSLPV_ROW_CLONES void gather_row(const float* __restrict c0, const float* __restrict c1, const float* __restrict c2,
+                const float* __restrict c3, const float* __restrict f0, const float* __restrict f1,
+                float* __restrict d0, float* __restrict d1, float* __restrict d2, float* __restrict d3,
+                float* __restrict a0, float* __restrict a1, float* __restrict a2, float* __restrict a3,
+                std::ptrdiff_t sy, std::ptrdiff_t sz, AxisTransfer X, AxisTransfer Y, AxisTransfer Z,
+                std::ptrdiff_t m) {
+  for (std::ptrdiff_t i = 0; i < m; ++i) {
+    // Neighbour p's scaled coefficients: s0 = c0 f0, sk = ck f1 (k = 1..3).
+    const std::ptrdiff_t xm = i - 1, xp = i + 1, ym = i - sy, yp = i + sy, zm = i - sz, zp = i + sz;
+    const float xm0 = c0[xm] * f0[xm], xp0 = c0[xp] * f0[xp];
+    const float ym0 = c0[ym] * f0[ym], yp0 = c0[yp] * f0[yp];
+    const float zm0 = c0[zm] * f0[zm], zp0 = c0[zp] * f0[zp];
+    const float xm1 = f1[xm], xp1 = f1[xp], ym1 = f1[ym], yp1 = f1[yp], zm1 = f1[zm], zp1 = f1[zp];
+    // Band 1 along x is slot 3, along y slot 1, along z slot 2.
+    const float x3m = c3[xm] * xm1, x3p = c3[xp] * xp1, x1 = c1[xm] * xm1 + c1[xp] * xp1, x2 = c2[xm] * xm1 + c2[xp] * xp1;
+    const float y1m = c1[ym] * ym1, y1p = c1[yp] * yp1, y2 = c2[ym] * ym1 + c2[yp] * yp1, y3 = c3[ym] * ym1 + c3[yp] * yp1;
+    const float z2m = c2[zm] * zm1, z2p = c2[zp] * zp1, z1 = c1[zm] * zm1 + c1[zp] * zp1, z3 = c3[zm] * zm1 + c3[zp] * zp1;
+    const float r0 = (X.m00 * (xm0 + xp0) + X.m0a * (x3m - x3p)) + (Y.m00 * (ym0 + yp0) + Y.m0a * (y1m - y1p)) +
+                     (Z.m00 * (zm0 + zp0) + Z.m0a * (z2m - z2p));
+    const float r1 = (Y.ma0 * (ym0 - yp0) + Y.maa * (y1m + y1p)) + (X.mbb * x1 + Z.mbb * z1);
+    const float r2 = (Z.ma0 * (zm0 - zp0) + Z.maa * (z2m + z2p)) + (X.mbb * x2 + Y.mbb * y2);
+    const float r3 = (X.ma0 * (xm0 - xp0) + X.maa * (x3m + x3p)) + (Y.mbb * y3 + Z.mbb * z3);
+    d0[i] = r0;
+    d1[i] = r1;
+    d2[i] = r2;
+    d3[i] = r3;
+    if constexpr (kAccumulate) {
+      a0[i] += r0;
+      a1[i] += r1;
+      a2[i] += r2;
+      a3[i] += r3;
+    }
   }
 }
 
-// Adds one side's transfer from the neighbours at `off`. A is the band-1 slot along the side's
-// axis; B and C the other two.
-template <int A>
-inline void gather_side(const RowPointers& p, std::ptrdiff_t off, const SideTransfer& t, std::size_t n,
-                        std::size_t base) {
-  constexpr int B = A == 1 ? 2 : 1;
-  constexpr int C = A == 3 ? 2 : 3;
-  const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(base) + off;
-  side_row(p.c[0] + s, p.c[A] + s, p.c[B] + s, p.c[C] + s, p.f0 + s, p.f1 + s, p.d[0] + base, p.d[A] + base,
-           p.d[B] + base, p.d[C] + base, t, n);
+template <bool kAccumulate>
+void gather_row_at(const GridArrays& g, std::ptrdiff_t sy, std::ptrdiff_t sz, const AxisTransfer (&ax)[3],
+                   std::size_t base, std::size_t n) {
+  const auto b = static_cast<std::ptrdiff_t>(base);
+  gather_row<kAccumulate>(g.src[0] + b, g.src[1] + b, g.src[2] + b, g.src[3] + b, g.f0 + b, g.f1 + b, g.dst[0] + b,
+                          g.dst[1] + b, g.dst[2] + b, g.dst[3] + b, g.acc[0] + b, g.acc[1] + b, g.acc[2] + b,
+                          g.acc[3] + b, sy, sz, ax[0], ax[1], ax[2], static_cast<std::ptrdiff_t>(n));
 }
 
 }  // namespace
@@ -84,6 +118,19 @@ Result<LpvPropagator> LpvPropagator::create(LpvMedium medium, PropagationSetting
     auto t = sparse_side(ms[s], s);
     if (!t.ok()) return t.error();
     p.sides_[s] = *t;
+  }
+  // The kernel pairs each axis's two sides (mirror images): it uses the minus side's entries for
+  // both, so the plus side must equal them with the band-0 <-> axis entries negated.
+  for (int s = 0; s < kSourceSides; s += 2) {
+    const Mat4& lo = ms[s];
+    const Mat4& hi = ms[s + 1];
+    const int a = kAxisSlot[s / 2];
+    const int b = a == 1 ? 2 : 1;
+    constexpr double kTol = 1e-12;
+    if (std::fabs(lo[0][0] - hi[0][0]) > kTol || std::fabs(lo[a][a] - hi[a][a]) > kTol ||
+        std::fabs(lo[b][b] - hi[b][b]) > kTol || std::fabs(lo[0][a] + hi[0][a]) > kTol ||
+        std::fabs(lo[a][0] + hi[a][0]) > kTol)
+      return make_error(SslpvErrc::bad_grid, "LpvPropagator: sides {} and {} are not mirror images", s, s + 1);
   }
   p.settings_ = settings;
   const GridDims d = medium.dims();
@@ -114,18 +161,9 @@ void LpvPropagator::accumulate(const LpvGrid& g) {
 
 void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& t, std::size_t first,
                      std::size_t last, bool accumulate) {
-  RowPointers p{};
-  for (int k = 0; k < 4; ++k) {
-    p.c[k] = g.src[k];
-    p.d[k] = g.dst[k];
-    p.acc[k] = g.acc[k];
-  }
-  p.f0 = g.f0;
-  p.f1 = g.f1;
+  const AxisTransfer ax[3] = {axis_of(t[0]), axis_of(t[2]), axis_of(t[4])};
   const auto sy = static_cast<std::ptrdiff_t>(d.nx) + 2;
   const std::ptrdiff_t sz = sy * (static_cast<std::ptrdiff_t>(d.ny) + 2);
-  // Neighbour offsets in SourceSide order: the source at -x of the destination is at index - 1.
-  const std::ptrdiff_t off[6] = {-1, 1, -sy, sy, -sz, sz};
   const std::size_t row = d.nx, slice = std::size_t{d.nx} * d.ny;
   std::size_t cell = first;
   while (cell < last) {
@@ -133,17 +171,10 @@ void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTrans
     const std::size_t n = std::min(row - x0, last - cell);
     const std::size_t base = static_cast<std::size_t>((static_cast<std::ptrdiff_t>(z) + 1) * sz +
                                                       (static_cast<std::ptrdiff_t>(y) + 1) * sy) + x0 + 1;
-    for (int k = 0; k < 4; ++k)
-      for (std::size_t x = 0; x < n; ++x) p.d[k][base + x] = 0.0f;
-    gather_side<3>(p, off[0], t[0], n, base);
-    gather_side<3>(p, off[1], t[1], n, base);
-    gather_side<1>(p, off[2], t[2], n, base);
-    gather_side<1>(p, off[3], t[3], n, base);
-    gather_side<2>(p, off[4], t[4], n, base);
-    gather_side<2>(p, off[5], t[5], n, base);
     if (accumulate)
-      for (int k = 0; k < 4; ++k)
-        for (std::size_t x = 0; x < n; ++x) p.acc[k][base + x] += p.d[k][base + x];
+      gather_row_at<true>(g, sy, sz, ax, base, n);
+    else
+      gather_row_at<false>(g, sy, sz, ax, base, n);
     cell += n;
   }
 }
@@ -162,7 +193,10 @@ void LpvPropagator::step(const jobs::ParallelFor& pf) {
   g.f0 = medium_.band0();
   g.f1 = medium_.band1();
   const std::size_t slice = std::size_t{d.nx} * d.ny;
-  pf(d.nz, 1, [&](std::uint32_t z0, std::uint32_t z1) { propagate_cells(g, d, sides_, z0 * slice, z1 * slice, acc); });
+  // About 8192 cells a chunk: enough work to pay for a claim, and several chunks per worker so a
+  // preempted worker delays the step's end by a small chunk only.
+  const auto grain = static_cast<std::uint32_t>(std::max<std::size_t>(1, (8192 + slice - 1) / slice));
+  pf(d.nz, grain, [&](std::uint32_t z0, std::uint32_t z1) { propagate_cells(g, d, sides_, z0 * slice, z1 * slice, acc); });
   cur_ = 1 - cur_;
   ++steps_;
 }
