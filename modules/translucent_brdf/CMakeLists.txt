@@ -6,12 +6,12 @@ brume_add_library(brume_translucent_brdf
     src/brdf_sss_terms.cpp
   DEPS brume_math brume_base brume_scene)
 
-# The module's frame passes (TranslucentBrdfModule: irradiance, single, multiple, compose), GLSL and
+# The module's frame passes (TranslucentBrdfModule: irradiance, single, multiple, thickness, transmission, compose), GLSL and
 # their CPU kernels, a library of its own so the CPU core stays free of the render layer.
 if(TARGET brume_render)
   brume_add_library(brume_translucent_brdf_passes
     SOURCES src/translucent_brdf_module.cpp src/translucent_brdf_kernels.cpp src/translucent_brdf_passes.cpp
-    src/translucent_brdf_passes_graph.cpp
+    src/translucent_brdf_passes_graph.cpp src/translucent_brdf_thickness_pass.cpp
     DEPS brume_translucent_brdf brume_render brume_scene brume_ecs)
   # translucent_brdf_constants.h is included by C++ and GLSL alike.
   target_include_directories(brume_translucent_brdf_passes PUBLIC
@@ -23,8 +23,12 @@ if(TARGET brume_render)
   brume_add_shaders(brume_translucent_brdf_passes NAMESPACE brume::translucent_brdf::shaders
     HEADER brume/translucent_brdf/translucent_brdf_passes_shaders.hpp
     FILES shaders/translucent_brdf_irradiance.frag shaders/translucent_brdf_single.frag
-    shaders/translucent_brdf_multiple.frag shaders/translucent_brdf_compose.frag
+    shaders/translucent_brdf_multiple.frag shaders/translucent_brdf_transmission.frag shaders/translucent_brdf_compose.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+  # translucent-brdf-thickness draws with the core's depth-only vertex stage (its CPU twin is the core's too).
+  brume_add_shaders(brume_translucent_brdf_passes NAMESPACE brume::translucent_brdf::thickness_shaders
+    HEADER brume/translucent_brdf/translucent_brdf_thickness_shaders.hpp
+    FILES ${PROJECT_SOURCE_DIR}/engine/render/shaders/shadow_depth.vert)
 endif()
 
 # The dipole subcommand of brume-reference (the dispatcher is tools/reference).

@@ -123,3 +123,40 @@ void tbrdf_tangents(vec3 n, out vec3 t, out vec3 b) {
   t = normalize(cross(a, n));
   b = cross(n, t);
 }
+
+// The back face's world point under uv from the thickness pass's depth (front faces culled), if
+// that texel holds one: the nearest back face of a translucent mesh seen through the pixel.
+bool tbrdf_back_point(sampler2D back_depth, vec2 uv, out vec3 x) {
+  float z = texture(back_depth, uv).r;
+  x = brume_world_from_depth(uv, z);
+  return z < 1.0;
+}
+
+// The back face's outward normal rebuilt from the back depth: per axis, the neighbour whose point is
+// closer (a one-sided difference never spans a silhouette on the side it avoids), oriented away from
+// the eye; the view direction where a whole axis has no back face.
+vec3 tbrdf_back_normal(sampler2D back_depth, vec2 uv, vec3 xb) {
+  vec2 texel = 1.0 / u_viewport.xy;
+  vec3 away = normalize(xb - u_camera_pos.xyz);
+  vec3 xp, xm, yp, ym;
+  bool bxp = tbrdf_back_point(back_depth, uv + vec2(texel.x, 0.0), xp);
+  bool bxm = tbrdf_back_point(back_depth, uv - vec2(texel.x, 0.0), xm);
+  bool byp = tbrdf_back_point(back_depth, uv + vec2(0.0, texel.y), yp);
+  bool bym = tbrdf_back_point(back_depth, uv - vec2(0.0, texel.y), ym);
+  if (!(bxp || bxm) || !(byp || bym)) return away;
+  vec3 dx = bxp && (!bxm || length(xp - xb) <= length(xb - xm)) ? xp - xb : xb - xm;
+  vec3 dy = byp && (!bym || length(yp - xb) <= length(xb - ym)) ? yp - xb : xb - ym;
+  vec3 c = cross(dx, dy);
+  float len = length(c);
+  if (!(len > 0.0)) return away;
+  vec3 nb = c / len;
+  return dot(nb, away) < 0.0 ? -nb : nb;
+}
+
+// lcr_term (brdf_sss_terms.hpp) per channel: Ft(eta, cos_back) Ft(eta, cos_o) e^{-sigma_t' d} E_back / pi,
+// sigma_t' = 1 / zr.
+vec3 tbrdf_lcr(int m, float cos_o, float cos_back, float d, vec3 e_back) {
+  float eta = u_sigma_a_eta[m].w;
+  vec3 atten = exp(-d / u_zr[m].rgb);
+  return (tbrdf_fresnel_t(eta, cos_back) * tbrdf_fresnel_t(eta, cos_o) / kTbrdfPi) * atten * e_back;
+}

@@ -129,6 +129,42 @@ inline bool neighbour(const rhi::KernelBindings& b, const render::CameraBlock& c
   return glm::dot(dq, dq) <= reject * reject;
 }
 
+// tbrdf_back_point.
+inline bool back_point(const rhi::KernelBindings& b, const render::CameraBlock& cam, int slot, glm::vec2 uv, glm::vec3& x) {
+  const float z = tex(b, slot, uv).x;
+  x = world_from_depth(cam, uv, z);
+  return z < 1.0f;
+}
+
+// tbrdf_back_normal.
+inline glm::vec3 back_normal(const rhi::KernelBindings& b, const render::CameraBlock& cam, int slot, glm::vec2 uv,
+                             const glm::vec3& xb) {
+  const glm::vec2 texel(1.0f / cam.viewport.x, 1.0f / cam.viewport.y);
+  const glm::vec3 away = normalize(xb - glm::vec3(cam.camera_pos));
+  glm::vec3 xp, xm, yp, ym;
+  const bool bxp = back_point(b, cam, slot, uv + glm::vec2(texel.x, 0.0f), xp);
+  const bool bxm = back_point(b, cam, slot, uv - glm::vec2(texel.x, 0.0f), xm);
+  const bool byp = back_point(b, cam, slot, uv + glm::vec2(0.0f, texel.y), yp);
+  const bool bym = back_point(b, cam, slot, uv - glm::vec2(0.0f, texel.y), ym);
+  if (!(bxp || bxm) || !(byp || bym)) return away;
+  const glm::vec3 dx = bxp && (!bxm || glm::length(xp - xb) <= glm::length(xb - xm)) ? xp - xb : xb - xm;
+  const glm::vec3 dy = byp && (!bym || glm::length(yp - xb) <= glm::length(xb - ym)) ? yp - xb : xb - ym;
+  const glm::vec3 c = glm::cross(dx, dy);
+  const float len = glm::length(c);
+  if (!(len > 0.0f)) return away;
+  const glm::vec3 nb = c / len;
+  return glm::dot(nb, away) < 0.0f ? -nb : nb;
+}
+
+// tbrdf_lcr.
+inline glm::vec3 lcr(const TranslucentBrdfBlock& blk, int m, float cos_o, float cos_back, float d, const glm::vec3& e_back) {
+  const auto mi = static_cast<std::size_t>(m);
+  const float eta = blk.sigma_a_eta[mi].w;
+  const glm::vec3 zr(blk.zr[mi]);
+  const glm::vec3 atten(std::exp(-d / zr.x), std::exp(-d / zr.y), std::exp(-d / zr.z));
+  return (fresnel_t(eta, cos_back) * fresnel_t(eta, cos_o) / kPi) * atten * e_back;
+}
+
 inline void tangents(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
   const glm::vec3 a = std::abs(n.y) < 0.999f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
   t = normalize(glm::cross(a, n));

@@ -78,6 +78,8 @@ glm::vec3 lss_light(const rhi::KernelBindings& b, const render::CameraBlock& cam
   return gain * l_brdf * sum / static_cast<float>(samples);
 }
 
+bool view_reads_lcr(int view) { return view == BRUME_TBRDF_VIEW_TRANSMISSION || view == BRUME_TBRDF_VIEW_THICKNESS; }
+
 glm::vec3 ray(const render::CameraBlock& cam, glm::vec2 uv) {
   return world_from_depth(cam, uv, 1.0f) - glm::vec3(cam.camera_pos);
 }
@@ -209,6 +211,33 @@ rhi::CpuFragmentKernel multiple_kernel() {
   };
 }
 
+rhi::CpuFragmentKernel transmission_kernel() {
+  return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
+    const TranslucentBrdfBlock blk = block_of(b);
+    const auto cam = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
+    const Pixel px = pixel(b, blk, cam, in);
+    glm::vec3 xb;
+    if (px.m < 0 || !owned(blk, px.p) || !back_point(b, cam, BRUME_TEX_MODULE_FIRST, px.uv, xb)) {
+      out.colors[0] = {0.0f, 0.0f, 0.0f, 0.0f};
+      return;
+    }
+    const glm::vec3 n = normalize(glm::vec3(px.n4));
+    const glm::vec3 eye(cam.camera_pos);
+    const float cos_o = glm::dot(n, normalize(eye - px.p));
+    const float d = std::max(glm::dot(xb - px.p, normalize(px.p - eye)), 0.0f);
+    const glm::vec3 nb = back_normal(b, cam, BRUME_TEX_MODULE_FIRST, px.uv, xb);
+    glm::vec3 sum(0.0f);
+    const auto shadow = shadow_of(b);
+    for_each_light(b, in, [&](const render::LightRecord& light) {
+      glm::vec3 l;
+      const glm::vec3 e = light_irradiance(blk, light, xb, nb, l, shadow);
+      const float cos_back = glm::dot(nb, l);
+      if (cos_back > 0.0f) sum += lcr(blk, px.m, cos_o, cos_back, d, e);
+    });
+    out.colors[0] = {sum.x, sum.y, sum.z, d};
+  };
+}
+
 rhi::CpuFragmentKernel compose_kernel() {
   return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
     const TranslucentBrdfBlock blk = block_of(b);
@@ -222,13 +251,20 @@ rhi::CpuFragmentKernel compose_kernel() {
     }
     const glm::vec3 lss(tex(b, BRUME_TEX_MODULE_FIRST + 1, uv));
     const glm::vec3 lsm(tex(b, BRUME_TEX_MODULE_FIRST + 2, uv));
+    const glm::vec4 lcr4 = blk.lambda.z > 0.0f || view_reads_lcr(blk.info.z) ? tex(b, BRUME_TEX_MODULE_FIRST + 3, uv)
+                                                                            : glm::vec4(0.0f);
     glm::vec3 c;
     const int view = blk.info.z;
     if (view == BRUME_TBRDF_VIEW_PHONG) c = glm::vec3(core);
     else if (view == BRUME_TBRDF_VIEW_SINGLE) c = lss;
     else if (view == BRUME_TBRDF_VIEW_MULTIPLE) c = lsm;
     else if (view == BRUME_TBRDF_VIEW_IRRADIANCE) c = glm::vec3(tex(b, BRUME_TEX_MODULE_FIRST, uv)) / kPi;
-    else c = blk.lambda.x * glm::vec3(core) + blk.lambda.y * (blk.lambda_sm.x * lss + blk.lambda_sm.y * lsm);
+    else if (view == BRUME_TBRDF_VIEW_TRANSMISSION) c = glm::vec3(lcr4);
+    else if (view == BRUME_TBRDF_VIEW_THICKNESS) c = glm::vec3(lcr4.w * static_cast<float>(BRUME_TBRDF_THICKNESS_VIEW_PER_M));
+    else {
+      c = blk.lambda.x * glm::vec3(core) + blk.lambda.y * (blk.lambda_sm.x * lss + blk.lambda_sm.y * lsm);
+      if (blk.lambda.z > 0.0f) c += blk.lambda.z * glm::vec3(lcr4);
+    }
     out.colors[0] = {c.x, c.y, c.z, core.w};
   };
 }

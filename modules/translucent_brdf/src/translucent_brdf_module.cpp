@@ -13,6 +13,7 @@
 #include "brume/translucent_brdf/translucent_presets.hpp"
 #include "translucent_brdf_kernels.hpp"
 #include "translucent_brdf_passes_graph.hpp"
+#include "translucent_brdf_thickness_pass.hpp"
 
 namespace brume::translucent_brdf {
 namespace {
@@ -20,6 +21,7 @@ namespace {
 constexpr std::string_view kSamples = "translucent-brdf.samples";
 constexpr std::string_view kLambda1 = "translucent-brdf.lambda1";
 constexpr std::string_view kLambda2 = "translucent-brdf.lambda2";
+constexpr std::string_view kLambda3 = "translucent-brdf.lambda3";
 constexpr std::string_view kLambdaS = "translucent-brdf.lambda_s";
 constexpr std::string_view kLambdaM = "translucent-brdf.lambda_m";
 constexpr std::string_view kView = "translucent-brdf.debug_view";
@@ -28,7 +30,8 @@ constexpr std::string_view kNaiveRadius = "translucent-brdf.naive_radius_px";
 constexpr std::string_view kPreset = "translucent-brdf.preset";
 constexpr std::string_view kScenePreset = "scene";
 
-constexpr std::array<std::string_view, 5> kViewNames{"full", "phong", "single", "multiple", "irradiance"};
+constexpr std::array<std::string_view, 7> kViewNames{"full",       "phong", "single",   "multiple",
+                                                    "irradiance", "lcr",   "thickness"};
 constexpr std::array<std::string_view, 2> kGatherNames{"importance", "naive"};
 // The lambda weights' range on the panel: 0 switches a term off, 4 quadruples it.
 constexpr double kMaxLambda = 4.0;
@@ -43,13 +46,15 @@ struct PassSource {
 
 struct TranslucentBrdfModule::Gpu {
   rhi::Device* device = nullptr;
-  render::FullscreenPipeline irradiance, single, multiple, compose;
+  render::FullscreenPipeline irradiance, single, multiple, transmission, compose;
+  ThicknessPipeline thickness;
   rhi::SamplerHandle shadow_compare;
 
   ~Gpu() {
     if (device == nullptr) return;
-    for (render::FullscreenPipeline* p : {&irradiance, &single, &multiple, &compose})
+    for (render::FullscreenPipeline* p : {&irradiance, &single, &multiple, &transmission, &compose})
       render::destroy_fullscreen_pipeline(*device, *p);
+    destroy_thickness_pipeline(*device, thickness);
     (void)device->destroy(shadow_compare);
   }
 };
@@ -69,15 +74,22 @@ Status TranslucentBrdfModule::init(render::ModuleContext& ctx) {
        single_kernel()},
       {"translucent-brdf-multiple",
        {shaders::translucent_brdf_multiple_frag, shaders::translucent_brdf_multiple_frag_files}, multiple_kernel()},
+      {"translucent-brdf-transmission",
+       {shaders::translucent_brdf_transmission_frag, shaders::translucent_brdf_transmission_frag_files},
+       transmission_kernel()},
       {"translucent-brdf-compose", {shaders::translucent_brdf_compose_frag, shaders::translucent_brdf_compose_frag_files},
        compose_kernel()},
   };
-  render::FullscreenPipeline* targets[] = {&gpu->irradiance, &gpu->single, &gpu->multiple, &gpu->compose};
-  for (std::size_t i = 0; i < 4; ++i) {
+  render::FullscreenPipeline* targets[] = {&gpu->irradiance, &gpu->single, &gpu->multiple, &gpu->transmission,
+                                           &gpu->compose};
+  for (std::size_t i = 0; i < 5; ++i) {
     auto p = render::create_fullscreen_pipeline(ctx.device, sources[i].name, sources[i].fragment, sources[i].kernel);
     if (!p) return p.error().with_context(fmt::format("translucent-brdf pass '{}'", sources[i].name));
     *targets[i] = *p;
   }
+  auto thickness = create_thickness_pipeline(ctx.device);
+  if (!thickness) return thickness.error().with_context("translucent-brdf pass 'translucent-brdf-thickness'");
+  gpu->thickness = *thickness;
   // The core's shadow lookup (shadow_common.glsl) wants the maps with a comparison sampler.
   auto compare = ctx.device.create_sampler(
       {.name = "translucent-brdf-shadow-compare", .compare = true, .compare_op = rhi::CompareOp::less_equal});
@@ -164,9 +176,23 @@ Status TranslucentBrdfModule::add_passes(graph::FrameGraph& graph, const render:
                                   .inputs = {*irradiance}, .output_name = "translucent-brdf-lsm"},
                                  shared, compare);
   BRUME_TRY(multiple);
+  // Lcr's passes only when the frame uses it; compose then binds the irradiance in Lcr's slot, unread.
+  graph::TextureHandle lcr = *irradiance;
+  const bool wants_lcr = w.lambda3 > 0.0 || settings_.view == DebugView::transmission ||
+                         settings_.view == DebugView::thickness;
+  if (wants_lcr) {
+    auto back = add_thickness_pass(graph, view, ctx, gpu_->thickness);
+    BRUME_TRY(back);
+    auto transmission = add_graph_pass(graph, view, ctx,
+                                       {.name = "translucent-brdf-transmission", .pipeline = gpu_->transmission.pipeline,
+                                        .inputs = {*back}, .lights = true, .output_name = "translucent-brdf-lcr"},
+                                       shared, compare);
+    BRUME_TRY(transmission);
+    lcr = *transmission;
+  }
   auto composed = add_graph_pass(graph, view, ctx,
                                  {.name = "translucent-brdf-compose", .pipeline = gpu_->compose.pipeline,
-                                  .inputs = {*irradiance, *single, *multiple}, .scene_color = true,
+                                  .inputs = {*irradiance, *single, *multiple, lcr}, .scene_color = true,
                                   .output_name = "translucent-brdf-scene-color"},
                                  shared, compare);
   BRUME_TRY(composed);
@@ -196,9 +222,12 @@ std::vector<render::ParameterInfo> TranslucentBrdfModule::parameter_infos() cons
        "dipole gather samples per colour channel (importance gather; also Lss's neighbourhood)"},
       {std::string(kLambda1), Kind::number, 0, kMaxLambda, {}, "Eq. 4 weight of the Phong terms (the core's lighting)"},
       {std::string(kLambda2), Kind::number, 0, kMaxLambda, {}, "Eq. 4 weight of the subsurface terms"},
+      {std::string(kLambda3), Kind::number, 0, kMaxLambda, {},
+       "Eq. 4 weight of the compensational transmission Lcr (light from behind through the thickness); 0 drops its passes"},
       {std::string(kLambdaS), Kind::number, 0, kMaxLambda, {}, "weight of single scattering Lss within the subsurface term"},
       {std::string(kLambdaM), Kind::number, 0, kMaxLambda, {}, "weight of multiple scattering Lsm within the subsurface term"},
-      {std::string(kView), Kind::choice, 0, 0, views, "full: Eq. 4; or one term alone on the module's pixels"},
+      {std::string(kView), Kind::choice, 0, 0, views,
+       "full: Eq. 4; or one term alone on the module's pixels (lcr: Lcr; thickness: d, white at 1 cm)"},
       {std::string(kGather), Kind::choice, 0, 0, gathers,
        "importance: samples drawn by Rd(r); naive: every pixel of a square neighbourhood (reference, slow)"},
       {std::string(kNaiveRadius), Kind::integer, 1, BRUME_TBRDF_MAX_NAIVE_RADIUS_PX, {},
@@ -213,6 +242,7 @@ std::string TranslucentBrdfModule::parameter_value(std::string_view name) const 
   if (name == kSamples) return std::to_string(settings_.samples);
   if (name == kLambda1) return render::format_number_parameter(w.lambda1);
   if (name == kLambda2) return render::format_number_parameter(w.lambda2);
+  if (name == kLambda3) return render::format_number_parameter(w.lambda3);
   if (name == kLambdaS) return render::format_number_parameter(w.lambda_s);
   if (name == kLambdaM) return render::format_number_parameter(w.lambda_m);
   if (name == kView) return std::string(kViewNames[static_cast<std::size_t>(settings_.view)]);
@@ -247,6 +277,7 @@ Status TranslucentBrdfModule::set_parameter(std::string_view name, std::string_v
     BRUME_TRY(x);
     if (name == kLambda1) s.weights.lambda1 = *x;
     else if (name == kLambda2) s.weights.lambda2 = *x;
+    else if (name == kLambda3) s.weights.lambda3 = *x;
     else if (name == kLambdaS) s.weights.lambda_s = *x;
     else s.weights.lambda_m = *x;
   }

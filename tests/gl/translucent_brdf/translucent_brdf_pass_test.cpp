@@ -72,3 +72,56 @@ TEST_CASE("translucent-brdf on GL matches the null device pixel by pixel", "[gl]
     }
   }
 }
+
+TEST_CASE("translucent-brdf's Lcr on GL matches the null device pixel by pixel on the back-lit slab", "[gl]") {
+  // The slab of translucent_brdf_module_test_frame.hpp, 2 cm thick, lit from behind (and with the
+  // card's shadow on half its back face): the thickness pass's back depth (both rasterisers draw
+  // the same back faces, depth32f), the back normal rebuilt from it, the Fresnel factors and
+  // e^{-sigma_t' d} in each driver's float; the thickness view, Lcr and the composed frame.
+  // Worst 1e-2 relative (or 1% of the view's peak); mean 1e-3. With the card the two devices'
+  // shadow maps are rasterised differently along the card's edge: there under 2% of the values
+  // beyond 1e-2.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  auto null = rhi::create_null_device({.jobs = &jobs});
+  for (const bool card : {false, true}) {
+    const scene::SceneData scene = test::tbrdf_slab_scene(0.02, card);
+    test::TbrdfFrame gl_frame(**gl, jobs, scene, test::kTbrdfSlabEye, glm::dvec3(0.0));
+    test::TbrdfFrame null_frame(*null, jobs, scene, test::kTbrdfSlabEye, glm::dvec3(0.0));
+    for (const DebugView v : {DebugView::thickness, DebugView::transmission, DebugView::full}) {
+      DYNAMIC_SECTION((card ? "card" : "open") << ", view " << static_cast<int>(v)) {
+        for (test::TbrdfFrame* f : {&gl_frame, &null_frame}) {
+          translucent_brdf::TranslucentBrdfSettings s = f->module().settings();
+          s.view = v;
+          REQUIRE(f->module().set_settings(s).ok());
+        }
+        const std::vector<float> a = gl_frame.render();
+        const std::vector<float> b = null_frame.render();
+        REQUIRE(a.size() == b.size());
+        double peak = 0.0;
+        for (float x : b) peak = std::max(peak, static_cast<double>(x));
+        REQUIRE(peak > 0.0);
+        double worst = 0.0, sum = 0.0;
+        std::size_t n = 0, over = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          if (i % 4 == 3) continue;
+          REQUIRE(std::isfinite(a[i]));
+          const double e = std::abs(static_cast<double>(a[i]) - b[i]) / std::max(static_cast<double>(b[i]), 0.01 * peak);
+          sum += e;
+          ++n;
+          over += e > 1e-2 ? 1 : 0;
+          worst = std::max(worst, e);
+        }
+        INFO("worst " << worst << ", mean " << sum / static_cast<double>(n) << ", " << over << " of " << n << " beyond 1e-2");
+        if (card)
+          CHECK(static_cast<double>(over) < 0.02 * static_cast<double>(n));
+        else
+          CHECK(worst < 1e-2);
+        CHECK(sum / static_cast<double>(n) < 1e-3);
+        WARN("slab GL vs null, worst " << worst << ", mean " << sum / static_cast<double>(n) << ", " << over << " of " << n
+                                       << " beyond 1e-2");
+      }
+    }
+  }
+}

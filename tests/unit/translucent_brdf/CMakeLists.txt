@@ -8,7 +8,7 @@ brume_add_test_suite(brume_translucent_brdf_tests
 # TranslucentBrdfModule's passes on the null device (the CPU kernels through the whole frame).
 if(TARGET brume_translucent_brdf_passes)
   brume_add_test_suite(brume_translucent_brdf_module_tests
-    SOURCES translucent_brdf_module_test.cpp
+    SOURCES translucent_brdf_module_test.cpp translucent_brdf_transmission_test.cpp
     DEPS brume_translucent_brdf_passes brume_render brume_rhi_null brume_scene brume_jobs)
 endif()
 

@@ -224,7 +224,7 @@ TEST_CASE("No translucent-brdf pass in a frame without a translucent surface", "
     (void)f.render();
     CHECK(count(f.pass_names()) == 0);
   }
-  SECTION("translucent floor: the four passes, in order") {
+  SECTION("translucent floor: the six passes, in order") {
     test::TbrdfFrame f(*device, jobs, test::TbrdfLight::overhead_sun, true);
     (void)f.render();
     const auto names = f.pass_names();
@@ -232,7 +232,8 @@ TEST_CASE("No translucent-brdf pass in a frame without a translucent surface", "
     for (const auto& n : names)
       if (n.rfind("translucent-brdf-", 0) == 0) ours.push_back(n);
     CHECK(ours == std::vector<std::string>{"translucent-brdf-irradiance", "translucent-brdf-single",
-                                           "translucent-brdf-multiple", "translucent-brdf-compose"});
+                                           "translucent-brdf-multiple", "translucent-brdf-thickness",
+                                           "translucent-brdf-transmission", "translucent-brdf-compose"});
   }
 }
 

@@ -102,6 +102,74 @@ inline scene::SceneData tbrdf_floor_scene(TbrdfLight light, bool translucent = t
   return s;
 }
 
+// A closed box (24 vertices, counter-clockwise seen from outside) of half extents h centred at c.
+inline scene::Primitive tbrdf_box(glm::vec3 c, glm::vec3 h, int material) {
+  scene::Primitive p;
+  const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < 3; ++a)
+    for (const float sign : {1.0f, -1.0f}) {
+      const glm::vec3 n = sign * axes[a];
+      const glm::vec3 u = axes[(a + 1) % 3] * (sign * h[(a + 1) % 3]);
+      const glm::vec3 v = axes[(a + 2) % 3] * h[(a + 2) % 3];  // u x v along n
+      const glm::vec3 f = c + n * h[a];
+      const auto base = static_cast<std::uint32_t>(p.positions.size());
+      for (const glm::vec3 q : {f - u - v, f + u - v, f + u + v, f - u + v}) {
+        p.positions.push_back(q);
+        p.normals.push_back(n);
+      }
+      for (const std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) p.indices.push_back(base + i);
+    }
+  p.material = material;
+  return p;
+}
+
+// The Lcr frame: a translucent slab of the floor's medium, kTbrdfSlabHalf x kTbrdfSlabHalf x `thickness`
+// metres centred at the origin with its faces on z = +-thickness/2, seen from kTbrdfSlabEye on +z, lit
+// from behind by one directional light travelling along +z (irradiance kTbrdfSlabSun on a plane facing it).
+// `card`: an opaque card behind the slab (z = -0.3 m) over x > 0, whose shadow (a 512^2 map) falls
+// on the back face's x > 0 half.
+inline constexpr double kTbrdfSlabHalf = 0.6;
+inline constexpr glm::dvec3 kTbrdfSlabEye{0.0, 0.0, 1.5};
+inline constexpr glm::dvec3 kTbrdfSlabSun{2.0, 1.5, 1.0};
+inline scene::SceneData tbrdf_slab_scene(double thickness, bool card = false) {
+  scene::SceneData s;
+  scene::Material m;
+  m.name = "slab";
+  m.base_color_factor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  m.translucent = tbrdf_floor_medium();
+  s.materials.push_back(m);
+  const auto h = static_cast<float>(kTbrdfSlabHalf);
+  s.meshes.push_back({"slab", {tbrdf_box({0, 0, 0}, {h, h, static_cast<float>(thickness / 2)}, 0)}});
+  scene::Node slab;
+  slab.name = "slab";
+  slab.mesh = 0;
+  s.nodes.push_back(slab);
+  if (card) {
+    scene::Material cm;
+    cm.name = "card";
+    cm.base_color_factor = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
+    s.materials.push_back(cm);
+    s.meshes.push_back({"card", {tbrdf_box({0.5f, 0, -0.3f}, {0.5f, 1.0f, 0.01f}, 1)}});
+    scene::Node cn;
+    cn.name = "card";
+    cn.mesh = 1;
+    s.nodes.push_back(cn);
+  }
+  scene::Node ln;
+  ln.name = "light";
+  ln.light = 0;
+  s.lights.push_back({"sun", scene::DirectionalLight{glm::vec3(kTbrdfSlabSun), 0.0f, {card, 512}}});
+  // -Z (the travel direction) turned onto +Z.
+  ln.local.rotation = glm::angleAxis(3.14159265359f, glm::vec3(0, 1, 0));
+  s.nodes.push_back(ln);
+  s.cameras.push_back(scene::Camera{});
+  scene::Node cam;
+  cam.name = "camera";
+  cam.camera = 0;
+  s.nodes.push_back(cam);
+  return s;
+}
+
 class TbrdfFrame {
  public:
   static constexpr glm::dvec3 kEye{0.0, 1.2, 0.0};
@@ -109,7 +177,12 @@ class TbrdfFrame {
 
   TbrdfFrame(rhi::Device& device, jobs::JobSystem& jobs, TbrdfLight light, bool translucent = true,
              std::uint32_t width = kTbrdfW, std::uint32_t height = kTbrdfH)
-      : device_(device), scene_(tbrdf_floor_scene(light, translucent)), width_(width), height_(height) {
+      : TbrdfFrame(device, jobs, tbrdf_floor_scene(light, translucent), kEye, kTarget, width, height) {}
+
+  // Any scene with a camera node named "camera", seen from `eye` towards `target`.
+  TbrdfFrame(rhi::Device& device, jobs::JobSystem& jobs, scene::SceneData scene, glm::dvec3 eye, glm::dvec3 target,
+             std::uint32_t width = kTbrdfW, std::uint32_t height = kTbrdfH)
+      : device_(device), scene_(std::move(scene)), width_(width), height_(height), eye_(eye) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());
@@ -121,8 +194,8 @@ class TbrdfFrame {
     module_ = module.get();
     REQUIRE(renderer_->add_module(std::move(module)).ok());
     auto& tr = registry_.get<scene::Transform>(inst_.camera);
-    tr.translation_m = glm::vec3(kEye);
-    tr.rotation = glm::quat(scene::look_at_rotation(kEye, kTarget));
+    tr.translation_m = glm::vec3(eye);
+    tr.rotation = glm::quat(scene::look_at_rotation(eye, target));
   }
 
   translucent_brdf::TranslucentBrdfModule& module() { return *module_; }
@@ -165,13 +238,13 @@ class TbrdfFrame {
   [[nodiscard]] glm::dvec3 ray_dir(double sx, double sy) const {
     const glm::dmat4 inv(view_.camera.inv_view_proj);
     const glm::dvec4 far = inv * glm::dvec4(sx / width_ * 2.0 - 1.0, sy / height_ * 2.0 - 1.0, 1.0, 1.0);
-    return glm::normalize(glm::dvec3(far) / far.w - kEye);
+    return glm::normalize(glm::dvec3(far) / far.w - eye_);
   }
   // Where that ray meets the floor plane (y = 0), if it does within the floor.
   [[nodiscard]] std::optional<glm::dvec3> floor_hit(double sx, double sy) const {
     const glm::dvec3 d = ray_dir(sx, sy);
     if (d.y >= 0.0) return std::nullopt;
-    const glm::dvec3 hit = kEye + d * (-kEye.y / d.y);
+    const glm::dvec3 hit = eye_ + d * (-eye_.y / d.y);
     if (std::abs(hit.x) >= kTbrdfFloorHalf || std::abs(hit.z) >= kTbrdfFloorHalf) return std::nullopt;
     return hit;
   }
@@ -188,6 +261,7 @@ class TbrdfFrame {
   rhi::Device& device_;
   scene::SceneData scene_;
   std::uint32_t width_, height_;
+  glm::dvec3 eye_;
   render::GpuScene gpu_;
   ecs::Registry registry_;
   render::SceneInstance inst_;

@@ -1,11 +1,14 @@
 // TranslucentBrdfModule: Wang et al.'s BRDF-based subsurface scattering of translucent surfaces in the frame.
 //
-// Stage::surfaces, after the core's scene-lighting, four deferred passes over the G-buffer's
+// Stage::surfaces, after the core's scene-lighting, deferred passes over the G-buffer's
 // translucent pixels (surface id 2 + i, material i of GpuScene::translucent_materials()):
-//   translucent-brdf-irradiance  E_t, the light transmitted into the medium (every frame light, shadowed, + sky)
-//   translucent-brdf-single      Lss (Eq. 7/9) from the Phong result, gathered over the dipole samples
-//   translucent-brdf-multiple    Lsm, the dipole over image-space neighbours of E_t (importance or naive)
-//   translucent-brdf-compose     SceneColor <- lambda1 SceneColor + lambda2 (lambda_s Lss + lambda_m Lsm)
+//   translucent-brdf-irradiance   E_t, the light transmitted into the medium (every frame light, shadowed, + sky)
+//   translucent-brdf-single       Lss (Eq. 7/9) from the Phong result, gathered over the dipole samples
+//   translucent-brdf-multiple     Lsm, the dipole over image-space neighbours of E_t (importance or naive)
+//   translucent-brdf-thickness    the translucent meshes' back faces (front faces culled) in a depth target
+//   translucent-brdf-transmission Lcr (lcr_term) from the lights behind, through the thickness d
+//   translucent-brdf-compose      SceneColor <- lambda1 SceneColor + lambda2 (lambda_s Lss + lambda_m Lsm) + lambda3 Lcr
+// (thickness and transmission only while lambda3 > 0 or a view shows them)
 // on the pixels it owns: translucent and not inside any LpvVolume box (those are SSLPV's). A frame
 // without a draw of a translucent primitive gets no pass. The null device runs each pass as its
 // CPU kernel (bit-identical for every thread count); GL runs the GLSL (shaders/).
@@ -29,6 +32,8 @@ enum class DebugView : int {
   single = BRUME_TBRDF_VIEW_SINGLE,
   multiple = BRUME_TBRDF_VIEW_MULTIPLE,
   irradiance = BRUME_TBRDF_VIEW_IRRADIANCE,
+  transmission = BRUME_TBRDF_VIEW_TRANSMISSION,  // Lcr
+  thickness = BRUME_TBRDF_VIEW_THICKNESS,        // d in cm (BRUME_TBRDF_THICKNESS_VIEW_PER_M)
 };
 
 struct TranslucentBrdfSettings {
@@ -42,8 +47,8 @@ struct TranslucentBrdfSettings {
   std::string preset;
 };
 
-// Parameters (render::ParameterSet), prefixed "translucent-brdf.": samples, lambda1, lambda2,
-// lambda_s, lambda_m, debug_view (full|phong|single|multiple|irradiance), gather (importance|naive),
+// Parameters (render::ParameterSet), prefixed "translucent-brdf.": samples, lambda1, lambda2, lambda3,
+// lambda_s, lambda_m, debug_view (full|phong|single|multiple|irradiance|lcr|thickness), gather (importance|naive),
 // naive_radius_px, preset (scene|<preset name>).
 class TranslucentBrdfModule final : public render::RenderModule, public render::ParameterSet {
  public:
