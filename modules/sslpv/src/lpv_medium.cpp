@@ -60,4 +60,20 @@ Result<LpvMedium> LpvMedium::heterogeneous(GridDims d, std::span<const double> s
   return m;
 }
 
+Status LpvMedium::remove_outside(std::span<const std::uint8_t> occupancy) {
+  const GridDims d = dims();
+  if (occupancy.size() != d.cells())
+    return make_error(SslpvErrc::bad_medium, "LpvMedium::remove_outside: occupancy has {} values, the grid has {} cells",
+                      occupancy.size(), d.cells());
+  std::size_t i = 0;
+  for (std::uint32_t z = 0; z < d.nz; ++z)
+    for (std::uint32_t y = 0; y < d.ny; ++y)
+      for (std::uint32_t x = 0; x < d.nx; ++x, ++i)
+        if (occupancy[i] == 0) {
+          band0_.at(0, x, y, z) = 0.0f;
+          band0_.at(1, x, y, z) = 0.0f;
+        }
+  return {};
+}
+
 }  // namespace brume::sslpv

@@ -7,6 +7,7 @@
 // factor: (1 - s) + s g^0 = 1.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,14 @@ class LpvMedium {
   [[nodiscard]] static Result<LpvMedium> heterogeneous(GridDims d, std::span<const double> sigma_t,
                                                        std::span<const double> sigma_s_prime,
                                                        std::span<const double> g, double cell_size);
+
+  // The over-dissipation fix (Borlum et al. 2011, Fig. 8: their grid keeps propagating the light
+  // that has left the object, which spreads through the empty cells and is lost to it): a cell
+  // outside the object (occupancy 0) keeps what it receives for the step that brought it, so the
+  // accumulation holds the light on its way out through the surface, but passes none of it on.
+  // occupancy: one entry per interior cell, x fastest then y then z, nonzero inside. All-inside
+  // leaves the medium unchanged.
+  [[nodiscard]] Status remove_outside(std::span<const std::uint8_t> occupancy);
 
   [[nodiscard]] GridDims dims() const { return band0_.dims(); }
   // Padded like LpvGrid (coefficient slot 0: band 0, slot 1: band 1).
