@@ -90,6 +90,57 @@ Result<LowDensityWeights> low_density_weights(double D, double albedo, double g,
   return w;
 }
 
+std::size_t low_density_orders(double D, const LowDensitySettings& s) {
+  auto q = poisson_weights(D, s.max_order);
+  if (!q.ok() || D == 0.0) return 0;
+  const double any = -std::expm1(-D);
+  double tail = any;
+  std::size_t orders = 0;
+  for (std::size_t i = 1; i <= s.max_order && tail > s.tail_tolerance * any; ++i) {
+    tail -= (*q)[i];
+    orders = i;
+  }
+  return orders;
+}
+
+Result<std::vector<double>> convolved_cube(const ViewingCube& cube, double g, const glm::dvec3& travel, std::size_t orders,
+                                           int subcells) {
+  if (!(g > -1.0 && g < 1.0)) return make_error(code(CloudsErrc::invalid_settings), "low density: g: {} (must be in (-1, 1))", g);
+  const double len = glm::length(travel);
+  if (!std::isfinite(len) || std::abs(len - 1.0) > 1e-6)
+    return make_error(code(CloudsErrc::invalid_settings), "low density: travel: length {} (must be a unit vector)", len);
+  if (subcells < 1 || subcells > 64)
+    return make_error(code(CloudsErrc::invalid_settings), "low density: subcells: {} (must be in 1..64)", subcells);
+  // The subcells of hg_bin_integrals once (cosine to travel, solid angle times the bin's
+  // radiance), then each order is one pass of phase evaluations over them.
+  std::vector<double> mu, weight;
+  mu.reserve(kDirectionBins * static_cast<std::size_t>(subcells * subcells));
+  weight.reserve(mu.capacity());
+  const auto& bins = direction_bins();
+  for (std::size_t j = 0; j < kDirectionBins; ++j) {
+    const DirectionBin& b = bins[j];
+    const double s0 = equal_angle_boundary(b.s), s1 = equal_angle_boundary(b.s + 1);
+    const double t0 = equal_angle_boundary(b.t), t1 = equal_angle_boundary(b.t + 1);
+    for (int v = 0; v < subcells; ++v) {
+      const double c0 = t0 + (t1 - t0) * v / subcells, c1 = t0 + (t1 - t0) * (v + 1) / subcells;
+      for (int u = 0; u < subcells; ++u) {
+        const double a0 = s0 + (s1 - s0) * u / subcells, a1 = s0 + (s1 - s0) * (u + 1) / subcells;
+        const glm::dvec3 w = glm::normalize(cube_face_point(b.face, 0.5 * (a0 + a1), 0.5 * (c0 + c1)));
+        mu.push_back(std::clamp(glm::dot(w, travel), -1.0, 1.0));
+        weight.push_back(cube_face_solid_angle(a0, a1, c0, c1) * cube.radiance[j]);
+      }
+    }
+  }
+  std::vector<double> c(orders, 0.0);
+  for (std::size_t i = 1; i <= orders; ++i) {
+    const double gi = std::pow(g, static_cast<double>(i));
+    double sum = 0.0;
+    for (std::size_t k = 0; k < mu.size(); ++k) sum += weight[k] * hg_phase(gi, mu[k]);
+    c[i - 1] = sum;
+  }
+  return c;
+}
+
 double apply_weights(const LowDensityWeights& w, const ViewingCube& cube) {
   double sum = 0.0;
   for (std::size_t j = 0; j < kDirectionBins; ++j) sum += w.bin[j] * cube.radiance[j];

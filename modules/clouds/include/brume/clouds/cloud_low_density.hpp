@@ -77,4 +77,16 @@ struct LowDensityWeights {
 // sum_j w.bin[j] cube.radiance[j].
 [[nodiscard]] double apply_weights(const LowDensityWeights& w, const ViewingCube& cube);
 
+// The number of scattering orders low_density_weights sums for optical depth D (the same tail
+// rule; 0 for D = 0). D finite and >= 0 (not checked: the callers' D is a sum of kappa dt).
+[[nodiscard]] std::size_t low_density_orders(double optical_depth, const LowDensitySettings& s = {});
+
+// The cube convolved with each order's phase: C_i = sum_j L_j int_{bin j} p_{g^i}(w' . travel) dw'
+// for i = 1..orders (element i - 1). The gather interpolates these over pixels (they change slowly
+// with the segment's centre and the view direction) and weights them per pixel:
+//   apply_weights(low_density_weights(D, a, g, travel), cube) = sum_i q_i a^i C_i.
+// Same argument checks as low_density_weights for g, travel and subcells.
+[[nodiscard]] Result<std::vector<double>> convolved_cube(const ViewingCube& cube, double g, const glm::dvec3& travel,
+                                                         std::size_t orders, int subcells);
+
 }  // namespace brume::clouds
