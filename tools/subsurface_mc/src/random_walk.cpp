@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace brume::subsurface_mc {
 namespace {
@@ -68,6 +69,56 @@ Status check_photons(std::uint64_t photons, std::uint32_t max_events, const char
   return {};
 }
 
+Status check_tally(std::uint32_t threads, double exit_cone_cos, const char* where) {
+  if (threads == 0 || threads > 256)
+    return make_error(SubsurfaceMcErrc::bad_walk, "{}: threads = {} is not in [1, 256]", where, threads);
+  if (!(exit_cone_cos > 0.0 && exit_cone_cos < 1.0))
+    return make_error(SubsurfaceMcErrc::bad_walk, "{}: exit_cone_cos = {} is not in (0, 1)", where, exit_cone_cos);
+  return {};
+}
+
+// Walks photons [0, photons) on `threads` threads, each a contiguous range into its own Tally,
+// then sums the tallies (integer counts: the sum does not depend on the split).
+template <class Tally, class PerPhoton>
+Tally run_photons(std::uint64_t photons, std::uint32_t threads, const Tally& zero, PerPhoton per_photon) {
+  std::vector<Tally> parts(threads, zero);
+  auto range = [&](std::uint32_t t) {
+    const std::uint64_t lo = photons * t / threads, hi = photons * (t + 1) / threads;
+    for (std::uint64_t i = lo; i < hi; ++i) per_photon(i, parts[t]);
+  };
+  std::vector<std::thread> pool;
+  for (std::uint32_t t = 1; t < threads; ++t) pool.emplace_back(range, t);
+  range(0);
+  for (std::thread& th : pool) th.join();
+  Tally sum = zero;
+  for (const Tally& p : parts) sum += p;
+  return sum;
+}
+
+// cos of the outside exit angle of a photon leaving along d through a wall of outward normal n.
+double exit_cos(double cos_inside, double eta) {
+  return std::sqrt(std::max(0.0, 1.0 - eta * eta * (1.0 - cos_inside * cos_inside)));
+}
+
+struct Counts {
+  std::uint64_t reflected = 0, single = 0, absorbed = 0, lost = 0, specular = 0, cone = 0, cone_single = 0;
+  std::vector<std::uint64_t> bins, bins_single, bins_cone, bins_cone_single;
+  Counts& operator+=(const Counts& o) {
+    reflected += o.reflected, single += o.single, absorbed += o.absorbed, lost += o.lost, specular += o.specular;
+    cone += o.cone, cone_single += o.cone_single;
+    for (std::size_t b = 0; b < bins.size(); ++b) {
+      bins[b] += o.bins[b], bins_single[b] += o.bins_single[b];
+      bins_cone[b] += o.bins_cone[b], bins_cone_single[b] += o.bins_cone_single[b];
+    }
+    return *this;
+  }
+};
+Counts zero_counts(std::uint32_t bins) {
+  Counts c;
+  c.bins.assign(bins, 0), c.bins_single.assign(bins, 0), c.bins_cone.assign(bins, 0), c.bins_cone_single.assign(bins, 0);
+  return c;
+}
+
 enum class Fate { reflected, absorbed, lost };
 
 // One photon inside the medium from `p` along `d` until it leaves through the boundary, is
@@ -120,39 +171,47 @@ Result<SlabResult> walk_slab(const Medium& m, const SlabSettings& s) {
   if (!(std::isfinite(s.r_max) && s.r_max > 0.0) || s.r_bins == 0)
     return make_error(SubsurfaceMcErrc::bad_walk, "walk_slab: r_max = {} and r_bins = {} must be finite, > 0", s.r_max,
                       s.r_bins);
-  std::uint64_t reflected = 0, single = 0, absorbed = 0, lost = 0;
-  std::vector<std::uint64_t> bins(s.r_bins, 0);
+  BRUME_TRY(check_tally(s.threads, s.exit_cone_cos, "walk_slab"));
   const double bin_w = s.r_max / s.r_bins;
   auto boundary = [](Vec p, Vec d) { return d.z > 0.0 ? -p.z / d.z : INFINITY; };
   auto normal = [](Vec) { return Vec{0, 0, 1}; };
-  for (std::uint64_t i = 0; i < s.photons; ++i) {
+  const Counts c = run_photons(s.photons, s.threads, zero_counts(s.r_bins), [&](std::uint64_t i, Counts& t) {
     Rng rng(s.seed, i);
     Vec p{0, 0, 0}, d{0, 0, -1};
     std::uint32_t k = 0;
     switch (walk(m, s.max_events, rng, p, d, k, boundary, normal)) {
       case Fate::reflected: {
-        ++reflected;
-        if (k == 1) ++single;
+        ++t.reflected;
+        if (k == 1) ++t.single;
+        if (exit_cos(d.z, m.eta) >= s.exit_cone_cos) {
+          ++t.cone;
+          if (k == 1) ++t.cone_single;
+        }
         const double r = std::hypot(p.x, p.y);
         const auto b = static_cast<std::size_t>(r / bin_w);
-        if (b < bins.size()) ++bins[b];
+        if (b < t.bins.size()) ++t.bins[b];
         break;
       }
-      case Fate::absorbed: ++absorbed; break;
-      case Fate::lost: ++lost; break;
+      case Fate::absorbed: ++t.absorbed; break;
+      case Fate::lost: ++t.lost; break;
     }
-  }
+  });
   const auto n = static_cast<double>(s.photons);
   SlabResult out;
-  out.reflectance = static_cast<double>(reflected) / n;
-  out.reflectance_single = static_cast<double>(single) / n;
-  out.absorbed = static_cast<double>(absorbed) / n;
-  out.lost = static_cast<double>(lost) / n;
+  out.reflectance = static_cast<double>(c.reflected) / n;
+  out.reflectance_single = static_cast<double>(c.single) / n;
+  out.absorbed = static_cast<double>(c.absorbed) / n;
+  out.lost = static_cast<double>(c.lost) / n;
   out.reflectance_std_error = std::sqrt(out.reflectance * (1.0 - out.reflectance) / n);
+  const double cone_share = 1.0 - s.exit_cone_cos * s.exit_cone_cos;
+  const double pc = static_cast<double>(c.cone) / n;
+  out.reflectance_cone = pc / cone_share;
+  out.reflectance_cone_single = static_cast<double>(c.cone_single) / n / cone_share;
+  out.reflectance_cone_std_error = std::sqrt(pc * (1.0 - pc) / n) / cone_share;
   for (std::uint32_t b = 0; b < s.r_bins; ++b) {
     const double r0 = b * bin_w, r1 = (b + 1) * bin_w;
     out.r_mid.push_back(0.5 * (r0 + r1));
-    out.rd_r.push_back(static_cast<double>(bins[b]) / n / (kPi * (r1 * r1 - r0 * r0)));
+    out.rd_r.push_back(static_cast<double>(c.bins[b]) / n / (kPi * (r1 * r1 - r0 * r0)));
   }
   return out;
 }
@@ -163,15 +222,14 @@ Result<SphereResult> walk_sphere(const Medium& m, const SphereSettings& s) {
   if (!(std::isfinite(s.radius) && s.radius > 0.0) || s.theta_bins == 0)
     return make_error(SubsurfaceMcErrc::bad_walk, "walk_sphere: radius = {} and theta_bins = {} must be finite, > 0",
                       s.radius, s.theta_bins);
+  BRUME_TRY(check_tally(s.threads, s.exit_cone_cos, "walk_sphere"));
   const double big_r = s.radius;
-  std::uint64_t specular = 0, out_count = 0, absorbed = 0, lost = 0;
-  std::vector<std::uint64_t> bins(s.theta_bins, 0);
   auto boundary = [big_r](Vec p, Vec d) {
     const double b = dot(p, d), c = dot(p, p) - big_r * big_r;
     return -b + std::sqrt(std::max(0.0, b * b - c));
   };
   auto normal = [big_r](Vec p) { return (1.0 / big_r) * p; };
-  for (std::uint64_t i = 0; i < s.photons; ++i) {
+  const Counts c = run_photons(s.photons, s.threads, zero_counts(s.theta_bins), [&](std::uint64_t i, Counts& t) {
     Rng rng(s.seed, i);
     const double rr = big_r * std::sqrt(rng.uniform()), phi = 2.0 * kPi * rng.uniform();
     Vec p{rr * std::cos(phi), rr * std::sin(phi), 0.0};
@@ -179,37 +237,49 @@ Result<SphereResult> walk_sphere(const Medium& m, const SphereSettings& s) {
     const Vec n = normal(p);
     const double cos_i = n.z;  // the light travels along -z
     if (rng.uniform() < fresnel(cos_i, 1.0, m.eta)) {
-      ++specular;
-      continue;
+      ++t.specular;
+      return;
     }
     const double cos_t = std::sqrt(std::max(0.0, 1.0 - (1.0 - cos_i * cos_i) / (m.eta * m.eta)));
     Vec d = (1.0 / m.eta) * Vec{0, 0, -1} + (cos_i / m.eta - cos_t) * n;
     std::uint32_t k = 0;
     switch (walk(m, s.max_events, rng, p, d, k, boundary, normal)) {
       case Fate::reflected: {
-        ++out_count;
+        ++t.reflected;
         const double theta = std::acos(std::clamp(p.z / std::sqrt(dot(p, p)), -1.0, 1.0));
-        const auto b = std::min<std::size_t>(bins.size() - 1, static_cast<std::size_t>(theta / kPi * s.theta_bins));
-        ++bins[b];
+        const auto b = std::min<std::size_t>(t.bins.size() - 1, static_cast<std::size_t>(theta / kPi * s.theta_bins));
+        ++t.bins[b];
+        if (k == 1) ++t.bins_single[b];
+        if (exit_cos(dot(d, normal(p)), m.eta) >= s.exit_cone_cos) {
+          ++t.bins_cone[b];
+          if (k == 1) ++t.bins_cone_single[b];
+        }
         break;
       }
-      case Fate::absorbed: ++absorbed; break;
-      case Fate::lost: ++lost; break;
+      case Fate::absorbed: ++t.absorbed; break;
+      case Fate::lost: ++t.lost; break;
     }
-  }
+  });
   const auto n = static_cast<double>(s.photons);
   SphereResult out;
-  out.specular = static_cast<double>(specular) / n;
-  out.transmitted_out = static_cast<double>(out_count) / n;
-  out.absorbed = static_cast<double>(absorbed) / n;
-  out.lost = static_cast<double>(lost) / n;
+  out.specular = static_cast<double>(c.specular) / n;
+  out.transmitted_out = static_cast<double>(c.reflected) / n;
+  out.absorbed = static_cast<double>(c.absorbed) / n;
+  out.lost = static_cast<double>(c.lost) / n;
   // Incident flux through the projected disc: pi R^2 per unit irradiance.
   const double incident = kPi * big_r * big_r;
+  const double cone_share = 1.0 - s.exit_cone_cos * s.exit_cone_cos;
   for (std::uint32_t b = 0; b < s.theta_bins; ++b) {
     const double t0 = kPi * b / s.theta_bins, t1 = kPi * (b + 1) / s.theta_bins;
     out.theta_mid.push_back(0.5 * (t0 + t1));
-    const double area = 2.0 * kPi * big_r * big_r * (std::cos(t0) - std::cos(t1));
-    out.exitance.push_back(static_cast<double>(bins[b]) / n * incident / area);
+    const double scale = incident / (2.0 * kPi * big_r * big_r * (std::cos(t0) - std::cos(t1)));
+    const double p = static_cast<double>(c.bins[b]) / n, pc = static_cast<double>(c.bins_cone[b]) / n;
+    out.exitance.push_back(p * scale);
+    out.exitance_single.push_back(static_cast<double>(c.bins_single[b]) / n * scale);
+    out.exitance_std_error.push_back(std::sqrt(p * (1.0 - p) / n) * scale);
+    out.exitance_cone.push_back(pc * scale / cone_share);
+    out.exitance_cone_single.push_back(static_cast<double>(c.bins_cone_single[b]) / n * scale / cone_share);
+    out.exitance_cone_std_error.push_back(std::sqrt(pc * (1.0 - pc) / n) * scale / cone_share);
   }
   return out;
 }

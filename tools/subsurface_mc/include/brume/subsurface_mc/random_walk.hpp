@@ -3,8 +3,9 @@
 // of relative index eta (Fresnel reflection and refraction, total internal reflection). Neutral
 // of any technique: the translucent-BRDF and SSLPV modules both compare against it.
 //
-// Deterministic: photon i draws from its own counter-based stream (seed, i), and tallies are
-// summed photon by photon in index order, so results are bit-identical across runs.
+// Deterministic: photon i draws from its own counter-based stream (seed, i), and every tally is an
+// integer count, so results are bit-identical across runs and for any number of threads (each
+// thread walks a contiguous range of photon indices; the counts are summed).
 // Lengths are in the unit of 1/sigma.
 #pragma once
 
@@ -36,6 +37,9 @@ struct SlabSettings {
   double r_max = 10.0;           // radial histogram of exit points out to r_max ...
   std::uint32_t r_bins = 50;     // ... in equal-width annuli
   std::uint32_t max_events = 1000000;  // a photon still inside after this many scatterings is counted as lost
+  std::uint32_t threads = 1;           // 1..256
+  // Radiance tally: exits whose direction is within acos(exit_cone_cos) of the outward normal.
+  double exit_cone_cos = 0.70710678118654752;  // (0, 1); 45 degrees
 };
 
 struct SlabResult {
@@ -46,6 +50,12 @@ struct SlabResult {
   double reflectance_std_error = 0.0;  // standard error of `reflectance` (per-photon variance / sqrt(N))
   std::vector<double> rd_r;         // Rd(r) per annulus: flux fraction / annulus area (1/length^2)
   std::vector<double> r_mid;        // annulus midpoints
+  // pi times the mean radiance of the exits inside the cone, per unit entering flux: the exits
+  // there over the cone's share of a Lambertian exit, sin^2 of its half-angle. Equals
+  // `reflectance` when the exit is Lambertian; what a camera near the normal sees, times pi.
+  double reflectance_cone = 0.0;
+  double reflectance_cone_single = 0.0;
+  double reflectance_cone_std_error = 0.0;
 };
 [[nodiscard]] Result<SlabResult> walk_slab(const Medium& m, const SlabSettings& s);
 
@@ -60,6 +70,8 @@ struct SphereSettings {
   double radius = 1.0;
   std::uint32_t theta_bins = 18;
   std::uint32_t max_events = 1000000;
+  std::uint32_t threads = 1;                   // 1..256
+  double exit_cone_cos = 0.70710678118654752;  // the radiance tally's cone, as SlabSettings
 };
 
 struct SphereResult {
@@ -69,6 +81,13 @@ struct SphereResult {
   double lost = 0.0;
   std::vector<double> theta_mid;   // bin centres (radians)
   std::vector<double> exitance;    // exiting flux per area / incident irradiance, per theta bin
+  std::vector<double> exitance_single;     // ... of the photons that scattered exactly once
+  std::vector<double> exitance_std_error;  // one standard error of `exitance` (binomial count)
+  // pi times the mean radiance of the exits within the cone about the normal, per bin and unit
+  // incident irradiance (as SlabResult::reflectance_cone): equals `exitance` for a Lambertian exit.
+  std::vector<double> exitance_cone;
+  std::vector<double> exitance_cone_single;
+  std::vector<double> exitance_cone_std_error;
 };
 [[nodiscard]] Result<SphereResult> walk_sphere(const Medium& m, const SphereSettings& s);
 
