@@ -10,12 +10,17 @@
 // px whose error is no larger. Both are then timed over the whole 640x360 floor; counters:
 // error, half_width_px (naive), lsm_gpu_ms (translucent-brdf-multiple's timer query).
 // translucent_brdf/gl/passes/WxH: each pass's GPU ms at the default settings.
+// translucent_brdf/gl/triangles/N/640x360: a marble torus of N triangles (the paper's Table 2
+// counts); each pass's GPU ms, and the growth of G-buffer + module cost from N = 2886 against the
+// paper's fps growth (62 fps at 2886 triangles, 45 at 871414), when 2886 ran first in the process.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/quaternion.hpp>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +33,7 @@
 #include "brume/render/scene_instance.hpp"
 #include "brume/scene/camera_path.hpp"
 #include "brume/scene/lpv_volume.hpp"
+#include "brume/scene/mesh_ops.hpp"
 #include "brume/translucent_brdf/translucent_brdf_module.hpp"
 #include "gl_bench_device.hpp"
 
@@ -88,6 +94,10 @@ struct TbrdfGlWorld {
   std::string error;
 
   void init(std::uint32_t w, std::uint32_t h) {
+    init(w, h, floor_scene(), {0.0, 1.2, 0.0}, {0.0, 0.0, -1.0});
+  }
+
+  void init(std::uint32_t w, std::uint32_t h, scene::SceneData world, glm::dvec3 eye, glm::dvec3 target) {
     width = w;
     height = h;
     auto d = bench::create_gl_bench_device();
@@ -97,7 +107,7 @@ struct TbrdfGlWorld {
     }
     gl = std::move(d).value();
     jobs = std::make_unique<jobs::JobSystem>(jobs::JobSystemDesc{.worker_threads = 1});
-    scene = floor_scene();
+    scene = std::move(world);
     if (auto s = gpu.upload(*gl.device, scene); !s) error = s.error().message;
     auto inst_r = render::spawn_scene(scene, registry);
     if (!inst_r) {
@@ -115,8 +125,8 @@ struct TbrdfGlWorld {
     module = m.get();
     if (auto s = renderer->add_module(std::move(m)); !s) error = s.error().message;
     auto& tr = registry.get<scene::Transform>(inst.camera);
-    tr.translation_m = glm::vec3(0.0f, 1.2f, 0.0f);
-    tr.rotation = glm::quat(scene::look_at_rotation({0.0, 1.2, 0.0}, {0.0, 0.0, -1.0}));
+    tr.translation_m = glm::vec3(eye);
+    tr.rotation = glm::quat(scene::look_at_rotation(eye, target));
   }
 
   void render_once() {
@@ -283,9 +293,146 @@ void run_passes(benchmark::State& state, std::uint32_t w_px, std::uint32_t h_px)
 void BM_passes_640(benchmark::State& state) { run_passes(state, 640, 360); }
 void BM_passes_1280(benchmark::State& state) { run_passes(state, 1280, 720); }
 
+// Stand-ins for the paper's Table 2 models (Dinosaur 2886, Sphere 19800, Bunny 69451, Dragon 871414
+// triangles): a bumpy torus of `minor` x `major` quads, 2 minor major triangles, of the same size on
+// screen and the same material at every count, so that only the triangle count changes. Marble,
+// 3 cm across, seen from 11 cm under a lamp.
+scene::SceneData torus_scene(int minor, int major) {
+  scene::SceneData s;
+  scene::Material m;
+  m.name = "torus";
+  m.base_color_factor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  m.roughness_factor = 0.4f;
+  m.metallic_factor = 0.0f;
+  scene::TranslucentMaterial t;
+  t.sigma_s_reduced_per_m = {2190.0f, 2620.0f, 3000.0f};  // Jensen et al. 2001 marble, 1/mm -> 1/m
+  t.sigma_a_per_m = {2.1f, 4.1f, 7.1f};
+  t.ior = 1.5f;
+  m.translucent = t;
+  s.materials.push_back(m);
+  scene::Primitive p;
+  constexpr float kTwoPi = 6.2831853f, kMajorR = 0.03f, kMinorR = 0.011f;
+  for (int j = 0; j < major; ++j)
+    for (int i = 0; i < minor; ++i) {
+      const float u = kTwoPi * static_cast<float>(j) / static_cast<float>(major);
+      const float v = kTwoPi * static_cast<float>(i) / static_cast<float>(minor);
+      // Bumps that every count resolves (7 x 3 periods): the silhouette is the same at 2.9K and 871K.
+      const float r = kMinorR * (1.0f + 0.15f * std::sin(7.0f * u) * std::sin(3.0f * v));
+      const float ring = kMajorR + r * std::cos(v);
+      p.positions.emplace_back(ring * std::cos(u), r * std::sin(v), ring * std::sin(u));
+    }
+  const auto vertex = [&](int j, int i) {
+    return static_cast<std::uint32_t>((j % major) * minor + (i % minor));
+  };
+  for (int j = 0; j < major; ++j)
+    for (int i = 0; i < minor; ++i) {
+      const std::uint32_t a = vertex(j, i), b = vertex(j + 1, i), c = vertex(j + 1, i + 1), d = vertex(j, i + 1);
+      p.indices.insert(p.indices.end(), {a, c, b, a, d, c});
+    }
+  scene::compute_normals(p);
+  p.material = 0;
+  s.meshes.push_back({"torus", {p}});
+  scene::Node n;
+  n.name = "torus";
+  n.mesh = 0;
+  s.nodes.push_back(n);
+  s.lights.push_back({"lamp", scene::PointLight{glm::vec3(0.004f), 0.0f, {}}});
+  scene::Node ln;
+  ln.name = "lamp";
+  ln.light = 0;
+  ln.local.translation_m = glm::vec3(0.04f, 0.08f, 0.06f);
+  s.nodes.push_back(ln);
+  s.cameras.push_back(scene::Camera{0.9f, 0.005f, 10.0f, 0.0f});
+  scene::Node cam;
+  cam.name = "camera";
+  cam.camera = 0;
+  s.nodes.push_back(cam);
+  s.sky = scene::Sky{{0.02f, 0.02f, 0.025f}, {0.01f, 0.01f, 0.012f}};
+  return s;
+}
+
+struct TriangleCase {
+  int paper_triangles;
+  int minor, major;  // 2 minor major within 0.1% of paper_triangles
+  double paper_fps;  // Table 2, GTX 465
+};
+
+constexpr TriangleCase kTriangleCases[] = {
+    {2886, 19, 76, 62.0}, {19800, 60, 165, 55.0}, {69451, 97, 358, 50.0}, {871414, 399, 1092, 45.0}};
+
+// Per frame, summed over the measured frames: the G-buffer and every translucent-brdf pass.
+struct TriangleCost {
+  double gbuffer_ms = 0.0;
+  double module_ms = 0.0;
+};
+std::optional<TriangleCost> g_triangles_baseline;  // the 2886-triangle case of this process
+
+void run_triangles(benchmark::State& state, const TriangleCase& tc) {
+  // One world per case for the process, as world_640: the benchmark calls this once per trial.
+  static std::map<int, std::unique_ptr<TbrdfGlWorld>> worlds;
+  auto& slot = worlds[tc.paper_triangles];
+  if (!slot) {
+    slot = std::make_unique<TbrdfGlWorld>();
+    slot->init(640, 360, torus_scene(tc.minor, tc.major), {0.0, 0.075, 0.08}, {0.0, 0.0, 0.0});
+  }
+  TbrdfGlWorld* w = slot.get();
+  if (w->gl.ctx) w->gl.ctx->make_current();
+  if (!w->error.empty()) {
+    state.SkipWithError(w->error.c_str());
+    return;
+  }
+  for (int i = 0; i < 3; ++i) w->render_once();
+  std::map<std::string, double> pass_ms;
+  TriangleCost cost;
+  int n = 0;
+  for (auto _ : state) {
+    w->render_once();
+    const graph::FrameTimings* t = w->renderer->timings(w->renderer->graph().frame() - 2);
+    if (t == nullptr) continue;
+    std::map<std::string, double> frame;
+    for (const auto& p : t->passes)
+      if (p.gpu_ms) frame[p.name] += *p.gpu_ms;
+    if (!frame.contains("scene-gbuffer") || !frame.contains("translucent-brdf-multiple")) continue;
+    for (const auto& [name, ms] : frame) {
+      pass_ms[name] += ms;
+      if (name == "scene-gbuffer") cost.gbuffer_ms += ms;
+      if (name.rfind("translucent-brdf-", 0) == 0) cost.module_ms += ms;
+    }
+    ++n;
+  }
+  if (!w->error.empty()) state.SkipWithError(w->error.c_str());
+  const std::size_t triangles = w->scene.meshes[0].primitives[0].triangle_count();
+  state.counters["triangles"] = static_cast<double>(triangles);
+  if (n == 0) return;
+  for (const auto& [name, ms] : pass_ms) state.counters[name + "_gpu_ms"] = ms / n;
+  cost.gbuffer_ms /= n;
+  cost.module_ms /= n;
+  state.counters["gbuffer+module_gpu_ms"] = cost.gbuffer_ms + cost.module_ms;
+  if (tc.paper_triangles == kTriangleCases[0].paper_triangles) g_triangles_baseline = cost;
+  if (g_triangles_baseline && tc.paper_triangles != kTriangleCases[0].paper_triangles) {
+    // Growth of a frame's cost from the smallest model: ours over the passes that see triangles or
+    // pixels of the module, the paper's from its whole-frame fps (1/fps).
+    const double ours = (cost.gbuffer_ms + cost.module_ms) / (g_triangles_baseline->gbuffer_ms + g_triangles_baseline->module_ms);
+    const double paper = kTriangleCases[0].paper_fps / tc.paper_fps;
+    state.counters["growth_vs_2886"] = ours;
+    state.counters["gbuffer_growth_vs_2886"] = cost.gbuffer_ms / g_triangles_baseline->gbuffer_ms;
+    state.counters["module_growth_vs_2886"] = cost.module_ms / g_triangles_baseline->module_ms;
+    state.counters["paper_growth_vs_2886"] = paper;
+    state.counters["growth_over_paper"] = ours / paper;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_importance)->Name("translucent_brdf/gl/importance/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_naive)->Name("translucent_brdf/gl/naive/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_passes_640)->Name("translucent_brdf/gl/passes/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_passes_1280)->Name("translucent_brdf/gl/passes/1280x720")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(run_triangles, 2886, kTriangleCases[0])
+    ->Name("translucent_brdf/gl/triangles/2886/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
+BENCHMARK_CAPTURE(run_triangles, 19800, kTriangleCases[1])
+    ->Name("translucent_brdf/gl/triangles/19800/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
+BENCHMARK_CAPTURE(run_triangles, 69451, kTriangleCases[2])
+    ->Name("translucent_brdf/gl/triangles/69451/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
+BENCHMARK_CAPTURE(run_triangles, 871414, kTriangleCases[3])
+    ->Name("translucent_brdf/gl/triangles/871414/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
