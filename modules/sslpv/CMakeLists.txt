@@ -20,3 +20,9 @@ if(TARGET brume_render)
     shaders/sslpv_inject.comp shaders/sslpv_propagate.comp shaders/sslpv_resolve.comp shaders/sslpv_render.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 endif()
+
+# brume-sslpv-fig8: the over-dissipation table and pictures (docs/sslpv/fig8*), without and with
+# LpvMedium::remove_outside.
+if(TARGET brume_figure_kit)
+  brume_add_executable(brume-sslpv-fig8 SOURCES tools/sslpv_fig8_main.cpp DEPS brume_sslpv brume_figure_kit)
+endif()
