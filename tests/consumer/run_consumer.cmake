@@ -35,8 +35,8 @@ message(STATUS "minimal host (null) said: ${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "minimal host on null exited with ${rc}")
 endif()
-# On GL the host makes its own headless EGL context; without one it exits 77, which fails in CI
-# (CI has llvmpipe) and is reported elsewhere.
+# On GL the host makes its own headless EGL context; without one it exits 77: skipped here, a
+# failure under CI=true, as for the GL suites (CI has llvmpipe).
 execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90
   --out ${WORK_DIR}/minimal_host/frame_gl.ppm RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "minimal host (gl) said: ${out}${err}")

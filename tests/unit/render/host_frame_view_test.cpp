@@ -1,7 +1,6 @@
 // A host that fills the FrameView from its own entity store (sandbox/minimal_host's HostWorld) gets
-// the FrameView extract gives from a Brume registry of the same scene, column by column, and so the
-// same frame byte for byte on the null device: the columns' meaning and row order are the whole
-// contract between the two paths.
+// the rows extract gives from a Brume registry of the same scene (in the host's own entity order),
+// and the same frame byte for byte on the null device.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -14,6 +13,7 @@
 
 #include "brume/scene/cathedral.hpp"
 #include "brume/scene/pavilion.hpp"
+#include "host_frame_paths.hpp"
 #include "host_world.hpp"
 
 using namespace brume;
@@ -79,42 +79,9 @@ void require_same_columns(const render::FrameView& a, const render::FrameView& b
   CHECK(a.medium.medium.g == b.medium.medium.g);
 }
 
-struct BothPaths {
-  scene::SceneData scene;
-  std::unique_ptr<rhi::Device> device;
-  render::GpuScene gpu;
-  ecs::Registry registry;
-  render::SceneInstance inst;
-  std::unique_ptr<render::Renderer> renderer;
-
-  BothPaths(jobs::JobSystem& jobs, scene::SceneData s) : scene(std::move(s)) {
-    device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
-    REQUIRE(gpu.upload(*device, scene).ok());
-    auto i = render::spawn_scene(scene, registry);
-    REQUIRE(i.ok());
-    inst = *i;
-    auto r = render::Renderer::create(*device, jobs, gpu, {.width = kW, .height = kH, .max_shadow_resolution = 64});
-    REQUIRE(r.ok());
-    renderer = std::move(*r);
-    REQUIRE(renderer
-                ->add_module(std::make_unique<airlight::AirlightModule>(airlight::AirlightModuleDesc{
-                    .h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3}))
-                .ok());
-  }
-
-  std::vector<std::uint8_t> render(const ecs::Registry& reg, const render::FrameView& view) {
-    const Status st = renderer->render(reg, view);
-    INFO((st.ok() ? std::string() : st.error().message));
-    REQUIRE(st.ok());
-    auto px = renderer->read_output_rgba8();
-    REQUIRE(px.ok());
-    return *px;
-  }
-};
-
 }  // namespace
 
-TEST_CASE("a host-filled FrameView equals the registry's column by column and gives the same bytes on null", "[null]") {
+TEST_CASE("a host-filled FrameView holds the registry's rows in its own order and gives the same bytes on null", "[null]") {
   struct Case {
     const char* name;
     scene::SceneData scene;
@@ -123,7 +90,8 @@ TEST_CASE("a host-filled FrameView equals the registry's column by column and gi
   for (Case& c : std::vector<Case>{{"pavilion", scene::build_pavilion(1)}, {"cathedral", scene::build_cathedral(1)}}) {
     INFO(c.name);
     jobs::JobSystem jobs({.worker_threads = 1});
-    BothPaths p(jobs, std::move(c.scene));
+    auto device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
+    test::HostFramePaths p(*device, jobs, std::move(c.scene), kW, kH);
     REQUIRE(render::update_world_transforms(p.registry).ok());
     render::FrameView from_registry;
     REQUIRE(render::extract_frame(p.registry, {p.inst.camera, kW, kH, 0, 0.0}, from_registry).ok());
