@@ -5,3 +5,8 @@ if(TARGET brume_subsurface_mc)
     SOURCES random_walk_tallies_test.cpp
     DEPS brume_subsurface_mc)
 endif()
+if(TARGET brume_subsurface_compare)
+  brume_add_test_suite(brume_subsurface_compare_tests
+    SOURCES slab_case_test.cpp
+    DEPS brume_subsurface_compare)
+endif()
