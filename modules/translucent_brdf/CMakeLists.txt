@@ -63,8 +63,10 @@ endif()
 brume_add_executable(brume-translucent-random-walk-report SOURCES tools/random_walk_report_main.cpp
   DEPS brume_translucent_brdf brume_subsurface_mc)
 
-# brume-translucent-brdf-figures OUT_DIR: the docs/translucent_brdf/spheres_*.png pictures (GL, headless).
-if(TARGET brume_translucent_brdf_passes AND TARGET brume_rhi_gl)
+# brume-translucent-brdf-figures OUT_DIR: the docs/translucent_brdf/*.png contact sheets (GL, headless),
+# the translucent scene beside SSLPV's.
+if(TARGET brume_translucent_brdf_passes AND TARGET brume_rhi_gl AND TARGET brume_sslpv_passes)
   brume_add_executable(brume-translucent-brdf-figures SOURCES tools/translucent_brdf_passes_figures_main.cpp
-    DEPS brume_translucent_brdf_passes brume_render brume_rhi_gl brume_scene brume_jobs brume_figure_kit)
+    tools/figure_frame.cpp
+    DEPS brume_translucent_brdf_passes brume_sslpv_passes brume_render brume_rhi_gl brume_scene brume_jobs brume_figure_kit)
 endif()
