@@ -16,8 +16,16 @@ brume_add_library(brume_light_volumes_passes
 brume_add_shaders(brume_light_volumes_passes NAMESPACE brume::light_volumes::shaders
   HEADER brume/light_volumes/light_volumes_shaders.hpp
   FILES shaders/light_volume_block.glsl shaders/light_volume.vert shaders/light_volume.frag
-    shaders/light_volumes_compose.frag
+    shaders/light_volumes_compose.frag shaders/light_volume_march.frag
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/modules/airlight/shaders)
+
+# The ray march's sample count that matches the light volumes' error on the cathedral (GL, headless):
+# docs/light_volumes/matched_samples.json is its output.
+if(TARGET brume_rhi_gl)
+  brume_add_executable(brume-light-volumes-match SOURCES tools/light_volumes_match_main.cpp
+    DEPS brume_light_volumes_passes brume_airlight_passes brume_render brume_rhi_gl brume_scene brume_jobs
+      nlohmann_json::nlohmann_json)
+endif()
 
 # The light-volume subcommand of brume-reference (the dispatcher is tools/reference).
 add_library(brume_light_volumes_reference STATIC tools/light_volume_reference.cpp)

@@ -16,6 +16,8 @@ layout(std140, binding = BRUME_UBO_PASS) uniform LightVolumeBlock {
   vec4 u_eye_face;            // the eye: xy texel units, z window depth; w 1 = in front of the face
   ivec4 u_grid;               // x r, y step, z nodes per side (0: the face's eye term), w 1 = orthographic
   ivec4 u_tile;               // xy first texel of the face, z layer, w vertices
+  mat4 u_face_view_proj;      // the face's world -> clip space (the ray march's visibility)
+  vec4 u_march;               // ray march: x samples per face draw, y the longest ray in the face (m)
 };
 
 int lv_node_texel(int i) { return min(i * u_grid.y, u_grid.x - 1); }

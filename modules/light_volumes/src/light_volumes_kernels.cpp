@@ -65,6 +65,24 @@ glm::vec3 inscatter_f(const LightVolumeKernelTable& table, const LightVolumeDraw
   return (grey ? f.x * glm::vec3(blk.intensity) : f) * glm::vec3(blk.albedo);
 }
 
+// lv_lit() of light_volume_march.frag: face_lit(face, p, ShadowReading::kMesh) in float.
+bool march_lit(const LightVolumeDrawBlock& blk, const rhi::KernelImage& map, glm::vec3 p) {
+  const glm::vec4 c = blk.view_proj * glm::vec4(p, 1.0f);
+  const bool ortho = blk.grid.w != 0;
+  if (!ortho && !(c.w > 0.0f)) return false;
+  const auto r = static_cast<float>(blk.grid.x);
+  const float z = c.z / c.w * 0.5f + 0.5f;
+  if (ortho && z < 0.0f) return false;
+  const float u = (c.x / c.w * 0.5f + 0.5f) * r - 0.5f, v = (c.y / c.w * 0.5f + 0.5f) * r - 0.5f;
+  if (!(u >= 0.0f && u <= r - 1.0f && v >= 0.0f && v <= r - 1.0f)) return false;
+  const int i = static_cast<int>(std::min(std::floor(u), r - 2.0f)), j = static_cast<int>(std::min(std::floor(v), r - 2.0f));
+  const float fu = u - static_cast<float>(i), fv = v - static_cast<float>(j);
+  const auto at = [&](int x, int y) { return rhi::texel_fetch(map, blk.tile.x + x, blk.tile.y + y, blk.tile.z)[0]; };
+  const float d00 = at(i, j), d10 = at(i + 1, j), d01 = at(i, j + 1), d11 = at(i + 1, j + 1);
+  const float surface = fu >= fv ? d00 + fu * (d10 - d00) + fv * (d11 - d10) : d00 + fv * (d01 - d00) + fu * (d11 - d01);
+  return z <= surface;
+}
+
 }  // namespace
 
 rhi::CpuVertexKernel light_volume_vertex_kernel() {
@@ -141,6 +159,65 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
       if (cone_term) la -= inscatter_f(*table, blk, eye, dir, lo);
     }
     if ((in.front_facing || eye_term) && !cone_term) la = -la;
+    out.colors[0] = {la.x, la.y, la.z, 0.0f};
+  };
+}
+
+rhi::CpuFragmentKernel light_volume_march_kernel() {
+  return [](const rhi::KernelBindings& b, const rhi::FragmentInput& in, rhi::FragmentOutput& out) {
+    const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
+    const auto blk = b.uniform<LightVolumeDrawBlock>(BRUME_UBO_PASS);
+    const auto px = static_cast<std::int32_t>(in.x), py = static_cast<std::int32_t>(in.y);
+    const float u = in.x / camera.viewport.x, v = in.y / camera.viewport.y;
+    const glm::vec3 eye(camera.camera_pos);
+    const glm::vec3 dir = glm::normalize(world_from_depth(camera.inv_view_proj, u, v, 1.0f) - eye);
+    float t = blk.march.y;
+    if (rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_NORMAL), px, py)[3] > 0.5f) {
+      const float depth = rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_DEPTH), px, py)[0];
+      t = std::min(t, glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye));
+    }
+    float lo = 0.0f, hi = blk.march.y;
+    bool lit = true;
+    if (blk.cone.w >= -1.0f) lit = spot_cone_interval(eye, dir, glm::vec3(blk.light), glm::vec3(blk.cone), blk.cone.w, lo, hi);
+    if (blk.slab.y > 0.0f) {
+      const float df = glm::dot(dir, glm::vec3(blk.forward));
+      lit = df > 0.0f;
+      lo = blk.slab.x / df;
+      hi = blk.slab.y / df;
+    }
+    const float end = std::min(t, hi);
+    const bool grey = blk.albedo.w > 0.5f;
+    const int channels = grey ? 1 : 3;
+    const bool directional = blk.light.w > 0.5f;
+    const int n = static_cast<int>(blk.march.x);
+    const glm::vec3 light(blk.light);
+    glm::vec3 sum(0.0f);
+    if (lit && end > lo) {
+      const rhi::KernelImage& map = b.texture(BRUME_TEX_MODULE_FIRST + 1);
+      const float dx = (end - lo) / static_cast<float>(n), g = blk.kt.w;
+      for (int k = 0; k < n; ++k) {
+        const float x = lo + (static_cast<float>(k) + 0.5f) * dx;
+        const glm::vec3 p = eye + x * dir;
+        if (!march_lit(blk, map, p)) continue;
+        float mu = 0.0f, path = 0.0f, w = 1.0f;
+        if (directional) {
+          const float s = glm::dot(p - glm::vec3(blk.entry), light);
+          if (s < 0.0f) continue;
+          mu = -glm::dot(dir, light);
+          path = s + x;
+        } else {
+          const glm::vec3 lp = p - light;
+          const float d = glm::length(lp);
+          mu = -glm::dot(lp, dir) / d;
+          path = d + x;
+          w = 1.0f / (d * d);
+        }
+        const float phase = hg(g, mu);
+        for (int c = 0; c < channels; ++c) sum[c] += blk.kt[c] * phase * w * std::exp(-blk.kt[c] * path);
+      }
+      sum *= dx;
+    }
+    const glm::vec3 la = (grey ? sum.x * glm::vec3(blk.intensity) : sum * glm::vec3(blk.intensity)) * glm::vec3(blk.albedo);
     out.colors[0] = {la.x, la.y, la.z, 0.0f};
   };
 }

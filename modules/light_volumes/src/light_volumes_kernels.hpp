@@ -1,4 +1,4 @@
-// The CPU twins of light_volume.vert, light_volume.frag and light_volumes_compose.frag, for the null device.
+// The CPU twins of light_volume.vert, light_volume.frag, light_volume_march.frag and light_volumes_compose.frag, for the null device.
 //
 // They read the bindings the shaders read (camera block, LightVolumeDrawBlock, the shadow-map depth
 // array, the G-buffer) and do the shaders' float arithmetic; F comes from airlight_tabulated over
@@ -20,6 +20,8 @@ struct LightVolumeKernelTable {
 
 [[nodiscard]] rhi::CpuVertexKernel light_volume_vertex_kernel();
 [[nodiscard]] rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightVolumeKernelTable> table);
+// light_volume_march.frag: the midpoint-rule march of one face over the pixel's ray (full screen).
+[[nodiscard]] rhi::CpuFragmentKernel light_volume_march_kernel();
 [[nodiscard]] rhi::CpuFragmentKernel light_volumes_compose_kernel();
 
 }  // namespace brume::light_volumes

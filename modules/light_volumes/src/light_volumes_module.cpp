@@ -34,6 +34,20 @@ namespace {
 
 constexpr std::string_view kEnabled = "light-volumes.enabled";
 constexpr std::string_view kMeshStep = "light-volumes.mesh_step";
+constexpr std::string_view kMethod = "light-volumes.method";
+constexpr std::string_view kMarchSamples = "light-volumes.march_samples";
+const std::vector<std::string> kMethodNames = {"light_volumes", "raymarch", "analytic"};
+
+// The farthest the ray from `eye` can go and still be inside the face's frustum: the frustum is
+// convex, so its farthest point from the eye is one of its eight corners.
+float face_reach(const glm::mat4& inv_view_proj, glm::vec3 eye) {
+  float reach = 0.0f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec4 w = inv_view_proj * glm::vec4(k & 1 ? 1.0f : -1.0f, k & 2 ? 1.0f : -1.0f, k & 4 ? 1.0f : -1.0f, 1.0f);
+    reach = std::max(reach, glm::length(glm::vec3(w) / w.w - eye));
+  }
+  return reach;
+}
 
 // Whether the face's mesh, as build_light_volume_mesh winds it before its orientation check, has
 // negative signed volume (so every triangle must be flipped): decided on the unoccluded 2x2 face,
@@ -72,6 +86,7 @@ struct LightVolumesModule::Gpu {
   rhi::ShaderHandle volume_shader;
   rhi::PipelineHandle volume_pipeline;
   render::FullscreenPipeline compose;
+  render::FullscreenPipeline march;
   rhi::TextureHandle h_exact;
   std::optional<double> table_g;
   std::shared_ptr<LightVolumeKernelTable> cpu_table = std::make_shared<LightVolumeKernelTable>();
@@ -81,6 +96,7 @@ struct LightVolumesModule::Gpu {
     (void)device->destroy(volume_pipeline);
     (void)device->destroy(volume_shader);
     render::destroy_fullscreen_pipeline(*device, compose);
+    render::destroy_fullscreen_pipeline(*device, march);
     (void)device->destroy(h_exact);
   }
 };
@@ -92,6 +108,9 @@ Status LightVolumesModule::init(render::ModuleContext& ctx) {
   if (desc_.mesh_step < kMinMeshStep || desc_.mesh_step > kMaxMeshStep)
     return make_error(LightVolumesErrc::invalid_desc, "LightVolumesModuleDesc.mesh_step: {} is outside [{}, {}]",
                       desc_.mesh_step, kMinMeshStep, kMaxMeshStep);
+  if (desc_.march_samples < kMinMarchSamples || desc_.march_samples > kMaxMarchSamples)
+    return make_error(LightVolumesErrc::invalid_desc, "LightVolumesModuleDesc.march_samples: {} is outside [{}, {}]",
+                      desc_.march_samples, kMinMarchSamples, kMaxMarchSamples);
   if (desc_.h_size_a < 2 || desc_.h_size_b < 2)
     return make_error(LightVolumesErrc::invalid_desc, "LightVolumesModuleDesc.h_size_a/h_size_b: {}x{}, both must be >= 2",
                       desc_.h_size_a, desc_.h_size_b);
@@ -120,6 +139,11 @@ Status LightVolumesModule::init(render::ModuleContext& ctx) {
       light_volumes_compose_kernel(), rhi::BlendMode::additive);
   BRUME_TRY(compose);
   gpu_->compose = *compose;
+  auto march = render::create_fullscreen_pipeline(
+      ctx.device, "light-volumes-raymarch", {shaders::light_volume_march_frag, shaders::light_volume_march_frag_files},
+      light_volume_march_kernel(), rhi::BlendMode::additive);
+  BRUME_TRY(march);
+  gpu_->march = *march;
   return {};
 }
 
@@ -158,9 +182,12 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   bool unshadowed_spot = false;
   for (const scene::LightShadow& s : view.spot_lights.shadow) unshadowed_spot = unshadowed_spot || !s.enabled;
   if (!shadowed && !unshadowed_spot) return {};
+  const LightVolumesMethod method = desc_.method;
+  const bool analytic = method == LightVolumesMethod::analytic, march = method == LightVolumesMethod::raymarch;
   if (stage == render::Stage::surfaces) {
-    // Published before the media stage, where airlight-resolve reads it.
-    return shadowed ? graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{}) : Status{};
+    // Published before the media stage, where airlight-resolve reads it; under `analytic` the
+    // airlight keeps the shadowed point lights (unshadowed).
+    return shadowed && !analytic ? graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{}) : Status{};
   }
   if (stage != render::Stage::media) return {};
   BRUME_TRY(ensure_table(ctx, static_cast<double>(m.g)));
@@ -172,7 +199,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   const glm::vec3 forward = glm::normalize(glm::vec3(-cam_view[0][2], -cam_view[1][2], -cam_view[2][2]));
   // Spot lights without a shadow map: one full-screen draw each, the ray's interval in the cone.
   for (std::size_t li = 0; li < view.spot_lights.size(); ++li) {
-    if (view.spot_lights.shadow[li].enabled) continue;
+    if (view.spot_lights.shadow[li].enabled && !analytic) continue;
     LightVolumeDrawBlock blk;
     blk.kt = glm::vec4(kt, m.g);
     blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
@@ -184,7 +211,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
     blocks.push_back(blk);
   }
   const std::vector<render::ShadowRecord> no_records;
-  for (const render::ShadowRecord& rec : maps != nullptr ? maps->records_host : no_records) {
+  for (const render::ShadowRecord& rec : maps != nullptr && !analytic ? maps->records_host : no_records) {
     const int type = rec.info.y, light = rec.info.x;
     const auto li = static_cast<std::size_t>(light);
     LightVolumeDrawBlock blk;
@@ -222,6 +249,8 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
                                ortho || clip.w > 0.0f ? 1.0f : 0.0f);
       const glm::mat4 inv = glm::mat4(glm::inverse(glm::dmat4(vp)));
       blk.inv_view_proj = inv;
+      blk.view_proj = vp;
+      blk.march = glm::vec4(static_cast<float>(desc_.march_samples), face_reach(inv, view.camera.position_m), 0.0f, 0.0f);
       if (ortho) {
         const glm::vec4 e = inv * glm::vec4(0.0f, 0.0f, -1.0f, 1.0f);
         blk.entry = glm::vec4(glm::vec3(e) / e.w, 1.0f);
@@ -230,8 +259,9 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       const render::ShadowTile tile = render::shadow_tile(rec, f);
       blk.grid = glm::ivec4(r, step, nodes, ortho ? 1 : 0);
       blk.tile = glm::ivec4(static_cast<int>(tile.origin_texel.x), static_cast<int>(tile.origin_texel.y),
-                            static_cast<int>(tile.layer), light_volume_vertex_count(nodes, ortho));
+                            static_cast<int>(tile.layer), march ? 3 : light_volume_vertex_count(nodes, ortho));
       blocks.push_back(blk);
+      if (march) continue;  // the march needs no eye term: it samples the ray from the eye
       // The eye term of a face whose clamp may start beyond the eye, where the eye lies over its
       // texel square (which of its depths holds it, the shader's lv_eye_inside reads).
       const bool clamps = blk.cone.w >= -1.0f || (ortho && f > 0);
@@ -246,24 +276,30 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
     }
   }
   if (blocks.empty()) return {};
+  const char* pass_name = march      ? "light-volumes-raymarch"
+                          : analytic ? "light-volumes-unshadowed"
+                                     : "light-volumes-accumulate";
 
   const render::SceneGBuffer* gb = graph.blackboard().find<render::SceneGBuffer>();
   const render::SceneColor* scene_color = graph.blackboard().find<render::SceneColor>();
   if (gb == nullptr || scene_color == nullptr)
-    return make_error(LightVolumesErrc::missing_input, "light-volumes-accumulate needs scene-gbuffer and scene-color on the blackboard");
+    return make_error(LightVolumesErrc::missing_input, "{} needs scene-gbuffer and scene-color on the blackboard", pass_name);
   auto h_info = ctx.device.texture_info(gpu_->h_exact);
   if (!h_info) return make_error(LightVolumesErrc::missing_input, "light-volumes: the exact-HG table is not a live texture");
   auto h_desc = render::graph_desc_of(*h_info);
   BRUME_TRY(h_desc);
   const rhi::TextureHandle h_tex = gpu_->h_exact;
-  const rhi::PipelineHandle pipeline = gpu_->volume_pipeline;
+  // The march's pipeline draws the shadow faces; an unshadowed spot light's cone interval (grid.x
+  // = 0, exact without a march) stays on the light-volume pipeline, drawn first.
+  const rhi::PipelineHandle volume_pipeline = gpu_->volume_pipeline;
+  const rhi::PipelineHandle face_pipeline = march ? gpu_->march.pipeline : gpu_->volume_pipeline;
   const render::CameraBlock camera = ctx.camera;
   const rhi::SamplerHandle nearest = ctx.nearest_clamp, linear = ctx.linear_clamp;
   const render::FramebufferCache* framebuffers = &ctx.framebuffers;
   const graph::TextureDesc hd = *h_desc;
 
   const auto& acc = graph.add_pass<DrawData>(
-      "light-volumes-accumulate",
+      pass_name,
       [&](graph::PassBuilder& b, DrawData& d) {
         d.gbuffer = render::read_gbuffer(b, *gb);
         d.h_exact = b.read(b.import_texture("light-volumes-h-exact", hd, render::id_of(h_tex)), graph::TextureUsage::sampled);
@@ -275,20 +311,25 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         d.color = b.write(b.create_texture("light-volumes-inscatter", out), graph::TextureUsage::color_target);
         d.framebuffer = ctx.framebuffers.request({d.color});
       },
-      [pipeline, camera, nearest, linear, framebuffers, blocks](const DrawData& d, const graph::PassResources& res,
-                                                                graph::ExecuteContext& ectx) {
+      [volume_pipeline, face_pipeline, camera, nearest, linear, framebuffers, blocks](
+          const DrawData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
         rhi::RenderPassDesc rp;
         rp.framebuffer = framebuffers->get(d.framebuffer);
         rp.colors[0].op = rhi::LoadOp::clear;
         cl.begin_render_pass(rp);
-        cl.bind_pipeline(pipeline);
-        cl.push_uniforms(BRUME_UBO_CAMERA, camera);
-        render::bind_gbuffer(cl, res, d.gbuffer, nearest);
-        cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.h_exact)), linear);
-        if (d.shadow_depth.valid())
-          cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
+        rhi::PipelineHandle bound;
         for (const LightVolumeDrawBlock& blk : blocks) {
+          const rhi::PipelineHandle want = blk.grid.x == 0 ? volume_pipeline : face_pipeline;
+          if (!(want == bound)) {
+            bound = want;
+            cl.bind_pipeline(want);
+            cl.push_uniforms(BRUME_UBO_CAMERA, camera);
+            render::bind_gbuffer(cl, res, d.gbuffer, nearest);
+            cl.bind_texture(BRUME_TEX_MODULE_FIRST + 0, render::texture_of(res.texture(d.h_exact)), linear);
+            if (d.shadow_depth.valid())
+              cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
+          }
           cl.push_uniforms(BRUME_UBO_PASS, blk);
           cl.draw(static_cast<std::uint32_t>(blk.tile.w));
         }
@@ -321,12 +362,18 @@ std::vector<render::ParameterInfo> LightVolumesModule::parameter_infos() const {
       {std::string(kEnabled), Kind::boolean, 0, 0, {}, "in-scatter of shadowed lights through their light volumes"},
       {std::string(kMeshStep), Kind::integer, kMinMeshStep, kMaxMeshStep, {},
        "shadow-map texels per cell of the light-volume mesh (1: one vertex per texel; 0: auto, at most 128 cells per side)"},
+      {std::string(kMethod), Kind::choice, 0, 0, kMethodNames,
+       "shadowed lights' in-scatter: light volumes, a ray march of the shadow maps, or analytic without shadows"},
+      {std::string(kMarchSamples), Kind::integer, kMinMarchSamples, kMaxMarchSamples, {},
+       "ray march: midpoint samples per shadow face along each pixel's ray (not jittered)"},
   };
 }
 
 std::string LightVolumesModule::parameter_value(std::string_view name) const {
   if (name == kEnabled) return desc_.enabled ? "true" : "false";
   if (name == kMeshStep) return std::to_string(desc_.mesh_step);
+  if (name == kMethod) return kMethodNames[static_cast<std::size_t>(desc_.method)];
+  if (name == kMarchSamples) return std::to_string(desc_.march_samples);
   return {};
 }
 
@@ -334,16 +381,20 @@ Status LightVolumesModule::set_parameter(std::string_view name, std::string_view
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error(LightVolumesErrc::unknown_parameter, "{}: no such light-volumes parameter (known: {}, {})", name,
-                      kEnabled, kMeshStep);
+    return make_error(LightVolumesErrc::unknown_parameter, "{}: no such light-volumes parameter (known: {}, {}, {}, {})",
+                      name, kEnabled, kMeshStep, kMethod, kMarchSamples);
   if (name == kEnabled) {
     auto on = render::parse_boolean_parameter(*info, value);
     BRUME_TRY(on);
     desc_.enabled = *on;
+  } else if (name == kMethod) {
+    auto m = render::parse_choice_parameter(*info, value);
+    BRUME_TRY(m);
+    desc_.method = static_cast<LightVolumesMethod>(*m);
   } else {
     auto n = render::parse_integer_parameter(*info, value);
     BRUME_TRY(n);
-    desc_.mesh_step = *n;
+    (name == kMeshStep ? desc_.mesh_step : desc_.march_samples) = *n;
   }
   return {};
 }

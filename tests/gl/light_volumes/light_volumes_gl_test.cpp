@@ -173,3 +173,80 @@ TEST_CASE("An unshadowed spot light on GL: its cone's interval of each ray", "[g
   WARN(c.name << ", unshadowed: GL vs reference, mean " << mean << ", worst " << worst);
   CHECK(mean <= 5e-3);
 }
+
+namespace {
+
+// Mean of |a - b| / max(b, 1% of b's peak) over every pixel, red channel.
+double mean_relative(const std::vector<float>& a, const std::vector<float>& b, double* worst = nullptr) {
+  double peak = 0.0;
+  for (std::size_t i = 0; i < b.size(); i += 4) peak = std::max(peak, static_cast<double>(b[i]));
+  REQUIRE(peak > 0.0);
+  REQUIRE(a.size() == b.size());
+  double mean = 0.0, w = 0.0;
+  for (std::size_t i = 0; i < a.size(); i += 4) {
+    REQUIRE(std::isfinite(a[i]));
+    const double e = std::abs(static_cast<double>(a[i]) - b[i]) / std::max(static_cast<double>(b[i]), 0.01 * peak);
+    mean += e;
+    w = std::max(w, e);
+  }
+  if (worst != nullptr) *worst = w;
+  return mean / static_cast<double>(a.size() / 4);
+}
+
+LightVolumesModuleDesc march_desc(int samples) {
+  LightVolumesModuleDesc d;
+  d.method = LightVolumesMethod::raymarch;
+  d.march_samples = samples;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("The ray march on GL and on the null device agree pixel by pixel", "[gl]") {
+  // light-volumes-raymarch's GLSL against its CPU twin, 64 samples per face: the point light's six
+  // faces and the sun's four cascades. Budget: as the light volumes' GL-vs-null check, the two
+  // rasterisers' shadow maps differ at edges (a sample near an edge lands on either side): mean
+  // 0.5% of max(null, 1% of the peak), the worst stated.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  auto null = rhi::create_null_device({.jobs = &jobs});
+  for (const std::size_t ci : {std::size_t{0}, std::size_t{4}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    INFO(c.name);
+    test::LightVolumesFrame gl_frame(**gl, jobs, c.kind, {.desc = march_desc(64)});
+    test::LightVolumesFrame null_frame(*null, jobs, c.kind, {.desc = march_desc(64)});
+    const test::FrameResult a = gl_frame.render(c);
+    const test::FrameResult b = null_frame.render(c);
+    double worst = 0.0;
+    const double mean = mean_relative(a.inscatter, b.inscatter, &worst);
+    WARN(c.name << ": GL march vs null march (64 samples), mean " << mean << ", worst " << worst);
+    CHECK(mean <= 5e-3);
+  }
+}
+
+TEST_CASE("The ray march on GL converges to the light volumes of the same shadow map", "[gl]") {
+  // Both read the mesh's surface (64^2 maps, mesh step 1), so the midpoint march converges to the
+  // light volumes' exact lit integral; its error is the midpoint rule's at the lit intervals' ends
+  // (order dx per end, so about halved per doubling of N). The point light (eye in its lit volume)
+  // and the sun's cascades: at 32 samples the error is stated, at 512 it must be under 0.5% mean
+  // and at most half the 32-sample one.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  for (const std::size_t ci : {std::size_t{0}, std::size_t{4}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    INFO(c.name);
+    test::LightVolumesFrame lv_frame(**gl, jobs, c.kind);
+    const test::FrameResult lv = lv_frame.render(c);
+    double errors[2] = {0.0, 0.0};
+    int k = 0;
+    for (const int n : {32, 512}) {
+      test::LightVolumesFrame frame(**gl, jobs, c.kind, {.desc = march_desc(n)});
+      errors[k++] = mean_relative(frame.render(c).inscatter, lv.inscatter);
+    }
+    WARN(c.name << ": GL march vs GL light volumes, mean " << errors[0] << " at 32 samples, " << errors[1] << " at 512");
+    CHECK(errors[1] <= 5e-3);
+    CHECK(errors[1] <= 0.5 * errors[0]);
+  }
+}

@@ -40,8 +40,12 @@ struct LightVolumeDrawBlock {
   // xy: the face's first texel in the array layer, z: layer, w: vertices of the draw. A draw of 3
   // vertices with grid.z = 0 is the face's eye term instead (a full-screen triangle, see below).
   glm::ivec4 tile{0};
+  glm::mat4 view_proj{1.0f};  // the face's world -> clip space (the ray march's visibility test)
+  // The ray march (light-volumes-raymarch): x samples per face draw, y the ray length (m) past
+  // which no point lies in the face's frustum (the march's end where the pixel shows sky).
+  glm::vec4 march{0.0f};
 };
-static_assert(sizeof(LightVolumeDrawBlock) == 240, "LightVolumeDrawBlock must match std140 LightVolumeBlock");
+static_assert(sizeof(LightVolumeDrawBlock) == 320, "LightVolumeDrawBlock must match std140 LightVolumeBlock");
 
 // The clamp a face's F applies along a ray (the spot cone, the cascade's slab), and the eye term it
 // makes necessary: with G(x) = F(clamp(x, lo, hi)) the faces sum to the lit integral over [lo, hi]

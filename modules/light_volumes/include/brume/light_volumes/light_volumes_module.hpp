@@ -15,6 +15,13 @@
 // covers point lights); point lights with one are left out of airlight-resolve's La through
 // airlight::AirlightShadowedLightsExcluded, which the module publishes in the surfaces stage.
 // On the null device both passes run their CPU twins (light_volumes_kernels.hpp).
+//
+// `method` picks how the shadowed lights' in-scatter is computed (every light of the frame the same
+// way): light_volumes as above; raymarch, the pass `light-volumes-raymarch` in place of the
+// accumulate, one full-screen draw per shadow face marching `march_samples` midpoint samples (not
+// jittered) against the mesh's surface (the brute-force reference, in the frame); analytic, no
+// shadows: each shadowed spot light drawn as its unshadowed cone (`light-volumes-unshadowed`), each
+// shadowed point light left to airlight-resolve's unshadowed La, directional lights not drawn.
 #pragma once
 
 #include <memory>
@@ -32,8 +39,15 @@ inline constexpr int kAutoMeshCells = 128;
 // The step a face of r texels gets: `mesh_step`, or for 0 the auto step ceil((r - 1) / kAutoMeshCells).
 [[nodiscard]] int mesh_step_for(int mesh_step, int resolution);
 
+inline constexpr int kMinMarchSamples = 1;
+inline constexpr int kMaxMarchSamples = 4096;
+
+enum class LightVolumesMethod { light_volumes = 0, raymarch = 1, analytic = 2 };
+
 struct LightVolumesModuleDesc {
   bool enabled = true;
+  LightVolumesMethod method = LightVolumesMethod::light_volumes;
+  int march_samples = 64;  // raymarch: midpoint samples per shadow face, kMinMarchSamples .. kMaxMarchSamples
   // Texels per grid cell of the light-volume mesh, kMinMeshStep .. kMaxMeshStep; 0 = auto (one
   // vertex per texel up to 129^2 texels, coarser above: a 1024^2 face at step 8, 16x fewer
   // vertices for a rasteriser that runs on the CPU, such as llvmpipe).
@@ -53,6 +67,8 @@ struct LightVolumesInscatter {
 // Parameters (render::ParameterSet):
 //   light-volumes.enabled    boolean
 //   light-volumes.mesh_step  integer in [0, 16] (0 = auto)
+//   light-volumes.method     one of light_volumes|raymarch|analytic
+//   light-volumes.march_samples  integer in [1, 4096]
 class LightVolumesModule final : public render::RenderModule, public render::ParameterSet {
  public:
   explicit LightVolumesModule(const LightVolumesModuleDesc& desc = {});
