@@ -72,18 +72,21 @@ int fail(const char* what, const Status& s) {
 
 int main(int argc, char** argv) {
   std::string device_name = "null", out;
+  bool god_rays = false;
   std::uint32_t width = 64, height = 36;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--device" && i + 1 < argc) {
       device_name = argv[++i];
+    } else if (a == "--god-rays") {
+      god_rays = true;
     } else if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
     } else if (a == "--size" && i + 2 < argc) {
       width = static_cast<std::uint32_t>(std::stoul(argv[++i]));
       height = static_cast<std::uint32_t>(std::stoul(argv[++i]));
     } else {
-      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--out frame.ppm]\n");
+      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--god-rays] [--out frame.ppm]\n");
       return 2;
     }
   }
@@ -134,6 +137,12 @@ int main(int argc, char** argv) {
           airlight::AirlightModuleDesc{.h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3}));
       !s)
     return fail("add_module(airlight)", s);
+  // God rays: the light-volume module takes the in-scatter of the shadowed lanterns from the airlight.
+  if (god_rays)
+    if (Status s = renderer.add_module(std::make_unique<light_volumes::LightVolumesModule>(
+            light_volumes::LightVolumesModuleDesc{.h_size_a = 64, .h_size_b = 128}));
+        !s)
+      return fail("add_module(light-volumes)", s);
 
   const ecs::Registry no_components;  // the airlight module reads only the FrameView
   render::FrameView view;
@@ -152,10 +161,18 @@ int main(int argc, char** argv) {
   std::string passes;
   for (std::uint32_t i : renderer.graph().execution_order()) passes += std::string(renderer.graph().pass(i).name) + " ";
 
-  renderer.set_module_enabled("airlight", false);
-  const std::vector<std::uint8_t> fog_off = frame(no_components, view);
-  renderer.set_module_enabled("airlight", true);
+  // Fog off: the same view in clear air, so no media module adds a pass.
+  render::FrameView clear_air = view;
+  clear_air.medium = {};
+  const std::vector<std::uint8_t> fog_off = frame(no_components, clear_air);
   if (fog_off.empty()) return 1;
+  std::vector<std::uint8_t> rays_off;
+  if (god_rays) {
+    renderer.set_module_enabled("light-volumes", false);
+    rays_off = frame(no_components, view);
+    renderer.set_module_enabled("light-volumes", true);
+    if (rays_off.empty()) return 1;
+  }
 
   // The same scene through a Brume registry, as the sandbox drives it.
   ecs::Registry registry;
@@ -175,8 +192,14 @@ int main(int argc, char** argv) {
   std::printf("host-fed hash %016llx, registry-fed hash %016llx; host vs registry: mean %.4f max %d\n",
               static_cast<unsigned long long>(fnv1a(host_fed)), static_cast<unsigned long long>(fnv1a(registry_fed)),
               same.mean, same.max);
-  std::printf("fog on vs off: mean |diff| %.3f of 255, max %d, %.1f%% of pixels changed; %d log lines in the host's sink\n",
+  std::printf("fog vs clear air: mean |diff| %.3f of 255, max %d, %.1f%% of pixels changed; %d log lines in the host's sink\n",
               fog.mean, fog.max, 100.0 * fog.changed, log_lines);
+  Diff rays;
+  if (god_rays) {
+    rays = diff(host_fed, rays_off);
+    std::printf("god rays on vs off: mean |diff| %.3f of 255, max %d, %.1f%% of pixels changed\n", rays.mean, rays.max,
+                100.0 * rays.changed);
+  }
   if (!out.empty() && !write_ppm(out, host_fed, width, height)) {
     std::fprintf(stderr, "minimal host: cannot write %s\n", out.c_str());
     return 1;
@@ -193,8 +216,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "minimal host: the host-fed frame differs from the registry-fed one\n");
     rc = 1;
   }
-  // The pavilion stands in fog: most pixels change when the fog is turned off.
-  if (!(fog.changed > 0.5 && fog.mean > 0.5)) {
+  // The pavilion stands in fog: clear air changes 47% (with god rays) to 78% (without) of the pixels
+  // on null and GL at 64x36 and 160x90.
+  if (!(fog.changed > 0.25 && fog.mean > 0.5)) {
     std::fprintf(stderr, "minimal host: the fog is not in the frame\n");
     rc = 1;
   }
@@ -204,6 +228,11 @@ int main(int argc, char** argv) {
     rc = 1;
   }
 #endif
+  // The light volumes take the shadowed lanterns' in-scatter: without them those lanterns have none.
+  if (god_rays && !(rays.changed > 0.2 && rays.mean > 0.2)) {
+    std::fprintf(stderr, "minimal host: the god rays are not in the frame\n");
+    rc = 1;
+  }
   if (log_lines == 0) {
     std::fprintf(stderr, "minimal host: nothing reached the host's log sink\n");
     rc = 1;

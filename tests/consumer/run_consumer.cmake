@@ -29,7 +29,7 @@ if(NOT rc EQUAL 0)
 endif()
 
 build_against_install(minimal_host ${MINIMAL_HOST_SOURCE_DIR})
-execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device null
+execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device null --god-rays
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "minimal host (null) said: ${out}${err}")
 if(NOT rc EQUAL 0)
@@ -37,7 +37,7 @@ if(NOT rc EQUAL 0)
 endif()
 # On GL the host makes its own headless EGL context; without one it exits 77: skipped here, a
 # failure under CI=true, as for the GL suites (CI has llvmpipe).
-execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90
+execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90 --god-rays
   --out ${WORK_DIR}/minimal_host/frame_gl.ppm RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "minimal host (gl) said: ${out}${err}")
 if(rc EQUAL 77 AND NOT "$ENV{CI}" STREQUAL "true")
