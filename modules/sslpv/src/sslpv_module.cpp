@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vector_relational.hpp>
 #include <span>
 
 #include "brume/base/log.hpp"
@@ -32,6 +33,7 @@ constexpr std::string_view kSkip = "sslpv.skip";
 constexpr std::string_view kResolution = "sslpv.resolution";
 constexpr std::string_view kRsmResolution = "sslpv.rsm_resolution";
 constexpr std::string_view kDebugView = "sslpv.debug_view";
+constexpr std::string_view kRemoveExiting = "sslpv.remove_exiting";
 
 // A single perspective face covers the target's bounding sphere up to this half-angle; a light
 // nearer than that gets six 90-degree faces.
@@ -318,6 +320,7 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
   const auto& materials = ctx.scene.translucent_materials();
   std::vector<RsmDraw> draws;
   LitBox lit;
+  std::vector<render::WorldBounds> object_boxes;  // the translucent draws' world boxes, clipped to the grid
   for (std::size_t i = 0; i < view.draws.size(); ++i) {
     const std::uint32_t mi = view.draws.mesh[i];
     if (mi >= meshes.size()) continue;
@@ -343,6 +346,7 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
         clipped.add(glm::max(wb.min, grid_box.min));
         clipped.add(glm::min(wb.max, grid_box.max));
         lit.box.add(clipped);
+        object_boxes.push_back(clipped);
         if (lit.material < 0) lit.material = p.translucent;
       }
     }
@@ -358,11 +362,31 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
   const scene::TranslucentMaterial& mat = materials[static_cast<std::size_t>(lit.material)].params;
   const std::size_t pc = std::size_t{dims.nx + 2} * (dims.ny + 2) * (dims.nz + 2);
   std::vector<float> medium(6 * pc);
+  // The object's occupancy for remove_exiting: cells that overlap a translucent draw's world box
+  // (the meshes live on the device; their boxes are what the CPU has each frame). Overlap, not the
+  // cell's centre: the injection puts a surface point's light into the cell holding it, which may
+  // be mostly outside the object, and that light must still propagate.
+  std::vector<std::uint8_t> occupancy;
+  if (remove_exiting_) {
+    occupancy.assign(dims.cells(), 0);
+    std::size_t i = 0;
+    for (std::uint32_t z = 0; z < dims.nz; ++z)
+      for (std::uint32_t y = 0; y < dims.ny; ++y)
+        for (std::uint32_t x = 0; x < dims.nx; ++x, ++i) {
+          const glm::vec3 c0 = origin + cell * glm::vec3(x, y, z), c1 = c0 + cell;
+          for (const render::WorldBounds& b : object_boxes)
+            if (glm::all(glm::lessThan(c0, b.max)) && glm::all(glm::greaterThan(c1, b.min))) {
+              occupancy[i] = 1;
+              break;
+            }
+        }
+  }
   for (int c = 0; c < 3; ++c) {
     const double sa = mat.sigma_a_per_m[c], ss = mat.sigma_s_reduced_per_m[c];
     const double s = 1.0 - std::exp(-ss * static_cast<double>(cell));
     auto m = LpvMedium::homogeneous(dims, {.sigma_t = sa, .sigma_s_prime = s, .g = 0.0}, static_cast<double>(cell));
     if (!m) return m.error().with_context(fmt::format("sslpv: the medium of translucent material {}", lit.material));
+    if (remove_exiting_) BRUME_TRY(m->remove_outside(occupancy));
     std::memcpy(medium.data() + static_cast<std::size_t>(c) * pc, m->band0(), pc * sizeof(float));
     std::memcpy(medium.data() + static_cast<std::size_t>(3 + c) * pc, m->band1(), pc * sizeof(float));
   }
@@ -544,6 +568,9 @@ std::vector<render::ParameterInfo> SslpvModule::parameter_infos() const {
       {std::string(kRsmResolution), Kind::integer, 16, 512, {}, "texels per side of each reflective shadow map face"},
       {std::string(kDebugView), Kind::choice, 0, 0, {"full", "grid"},
        "grid: the accumulated cell's exit factor on every surface in the grid, without Fresnel"},
+      {std::string(kRemoveExiting), Kind::boolean, 0, 0, {},
+       "light reaching a cell outside the translucent objects' boxes is not propagated further (the paper's Fig. 8 "
+       "over-dissipation)"},
   };
 }
 
@@ -554,6 +581,7 @@ std::string SslpvModule::parameter_value(std::string_view name) const {
   if (name == kResolution) return std::to_string(resolution_);
   if (name == kRsmResolution) return std::to_string(rsm_resolution_);
   if (name == kDebugView) return debug_grid_ ? "grid" : "full";
+  if (name == kRemoveExiting) return render::format_boolean_parameter(remove_exiting_);
   return {};
 }
 
@@ -561,12 +589,12 @@ Status SslpvModule::set_parameter(std::string_view name, std::string_view value)
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error(SslpvErrc::unknown_parameter, "{}: no such sslpv parameter (known: {}, {}, {}, {}, {}, {})", name,
-                      kEnabled, kSteps, kSkip, kResolution, kRsmResolution, kDebugView);
-  if (name == kEnabled) {
+    return make_error(SslpvErrc::unknown_parameter, "{}: no such sslpv parameter (known: {}, {}, {}, {}, {}, {}, {})",
+                      name, kEnabled, kSteps, kSkip, kResolution, kRsmResolution, kDebugView, kRemoveExiting);
+  if (name == kEnabled || name == kRemoveExiting) {
     auto b = render::parse_boolean_parameter(*info, value);
     BRUME_TRY(b);
-    enabled_ = *b;
+    (name == kEnabled ? enabled_ : remove_exiting_) = *b;
   } else if (name == kDebugView) {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);

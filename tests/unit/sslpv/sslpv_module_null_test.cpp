@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <glm/vector_relational.hpp>
 
 #include "brume/render/gbuffer_surface.hpp"
 #include "brume/rhi/null/null_device.hpp"
@@ -187,6 +188,8 @@ TEST_CASE("SSLPV propagation on the null device is the CPU core's LpvPropagator,
   jobs::JobSystem jobs({.worker_threads = 1});
   auto dev = rhi::create_null_device({.jobs = &jobs});
   test::SslpvFrame f(*dev, jobs);
+  // The whole grid one medium, as LpvPropagator's homogeneous one (remove_exiting: the next test).
+  REQUIRE(f.module().set_parameter("sslpv.remove_exiting", "off").ok());
   REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
   (void)f.render();
   const std::vector<float> g0 = f.grids();
@@ -217,6 +220,67 @@ TEST_CASE("SSLPV propagation on the null device is the CPU core's LpvPropagator,
         CHECK(acc.sum_c0() > 0.0);
       }
     }
+  }
+}
+
+TEST_CASE("sslpv.remove_exiting (default on) zeroes the medium of the cells outside the block, nowhere else",
+          "[sslpv][null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs);
+  CHECK(f.module().parameter_value("sslpv.remove_exiting") == "true");
+  REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
+  (void)f.render();
+  const std::vector<float> g0 = f.grids();
+  const sslpv::SslpvFrameInfo info = f.module().last_frame();
+  const sslpv::GridDims d = info.dims;
+  // The cells overlapping the block's box, in double from the scene's constants.
+  const glm::dvec3 lo = glm::dvec3(test::kBlockCentre - test::kBlockHalf), hi = glm::dvec3(test::kBlockCentre + test::kBlockHalf);
+  const glm::dvec3 origin(-0.5, 0.0, -0.5);
+  const double cell = info.cell_m;
+  std::vector<std::uint8_t> occ(d.cells());
+  std::size_t i = 0, inside = 0;
+  for (std::uint32_t z = 0; z < d.nz; ++z)
+    for (std::uint32_t y = 0; y < d.ny; ++y)
+      for (std::uint32_t x = 0; x < d.nx; ++x, ++i) {
+        const glm::dvec3 c0 = origin + cell * glm::dvec3(x, y, z), c1 = c0 + cell;
+        occ[i] = glm::all(glm::lessThan(c0, hi)) && glm::all(glm::greaterThan(c1, lo)) ? 1 : 0;
+        inside += occ[i];
+      }
+  REQUIRE(inside > 0);
+  REQUIRE(inside < d.cells());
+  const std::size_t pc = std::size_t{d.nx + 2} * (d.ny + 2) * (d.nz + 2);
+  for (int ch = 0; ch < 3; ++ch) {
+    INFO("channel " << ch);
+    sslpv::LpvMedium expected = block_medium(d, cell, ch);
+    REQUIRE(expected.remove_outside(occ).ok());
+    const float* b0 = g0.data() + (SSLPV_GRID_MEDIUM + static_cast<std::size_t>(ch)) * pc;
+    const float* b1 = g0.data() + (SSLPV_GRID_MEDIUM + 3 + static_cast<std::size_t>(ch)) * pc;
+    CHECK(std::memcmp(b0, expected.band0(), pc * sizeof(float)) == 0);
+    CHECK(std::memcmp(b1, expected.band1(), pc * sizeof(float)) == 0);
+    // Every cell the injection lit is one the propagation keeps.
+    const sslpv::LpvGrid inj = test::grid_channel(g0, d, SSLPV_GRID_A, ch);
+    std::size_t lit = 0, j = 0;
+    for (std::uint32_t z = 0; z < d.nz; ++z)
+      for (std::uint32_t y = 0; y < d.ny; ++y)
+        for (std::uint32_t x = 0; x < d.nx; ++x, ++j)
+          if (inj.at(0, x, y, z) != 0.0f) {
+            ++lit;
+            CHECK(occ[j] == 1);
+          }
+    CHECK(lit > 0);
+    // And the frame's propagation is LpvPropagator's over that medium.
+    REQUIRE(f.module().set_parameter("sslpv.steps", "8").ok());
+    (void)f.render();
+    const std::vector<float> buf = f.grids();
+    auto prop = sslpv::LpvPropagator::create(std::move(expected));
+    REQUIRE(prop.ok());
+    prop->current() = inj;
+    prop->reset_steps();
+    prop->run(8);
+    const sslpv::LpvGrid acc = test::grid_channel(buf, d, SSLPV_GRID_ACCUM, ch);
+    for (int k = 0; k < 4; ++k) CHECK(std::memcmp(acc.data(k), prop->accumulated().data(k), pc * sizeof(float)) == 0);
+    REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
   }
 }
 

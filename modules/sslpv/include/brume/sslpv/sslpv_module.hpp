@@ -98,6 +98,7 @@ class SslpvModule final : public render::RenderModule, public render::ParameterS
   int resolution_ = 0;
   int rsm_resolution_ = 64;
   bool debug_grid_ = false;
+  bool remove_exiting_ = true;
   SslpvFrameInfo info_;
 };
 
