@@ -3,7 +3,7 @@
 # Eq. 4. The frame passes build on it in their own library.
 brume_add_library(brume_translucent_brdf
   SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/dipole_plane_gather.cpp src/translucent_presets.cpp
-    src/brdf_sss_terms.cpp
+    src/brdf_sss_terms.cpp src/cube_light_box.cpp
   DEPS brume_math brume_base brume_scene)
 
 # The module's frame passes (TranslucentBrdfModule: irradiance, single, multiple, thickness, transmission, compose), GLSL and

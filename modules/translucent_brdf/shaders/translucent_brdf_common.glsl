@@ -15,6 +15,8 @@ layout(std140, binding = BRUME_UBO_PASS) uniform TranslucentBrdfBlock {
   vec4 u_lambda_sm;
   vec4 u_sky_zenith;
   vec4 u_sky_horizon;
+  ivec4 u_box;  // x 1 = the cube light box stands for the sky's closed form
+  vec4 u_box_radiance[BRUME_TBRDF_CUBE_FACES];
   vec4 u_lpv_min[BRUME_TBRDF_MAX_LPV_VOLUMES];
   vec4 u_lpv_max[BRUME_TBRDF_MAX_LPV_VOLUMES];
   vec4 u_sigma_a_eta[BRUME_TBRDF_MAX_MATERIALS];
@@ -93,6 +95,41 @@ vec3 tbrdf_sky_irradiance(vec3 n) {
   float a = acos(c);
   float s = sqrt(max(1.0 - c * c, 0.0));
   return kTbrdfPi * u_sky_horizon.rgb + (u_sky_zenith.rgb - u_sky_horizon.rgb) * ((2.0 / 3.0) * ((kTbrdfPi - a) * c + s));
+}
+
+// cube_face_projected_solid_angle (cube_light_box.hpp): face f clipped to n.w >= 0, Lambert's formula.
+float tbrdf_cube_face_psa(int f, vec3 n) {
+  int a = f / 2;
+  vec3 c = vec3(0.0), u = vec3(0.0), v = vec3(0.0);
+  c[a] = f % 2 == 0 ? 1.0 : -1.0;
+  u[(a + 1) % 3] = 1.0;
+  v[(a + 2) % 3] = 1.0;
+  vec3 quad[4] = vec3[4](c - u - v, c + u - v, c + u + v, c - u + v);
+  vec3 poly[8];
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    vec3 p = quad[i], q = quad[(i + 1) % 4];
+    float dp = dot(n, p), dq = dot(n, q);
+    if (dp >= 0.0) poly[count++] = p;
+    if ((dp >= 0.0) != (dq >= 0.0)) poly[count++] = p + (q - p) * (dp / (dp - dq));
+  }
+  float sum = 0.0;
+  for (int i = 0; i < count; ++i) {
+    vec3 p = normalize(poly[i]), q = normalize(poly[(i + 1) % count]);
+    vec3 x = cross(p, q);
+    float len = length(x);
+    if (len <= 1e-7) continue;
+    sum += acos(clamp(dot(p, q), -1.0, 1.0)) * dot(n, x / len);
+  }
+  return 0.5 * abs(sum);
+}
+
+// The environment's irradiance on a plane of normal n: the cube light box's six faces, or the sky's closed form.
+vec3 tbrdf_ambient_irradiance(vec3 n) {
+  if (u_box.x == 0) return tbrdf_sky_irradiance(n);
+  vec3 e = vec3(0.0);
+  for (int f = 0; f < BRUME_TBRDF_CUBE_FACES; ++f) e += u_box_radiance[f].rgb * tbrdf_cube_face_psa(f, n);
+  return e;
 }
 
 // The G-buffer texel under world point q, if it shows material m facing like n, no further than

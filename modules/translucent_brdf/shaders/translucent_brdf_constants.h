@@ -20,6 +20,9 @@
 #define BRUME_TBRDF_DEPTH_REJECT 1.0
 #define BRUME_TBRDF_NORMAL_REJECT_COS 0.25
 
+// The cube light box's faces (cube_light_box.hpp: face f on axis f / 2, + for even f).
+#define BRUME_TBRDF_CUBE_FACES 6
+
 // Debug views of translucent-brdf-compose: the weighted sum, or one term unweighted.
 #define BRUME_TBRDF_VIEW_FULL 0
 #define BRUME_TBRDF_VIEW_PHONG 1

@@ -1,6 +1,7 @@
 #version 450 core
 // translucent-brdf-irradiance: the irradiance transmitted into the medium at every translucent pixel,
 //   E_t = sum_lights Ft(eta, N.L) max(N.L, 0) E_light (shadowed) + Ft(eta, 1) E_sky(N),
+// E_sky the sky's closed form or, with the cube light box on, its six faces (tbrdf_ambient_irradiance),
 // rgb; a = 1 on translucent pixels, 0 elsewhere (rgb 0). The gathers read it at neighbours.
 // CPU twin: irradiance_kernel (translucent_brdf_kernels.cpp).
 #include "translucent_brdf_common.glsl"
@@ -33,6 +34,6 @@ void main() {
     float c = dot(n, l);
     if (c > 0.0) e += el * (c * tbrdf_fresnel_t(eta, c));
   }
-  if (u_flags.z != 0) e += tbrdf_sky_irradiance(n) * tbrdf_fresnel_t(eta, 1.0);
+  if (u_flags.z != 0) e += tbrdf_ambient_irradiance(n) * tbrdf_fresnel_t(eta, 1.0);
   o_irradiance = vec4(e, 1.0);
 }

@@ -105,7 +105,7 @@ rhi::CpuFragmentKernel irradiance_kernel() {
       const float c = glm::dot(n, l);
       if (c > 0.0f) e += el * (c * fresnel_t(eta, c));
     });
-    if (blk.flags.z != 0) e += sky_irradiance(blk, n) * fresnel_t(eta, 1.0f);
+    if (blk.flags.z != 0) e += ambient_irradiance(blk, n) * fresnel_t(eta, 1.0f);
     out.colors[0] = {e.x, e.y, e.z, 1.0f};
   };
 }

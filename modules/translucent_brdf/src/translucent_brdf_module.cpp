@@ -7,6 +7,7 @@
 
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/shadow_maps.hpp"
+#include "brume/translucent_brdf/cube_light_box.hpp"
 #include "brume/translucent_brdf/translucent_brdf_error.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes_shaders.hpp"
@@ -28,6 +29,7 @@ constexpr std::string_view kView = "translucent-brdf.debug_view";
 constexpr std::string_view kGather = "translucent-brdf.gather";
 constexpr std::string_view kNaiveRadius = "translucent-brdf.naive_radius_px";
 constexpr std::string_view kPreset = "translucent-brdf.preset";
+constexpr std::string_view kCubeLightBox = "translucent-brdf.cube-light-box";
 constexpr std::string_view kScenePreset = "scene";
 
 constexpr std::array<std::string_view, 7> kViewNames{"full",       "phong", "single",   "multiple",
@@ -154,6 +156,12 @@ Status TranslucentBrdfModule::add_passes(graph::FrameGraph& graph, const render:
   block->lambda_sm = glm::vec4(static_cast<float>(w.lambda_s), static_cast<float>(w.lambda_m), 0.0f, 0.0f);
   block->sky_zenith = glm::vec4(view.sky.zenith_radiance_w_per_m2_sr, 0.0f);
   block->sky_horizon = glm::vec4(view.sky.horizon_radiance_w_per_m2_sr, 0.0f);
+  if (view.sky.present && settings_.cube_light_box) {
+    block->box.x = 1;
+    const auto faces = cube_box_sky_radiance(glm::dvec3(view.sky.zenith_radiance_w_per_m2_sr),
+                                             glm::dvec3(view.sky.horizon_radiance_w_per_m2_sr));
+    for (std::size_t f = 0; f < faces.size(); ++f) block->box_radiance[f] = glm::vec4(glm::vec3(faces[f]), 0.0f);
+  }
   for (std::size_t i = 0; i < lpv_volumes_.size(); ++i) {
     block->lpv_min[i] = glm::vec4(lpv_volumes_[i].bounds_min_m, 0.0f);
     block->lpv_max[i] = glm::vec4(lpv_volumes_[i].bounds_max_m, 0.0f);
@@ -232,6 +240,8 @@ std::vector<render::ParameterInfo> TranslucentBrdfModule::parameter_infos() cons
        "importance: samples drawn by Rd(r); naive: every pixel of a square neighbourhood (reference, slow)"},
       {std::string(kNaiveRadius), Kind::integer, 1, BRUME_TBRDF_MAX_NAIVE_RADIUS_PX, {},
        "half-width (pixels) of the naive gather's square"},
+      {std::string(kCubeLightBox), Kind::boolean, 0, 0, {},
+       "the sky as the paper's cube light box (six area lights, each face's mean radiance) in the irradiance; off: the sky's closed form"},
       {std::string(kPreset), Kind::choice, 0, 0, presets,
        "scene: each material's own coefficients; else a measured material for every translucent surface"},
   };
@@ -248,6 +258,7 @@ std::string TranslucentBrdfModule::parameter_value(std::string_view name) const 
   if (name == kView) return std::string(kViewNames[static_cast<std::size_t>(settings_.view)]);
   if (name == kGather) return std::string(kGatherNames[static_cast<std::size_t>(settings_.gather)]);
   if (name == kNaiveRadius) return std::to_string(settings_.naive_radius_px);
+  if (name == kCubeLightBox) return render::format_boolean_parameter(settings_.cube_light_box);
   if (name == kPreset) {
     if (settings_.preset.empty()) return std::string(kScenePreset);
     auto row = find_translucent_preset_row(settings_.preset);
@@ -266,6 +277,10 @@ Status TranslucentBrdfModule::set_parameter(std::string_view name, std::string_v
     auto n = render::parse_integer_parameter(*info, value);
     BRUME_TRY(n);
     (name == kSamples ? s.samples : s.naive_radius_px) = *n;
+  } else if (name == kCubeLightBox) {
+    auto b = render::parse_boolean_parameter(*info, value);
+    BRUME_TRY(b);
+    s.cube_light_box = *b;
   } else if (name == kView || name == kGather || name == kPreset) {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);

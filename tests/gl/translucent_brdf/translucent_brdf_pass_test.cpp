@@ -7,6 +7,7 @@
 
 #include "brume/rhi/gl/gl_device.hpp"
 #include "brume/rhi/null/null_device.hpp"
+#include "brume/scene/sky.hpp"
 #include "translucent_brdf_module_test_frame.hpp"
 
 using namespace brume;
@@ -124,4 +125,48 @@ TEST_CASE("translucent-brdf's Lcr on GL matches the null device pixel by pixel o
       }
     }
   }
+}
+
+TEST_CASE("translucent-brdf's cube light box on GL matches the null device on the floor under a Sky", "[gl]") {
+  // The six faces clipped to the floor's plane and Lambert's formula in each driver's float (acos):
+  // the irradiance view and the composed frame, box on and off. Worst 1e-2 relative (or 1% of
+  // the view's peak), mean 1e-3, as the floor frames above.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto gl = rhi::create_gl_device({});
+  REQUIRE(gl.ok());
+  auto null = rhi::create_null_device({.jobs = &jobs});
+  test::TbrdfFrame gl_frame(**gl, jobs, test::TbrdfLight::low_point);
+  test::TbrdfFrame null_frame(*null, jobs, test::TbrdfLight::low_point);
+  for (test::TbrdfFrame* f : {&gl_frame, &null_frame})
+    f->registry().emplace<scene::Sky>(f->registry().create(), scene::Sky{{0.3f, 0.4f, 0.9f}, {0.2f, 0.15f, 0.1f}});
+  for (const bool box : {true, false})
+    for (const DebugView v : {DebugView::irradiance, DebugView::full}) {
+      DYNAMIC_SECTION("cube-light-box " << box << ", view " << static_cast<int>(v)) {
+        for (test::TbrdfFrame* f : {&gl_frame, &null_frame}) {
+          translucent_brdf::TranslucentBrdfSettings s = f->module().settings();
+          s.view = v;
+          s.cube_light_box = box;
+          REQUIRE(f->module().set_settings(s).ok());
+        }
+        const std::vector<float> a = gl_frame.render();
+        const std::vector<float> b = null_frame.render();
+        REQUIRE(a.size() == b.size());
+        double peak = 0.0;
+        for (float x : b) peak = std::max(peak, static_cast<double>(x));
+        REQUIRE(peak > 0.0);
+        double worst = 0.0, sum = 0.0;
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          if (i % 4 == 3) continue;
+          REQUIRE(std::isfinite(a[i]));
+          const double e = std::abs(static_cast<double>(a[i]) - b[i]) / std::max(static_cast<double>(b[i]), 0.01 * peak);
+          sum += e;
+          ++n;
+          worst = std::max(worst, e);
+        }
+        CHECK(worst < 1e-2);
+        CHECK(sum / static_cast<double>(n) < 1e-3);
+        WARN("sky GL vs null, worst " << worst << ", mean " << sum / static_cast<double>(n));
+      }
+    }
 }

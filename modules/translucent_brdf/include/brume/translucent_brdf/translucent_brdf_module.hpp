@@ -42,6 +42,10 @@ struct TranslucentBrdfSettings {
   DebugView view = DebugView::full;
   GatherMode gather = GatherMode::importance;
   int naive_radius_px = BRUME_TBRDF_DEFAULT_NAIVE_RADIUS_PX;  // 1..BRUME_TBRDF_MAX_NAIVE_RADIUS_PX
+  // The frame's Sky lights the translucent surfaces' irradiance as the paper's cube light box (six
+  // area lights of each face's mean sky radiance, cube_light_box.hpp); off: the sky's closed form.
+  // No effect without a Sky.
+  bool cube_light_box = true;
   // Empty: each material's own coefficients; else a preset name (translucent_presets.hpp) whose
   // sigma_a, sigma_s' and eta replace those of every translucent material.
   std::string preset;
@@ -49,7 +53,7 @@ struct TranslucentBrdfSettings {
 
 // Parameters (render::ParameterSet), prefixed "translucent-brdf.": samples, lambda1, lambda2, lambda3,
 // lambda_s, lambda_m, debug_view (full|phong|single|multiple|irradiance|lcr|thickness), gather (importance|naive),
-// naive_radius_px, preset (scene|<preset name>).
+// naive_radius_px, cube-light-box (true|false), preset (scene|<preset name>).
 class TranslucentBrdfModule final : public render::RenderModule, public render::ParameterSet {
  public:
   explicit TranslucentBrdfModule(const TranslucentBrdfSettings& settings = {});

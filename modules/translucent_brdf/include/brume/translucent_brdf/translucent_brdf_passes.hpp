@@ -24,6 +24,8 @@ struct TranslucentBrdfBlock {
   glm::vec4 lambda_sm{1.0f, 1.0f, 0.0f, 0.0f};  // lambda_s (single), lambda_m (multiple)
   glm::vec4 sky_zenith{0.0f};                   // rgb W/(m^2 sr)
   glm::vec4 sky_horizon{0.0f};
+  glm::ivec4 box{0};  // x 1 = the cube light box (box_radiance) stands for the sky's closed form
+  glm::vec4 box_radiance[BRUME_TBRDF_CUBE_FACES]{};  // rgb W/(m^2 sr) of face f (cube_light_box.hpp)
   glm::vec4 lpv_min[BRUME_TBRDF_MAX_LPV_VOLUMES]{};  // world box corners (m)
   glm::vec4 lpv_max[BRUME_TBRDF_MAX_LPV_VOLUMES]{};
   glm::vec4 sigma_a_eta[BRUME_TBRDF_MAX_MATERIALS]{};   // sigma_a rgb, w = eta
@@ -37,7 +39,7 @@ struct TranslucentBrdfBlock {
   glm::vec4 radii[BRUME_TBRDF_MAX_MATERIALS * BRUME_TBRDF_MAX_SAMPLES]{};
 };
 static_assert(sizeof(TranslucentBrdfBlock) ==
-                  16 * (6 + 2 * BRUME_TBRDF_MAX_LPV_VOLUMES + 7 * BRUME_TBRDF_MAX_MATERIALS +
+                  16 * (7 + BRUME_TBRDF_CUBE_FACES + 2 * BRUME_TBRDF_MAX_LPV_VOLUMES + 7 * BRUME_TBRDF_MAX_MATERIALS +
                         BRUME_TBRDF_MAX_MATERIALS * BRUME_TBRDF_MAX_SAMPLES),
               "TranslucentBrdfBlock must match std140 TranslucentBrdfBlock in translucent_brdf_common.glsl");
 
