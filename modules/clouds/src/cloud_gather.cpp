@@ -293,24 +293,36 @@ struct Block {
   std::uint32_t x0, x1, y0, y1;
 };
 
-// Corners agree: the same segment count and, per segment, every order they all hold within the
-// relative tolerance.
-bool corners_agree(const std::array<const PixelSegments*, 4>& c, double tol) {
-  const std::size_t n = c[0]->segments.size();
-  for (const PixelSegments* p : c)
-    if (p->segments.size() != n) return false;
-  for (std::size_t k = 0; k < n; ++k) {
-    std::size_t orders = c[0]->conv[k].size();
-    for (const PixelSegments* p : c) orders = std::min(orders, p->conv[k].size());
-    for (std::size_t i = 0; i < orders; ++i) {
-      double lo = c[0]->conv[k][i], hi = lo;
-      for (const PixelSegments* p : c) {
-        lo = std::min(lo, p->conv[k][i]);
-        hi = std::max(hi, p->conv[k][i]);
-      }
-      if (hi - lo > tol * std::max(std::abs(hi), std::abs(lo))) return false;
+// The segment of p whose centre is nearest to `centre` and within `radius` (-1: none). Segments
+// are matched by place, not by index: a ray that clips a dense voxel splits a thin run in two
+// where its neighbours see one.
+int match(const PixelSegments& p, const glm::dvec3& centre, double radius) {
+  int best = -1;
+  double best_d = radius;
+  for (std::size_t k = 0; k < p.segments.size(); ++k) {
+    const double d = glm::length(p.segments[k].centre - centre);
+    if (d <= best_d) {
+      best = static_cast<int>(k);
+      best_d = d;
     }
   }
+  return best;
+}
+
+// Corners agree: every segment of each corner has a match at every other corner, and the matched
+// convolutions are within the relative tolerance in every order both hold.
+bool corners_agree(const std::array<const PixelSegments*, 4>& c, double tol, double radius) {
+  for (const PixelSegments* a : c)
+    for (std::size_t k = 0; k < a->segments.size(); ++k)
+      for (const PixelSegments* b : c) {
+        if (a == b) continue;
+        const int j = match(*b, a->segments[k].centre, radius);
+        if (j < 0) return false;
+        const std::vector<double>& x = a->conv[k];
+        const std::vector<double>& y = b->conv[static_cast<std::size_t>(j)];
+        for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i)
+          if (std::abs(x[i] - y[i]) > tol * std::max(std::abs(x[i]), std::abs(y[i]))) return false;
+      }
   return true;
 }
 
@@ -380,6 +392,9 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
       std::fill(wanted.begin(), wanted.end(), std::uint8_t{1});
       evaluate_wanted();
     } else {
+      // Segments of neighbouring pixels are the same stretch of cloud when their centres are
+      // within two voxel diagonals.
+      const double radius = 2.0 * glm::length(m.spacing_m);
       const std::vector<std::uint32_t> xs = lattice(W), ys = lattice(H);
       for (std::uint32_t y : ys)
         for (std::uint32_t x : xs) wanted[static_cast<std::size_t>(y) * W + x] = 1;
@@ -392,7 +407,7 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
         std::vector<Block> finer;
         for (const Block& b : blocks) {
           if (b.x1 - b.x0 <= 1 && b.y1 - b.y0 <= 1) continue;
-          if (corners_agree({&at(b.x0, b.y0), &at(b.x1, b.y0), &at(b.x0, b.y1), &at(b.x1, b.y1)}, s.agree_tolerance)) {
+          if (corners_agree({&at(b.x0, b.y0), &at(b.x1, b.y0), &at(b.x0, b.y1), &at(b.x1, b.y1)}, s.agree_tolerance, radius)) {
             agreeing.push_back(b);
             continue;
           }
@@ -416,12 +431,17 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
           for (std::uint32_t x = b.x0; x <= b.x1; ++x) {
             PixelSegments& p = at(x, y);
             if (p.known) continue;
-            const std::size_t n = c[0]->segments.size();
-            bool fits = p.segments.size() == n;
-            for (std::size_t k = 0; fits && k < n; ++k) {
-              std::size_t orders = c[0]->conv[k].size();
-              for (const PixelSegments* q : c) orders = std::min(orders, q->conv[k].size());
-              fits = low_density_orders(p.segments[k].optical_depth) <= orders;
+            // Per segment of the pixel, the matching segment of each corner.
+            const std::size_t count = p.segments.size();
+            std::vector<std::array<std::size_t, 4>> from(count);
+            bool fits = true;
+            for (std::size_t k = 0; fits && k < count; ++k) {
+              const std::size_t orders = low_density_orders(p.segments[k].optical_depth);
+              for (std::size_t q = 0; fits && q < 4; ++q) {
+                const int j = match(*c[q], p.segments[k].centre, radius);
+                fits = j >= 0 && c[q]->conv[static_cast<std::size_t>(j)].size() >= orders;
+                if (fits) from[k][q] = static_cast<std::size_t>(j);
+              }
             }
             if (!fits) {
               wanted[static_cast<std::size_t>(y) * W + x] = 1;
@@ -430,12 +450,12 @@ Result<CloudImage> gather_cloud(const CloudMedium& m, const CloudLighting& l, co
             const double fx = b.x1 > b.x0 ? double(x - b.x0) / double(b.x1 - b.x0) : 0.0;
             const double fy = b.y1 > b.y0 ? double(y - b.y0) / double(b.y1 - b.y0) : 0.0;
             const double wc[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
-            p.conv.assign(n, {});
-            for (std::size_t k = 0; k < n; ++k) {
+            p.conv.assign(count, {});
+            for (std::size_t k = 0; k < count; ++k) {
               const std::size_t orders = low_density_orders(p.segments[k].optical_depth);
               p.conv[k].assign(orders, 0.0);
               for (std::size_t i = 0; i < orders; ++i)
-                for (int q = 0; q < 4; ++q) p.conv[k][i] += wc[q] * c[static_cast<std::size_t>(q)]->conv[k][i];
+                for (std::size_t q = 0; q < 4; ++q) p.conv[k][i] += wc[q] * c[q]->conv[from[k][q]][i];
             }
             p.known = true;
           }

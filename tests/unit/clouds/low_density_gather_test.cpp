@@ -231,10 +231,10 @@ TEST_CASE("Low density: the pixel hierarchy against per-pixel evaluation on a so
   CHECK(se.interpolated_pixels == 0);
   CHECK(sh.interpolated_pixels > 0);
   CHECK(sh.exact_pixels + sh.interpolated_pixels == se.exact_pixels);
-  // Measured 13 of 556 interpolated, relative RMS 2.0e-4, worst 2.6e-3: the voxel walk breaks a
-  // shell's thin run where a ray clips a dense voxel, so neighbouring pixels differ in segment
-  // count (1, 2 or 3 here) and most blocks refine to exact pixels.
-  CHECK(worst < 0.02);
+  // Measured 19 of 556 interpolated, relative RMS 1.7e-3, worst 1.9e-2: neighbouring pixels'
+  // convolutions differ by more than the tolerance almost everywhere on this small view, so most
+  // blocks refine down to exact pixels.
+  CHECK(worst < 0.03);
   // The segments add light: every cloud pixel is at least as bright as without them, less the
   // sky single scattering they replace (so not a strict inequality per pixel; on the total).
   GatherSettings off;
@@ -293,4 +293,40 @@ TEST_CASE("Low density: bad gather settings are refused by name", "[null]") {
   CHECK(low_density_weight(s, 0.5) == 0.0);
   s.low_density_blend = 0.0;
   CHECK(low_density_weight(s, 0.2500001) == 0.0);
+}
+
+TEST_CASE("Low density: the pixel hierarchy at the default settings on a 96 x 72 view of the soft ball", "[null][slow]") {
+  // The same comparison as above with the default cube (2 x 2 rays per bin), phase quadrature (12)
+  // and agreement tolerance (0.05), on a frame where the ball spans ~50 pixels: how much of the
+  // per-pixel work the hierarchy saves and what it costs in error.
+  const CloudMedium m = soft_ball();
+  const CloudLighting l = sun_and_sky();
+  const CloudBake bake = baked(m, l, 0.1);
+  const CloudCamera cam = camera_on(m, 96, 72);
+  GatherSettings exact;
+  exact.low_density = true;
+  GatherSettings hier = exact;
+  exact.hierarchical = false;
+  GatherStats se, sh;
+  brume::jobs::JobSystem js({.worker_threads = 1u});
+  auto a = gather_cloud(m, l, bake, cam, exact, brume::jobs::ParallelFor(js), &se);
+  auto b = gather_cloud(m, l, bake, cam, hier, brume::jobs::ParallelFor(js), &sh);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  double worst = 0.0, sq = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a->radiance.size(); ++i) {
+    if (a->transmittance[i] > 0.999f) continue;
+    const double e = std::abs(double(b->radiance[i]) - double(a->radiance[i])) / double(a->radiance[i]);
+    worst = std::max(worst, e);
+    sq += e * e;
+    ++n;
+  }
+  std::printf("low density hierarchy (96x72, defaults): %llu of %llu pixels with segments exact (%llu segments); against "
+              "per-pixel cubes: relative RMS %.3e, worst %.3e over %zu cloud pixels\n",
+              static_cast<unsigned long long>(sh.exact_pixels), static_cast<unsigned long long>(se.exact_pixels),
+              static_cast<unsigned long long>(se.segments), std::sqrt(sq / double(n)), worst, n);
+  CHECK(sh.exact_pixels + sh.interpolated_pixels == se.exact_pixels);
+  CHECK(sh.exact_pixels < se.exact_pixels);
+  CHECK(worst < 0.02);
 }

@@ -67,7 +67,8 @@ struct GatherSettings {
   int phase_subcells = 12;          // the phase's quadrature per bin side, 1..64
   // The cubes' convolutions per pixel (gather_cloud): exact on every 8th pixel in x and y, then
   // inside each 8 x 8 (then 4 x 4, 2 x 2) block interpolated bilinearly from its corners when they
-  // agree (same segment count, every order within this relative tolerance), else refined: exact
+  // agree (each corner's segments matched at the others by centre, within two voxel diagonals, and
+  // every order of the matched convolutions within this relative tolerance), else refined: exact
   // at the block's edge midpoints and centre and the four sub-blocks decided the same way.
   // false: every pixel exact.
   bool hierarchical = true;
