@@ -2,8 +2,9 @@
 // device through the Renderer, against the Monte Carlo references (brume-subsurface-mc's JSON).
 //
 //   brume-subsurface-compare --mc docs/subsurface/mc_reference.json --out DIR [--size N] [--threads T]
-//                            [--resolutions 16,32,64] [--steps 8,16,32,64]
+//                            [--resolutions 16,32,64] [--steps 8,16,32,64] [--set NAME=VALUE ...]
 //
+// --set passes a module parameter (sslpv.* or translucent-brdf.*, as the sandbox's --set) to every run.
 // Writes DIR/compare.json (every readout and error) and DIR/compare.md (the tables).
 #include <cmath>
 #include <cstdio>
@@ -50,7 +51,7 @@ std::vector<int> parse_list(const std::string& s) {
 int usage(const std::string& why) {
   std::fprintf(stderr,
                "brume-subsurface-compare: %s\nusage: brume-subsurface-compare --mc MC.json --out DIR [--size N] "
-               "[--threads T] [--resolutions 16,32,64] [--steps 8,16,32,64]\n",
+               "[--threads T] [--resolutions 16,32,64] [--steps 8,16,32,64] [--set NAME=VALUE ...]\n",
                why.c_str());
   return 2;
 }
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   std::string mc_path, out_dir;
   FrameSettings fs;
   std::vector<int> resolutions = {16, 32, 64}, steps = {8, 16, 32, 64};
+  std::vector<std::pair<std::string, std::string>> parameters;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage(a + " needs a value");
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
       const std::vector<int> n = parse_list(v);
       if (n.size() != 1 || n[0] > 1024) return usage(a + " needs one integer in [1, 1024]");
       (a == "--size" ? fs.size : fs.worker_threads) = static_cast<std::uint32_t>(n[0]);
+    } else if (a == "--set") {
+      const std::size_t eq = v.find('=');
+      if (eq == std::string::npos || eq == 0) return usage("--set needs NAME=VALUE, got " + v);
+      parameters.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (a == "--resolutions" || a == "--steps") {
       std::vector<int> n = parse_list(v);
       if (n.empty()) return usage(a + " needs a comma-separated list of positive integers");
@@ -116,11 +122,11 @@ int main(int argc, char** argv) {
   std::vector<Config> configs;
   for (const int r : resolutions)
     for (const int s : steps) {
-      Config c{{Technique::Kind::sslpv, r, s, {}, cfmt("SSLPV %d^3, %d steps", r, s)}, Against::total};
+      Config c{{Technique::Kind::sslpv, r, s, {}, cfmt("SSLPV %d^3, %d steps", r, s), parameters}, Against::total};
       configs.push_back(c);
     }
   auto brdf = [&](const char* label, translucent_brdf::BrdfSssWeights w, Against a) {
-    configs.push_back({{Technique::Kind::brdf_sss, 0, 0, w, label}, a});
+    configs.push_back({{Technique::Kind::brdf_sss, 0, 0, w, label, parameters}, a});
   };
   brdf("BRDF-SSS Phong (core Ls+Ld+La)", {1.0, 0.0, 0.0, 1.0, 1.0}, Against::total);
   brdf("BRDF-SSS Lss", {0.0, 1.0, 0.0, 1.0, 0.0}, Against::single);
@@ -129,8 +135,6 @@ int main(int argc, char** argv) {
   brdf("BRDF-SSS Lss+Lsm", {0.0, 1.0, 0.0, 1.0, 1.0}, Against::total);
   brdf("BRDF-SSS sum (Eq. 4, all weights 1)", {}, Against::total);
 
-  const double cone_cos = std::cos(kExitConeDeg * kPi / 180.0);
-  (void)cone_cos;
   std::vector<double> area, theta_deg;
   for (unsigned b = 0; b < kThetaBins; ++b) {
     const double t0 = kPi * b / kThetaBins, t1 = kPi * (b + 1) / kThetaBins;
@@ -209,7 +213,7 @@ int main(int argc, char** argv) {
         "select the term. Lss is compared with the Monte Carlo's single scattering, Lsm with its multiple "
         "scattering (all - single), the others with all of it. Every figure is the mean over R, G, B.\n\n";
   md += "## Sphere (radius 10 mm, lit along -z): error per polar-angle bin\n\n"
-        "`mean` = mean |T/MC - 1| over the bins with MC >= 1% of its peak; `bias` = area-weighted (T - MC) / MC "
+        "`mean` = mean |T/MC - 1| over the bins with MC >= 0.5% of its peak; `bias` = area-weighted (T - MC) / MC "
         "over those bins (front: theta < 90 deg, back: theta > 90 deg); `worst` = the largest |T/MC - 1| and its bin.\n\n";
   md += "| technique |";
   for (const auto m : kMaterials) md += " " + std::string(m) + " mean | bias | front | back | worst (deg) |";
@@ -244,20 +248,19 @@ int main(int argc, char** argv) {
                  100 * mean3(r, "slab_rel_error"));
     md += "\n";
   }
-  // Per-bin detail, green channel, for the finest SSLPV grid with the most steps and the BRDF-SSS terms.
-  std::size_t best_sslpv = 0;
+  // Per-bin detail, green channel: the SSLPV grids whose steps cover the same distance (steps = cells / 2,
+  // half the volume's width), and the BRDF-SSS terms.
+  std::vector<std::size_t> shown;
   for (std::size_t ci = 0; ci < configs.size(); ++ci)
-    if (configs[ci].technique.kind == Technique::Kind::sslpv) best_sslpv = ci;
+    if (configs[ci].technique.kind == Technique::Kind::sslpv && 2 * configs[ci].technique.steps == configs[ci].technique.resolution)
+      shown.push_back(ci);
+  for (std::size_t ci = 0; ci < configs.size(); ++ci)
+    if (configs[ci].technique.kind == Technique::Kind::brdf_sss) shown.push_back(ci);
   for (std::size_t m = 0; m < kMaterials.size(); ++m) {
     const json& mcg = mc.at("materials").at(std::string(kMaterials[m])).at("G");
     md += "\n## " + std::string(kMaterials[m]) + " sphere, green, per bin (pi L; MC M = exitance, all directions)\n\n";
-    md += "| theta | MC M | MC piL45 | MC single | " + configs[best_sslpv].technique.label + " |";
-    std::vector<std::size_t> shown = {best_sslpv};
-    for (std::size_t ci = 0; ci < configs.size(); ++ci)
-      if (configs[ci].technique.kind == Technique::Kind::brdf_sss) {
-        md += " " + configs[ci].technique.label + " |";
-        shown.push_back(ci);
-      }
+    md += "| theta | MC M | MC piL45 | MC single |";
+    for (const std::size_t ci : shown) md += " " + configs[ci].technique.label + " |";
     md += "\n|---:|---:|---:|---:|";
     for (std::size_t k = 0; k < shown.size(); ++k) md += "---:|";
     md += "\n";

@@ -276,6 +276,9 @@ Result<Readout> render_case(Object object, const std::string& preset, const Tech
     BRUME_TRY(m->set_settings(st));
     module = std::move(m);
   }
+  const std::string prefix = std::string(module->name()) + ".";
+  for (const auto& [name, value] : technique.parameters)
+    if (name.rfind(prefix, 0) == 0) BRUME_TRY(module->parameters()->set_parameter(name, value));
   auto frame = CaseFrame::create(s, std::move(module), fs);
   if (!frame.ok()) return frame.error();
   const std::size_t bins = object == Object::sphere ? kThetaBins : 1;

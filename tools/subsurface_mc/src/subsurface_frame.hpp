@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "brume/base/error.hpp"
@@ -26,6 +27,9 @@ struct Technique {
   int steps = 32;
   translucent_brdf::BrdfSssWeights weights{};
   std::string label;
+  // Further module parameters (NAME, VALUE) as the sandbox's --set takes them; those whose name
+  // starts with the module's name and a dot are set on it, the others ignored.
+  std::vector<std::pair<std::string, std::string>> parameters;
 };
 
 struct FrameSettings {

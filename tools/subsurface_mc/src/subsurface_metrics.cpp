@@ -11,7 +11,7 @@ BinErrors bin_errors(const std::vector<double>& value, const std::vector<double>
   const double peak = reference.empty() ? 0.0 : *std::max_element(reference.begin(), reference.end());
   double num = 0.0, den = 0.0, num_f = 0.0, den_f = 0.0, num_b = 0.0, den_b = 0.0, sum_rel = 0.0;
   for (std::size_t b = 0; b < reference.size(); ++b) {
-    if (!seen[b] || !(reference[b] > 0.01 * peak) || !(reference[b] > 0.0)) continue;
+    if (!seen[b] || !(reference[b] > 0.005 * peak) || !(reference[b] > 0.0)) continue;
     const double rel = value[b] / reference[b] - 1.0;
     sum_rel += std::fabs(rel);
     if (std::fabs(rel) > e.worst) e.worst = std::fabs(rel), e.worst_theta_deg = theta_deg[b];

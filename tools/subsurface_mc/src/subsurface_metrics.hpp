@@ -1,5 +1,6 @@
 // Error of a technique's readout against the Monte Carlo reference of the same case: per channel
-// over the bins where the reference is not tiny (>= 1% of its largest bin) and a pixel saw the bin.
+// over the bins where the reference is not tiny (>= 0.5% of its largest bin, where
+// the total's standard error is at most 6%: mc_reference.md) and a pixel saw the bin.
 #pragma once
 
 #include <array>
