@@ -160,3 +160,31 @@ TEST_CASE("remove_outside rejects an occupancy of the wrong size, naming both si
   CHECK(msg.find("63 values") != std::string::npos);
   CHECK(msg.find("64 cells") != std::string::npos);
 }
+
+TEST_CASE("Across a one-cell air gap the unlit slab gets light without the fix and none with it", "[null]") {
+  // Slabs x = 4..6 and x = 8..10 (all of y, z) in a closed 16 x 6 x 6 grid; light in the left slab.
+  const GridDims d{16, 6, 6};
+  std::vector<std::uint8_t> occ(d.cells()), lit(d.cells());
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    const std::size_t x = i % d.nx;
+    occ[i] = (x >= 4 && x <= 6) || (x >= 8 && x <= 10) ? 1 : 0;
+    lit[i] = x >= 4 && x <= 6 ? 1 : 0;
+  }
+  const auto unlit_flux = [&](const LpvGrid& g) {
+    double s = 0.0;
+    for (std::uint32_t z = 0; z < d.nz; ++z)
+      for (std::uint32_t y = 0; y < d.ny; ++y)
+        for (std::uint32_t x = 8; x <= 10; ++x) s += static_cast<double>(g.at(0, x, y, z));
+    return s;
+  };
+  LpvPropagator plain = make(d, {0.5, 0.6, 0.0}, nullptr);
+  LpvPropagator fixed = make(d, {0.5, 0.6, 0.0}, &occ);
+  fill_inside(plain.current(), lit, 11);
+  fill_inside(fixed.current(), lit, 11);
+  plain.reset_steps();
+  fixed.reset_steps();
+  plain.run(24);
+  fixed.run(24);
+  CHECK(unlit_flux(plain.accumulated()) > 0.01 * plain.accumulated().sum_c0());
+  CHECK(unlit_flux(fixed.accumulated()) == 0.0);
+}
