@@ -320,6 +320,16 @@ TEST_CASE("translucent-brdf parameters are range-checked and name themselves", "
   CHECK(m.set_parameter("translucent-brdf.debug_view", "single").ok());
   CHECK(m.settings().view == DebugView::single);
   CHECK(!m.set_parameter("translucent-brdf.debug_view", "nope").ok());
+  CHECK(m.set_parameter("translucent-brdf.debug_view", "lcr").ok());
+  CHECK(m.settings().view == DebugView::transmission);
+  CHECK(m.set_parameter("translucent-brdf.debug_view", "thickness").ok());
+  CHECK(m.parameter_value("translucent-brdf.debug_view") == "thickness");
+  CHECK(m.set_parameter("translucent-brdf.lambda3", "0.25").ok());
+  CHECK(m.settings().weights.lambda3 == 0.25);
+  CHECK(m.parameter_value("translucent-brdf.lambda3") == "0.25");
+  CHECK(m.set_parameter("translucent-brdf.lambda3", "5").error().message.find("translucent-brdf.lambda3") != std::string::npos);
+  // Every parameter the panel lists reads back through parameter_value.
+  for (const render::ParameterInfo& info : m.parameter_infos()) CHECK(!m.parameter_value(info.name).empty());
   CHECK(m.set_parameter("translucent-brdf.preset", "marble").ok());
   CHECK(m.parameter_value("translucent-brdf.preset") != "scene");
   CHECK(!m.set_parameter("translucent-brdf.preset", "plutonium").ok());
