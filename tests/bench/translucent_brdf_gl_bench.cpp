@@ -263,31 +263,22 @@ void run_passes(benchmark::State& state, std::uint32_t w_px, std::uint32_t h_px)
   }
   w->set(GatherMode::importance, BRUME_TBRDF_DEFAULT_NAIVE_RADIUS_PX, translucent_brdf::DebugView::full);
   for (int i = 0; i < 3; ++i) w->render_once();
-  const char* names[] = {"translucent-brdf-irradiance", "translucent-brdf-single", "translucent-brdf-multiple",
-                         "translucent-brdf-compose"};
-  double ms[4] = {0, 0, 0, 0};
+  // Every translucent-brdf pass the frame has (thickness and transmission only while lambda3 > 0).
+  std::map<std::string, double> ms;
   int n = 0;
   for (auto _ : state) {
     w->render_once();
-    double t[4];
-    bool all = true;
-    for (int k = 0; k < 4; ++k) {
-      const auto v = bench::prefixed_gpu_ms(*w->renderer, names[k], 1);
-      all = all && v.has_value();
-      t[k] = v.value_or(0.0);
-    }
-    if (all) {
-      for (int k = 0; k < 4; ++k) ms[k] += t[k];
-      ++n;
-    }
+    const graph::FrameTimings* t = w->renderer->timings(w->renderer->graph().frame() - 2);
+    if (t == nullptr) continue;
+    std::map<std::string, double> frame;
+    for (const auto& p : t->passes)
+      if (p.gpu_ms && p.name.rfind("translucent-brdf-", 0) == 0) frame[p.name.substr(17)] += *p.gpu_ms;
+    if (!frame.contains("multiple")) continue;
+    for (const auto& [name, v] : frame) ms[name] += v;
+    ++n;
   }
   if (!w->error.empty()) state.SkipWithError(w->error.c_str());
-  if (n > 0) {
-    state.counters["irradiance_gpu_ms"] = ms[0] / n;
-    state.counters["single_gpu_ms"] = ms[1] / n;
-    state.counters["multiple_gpu_ms"] = ms[2] / n;
-    state.counters["compose_gpu_ms"] = ms[3] / n;
-  }
+  for (const auto& [name, v] : ms) state.counters[name + "_gpu_ms"] = v / n;
 }
 
 void BM_passes_640(benchmark::State& state) { run_passes(state, 640, 360); }
@@ -367,39 +358,50 @@ struct TriangleCost {
 };
 std::optional<TriangleCost> g_triangles_baseline;  // the 2886-triangle case of this process
 
-void run_triangles(benchmark::State& state, const TriangleCase& tc) {
-  // One world per case for the process, as world_640: the benchmark calls this once per trial.
+// One world per case for the process, as world_640 (each benchmark calls this once per trial),
+// made current and warmed up.
+TbrdfGlWorld* triangle_world(const TriangleCase& tc) {
   static std::map<int, std::unique_ptr<TbrdfGlWorld>> worlds;
   auto& slot = worlds[tc.paper_triangles];
   if (!slot) {
     slot = std::make_unique<TbrdfGlWorld>();
     slot->init(640, 360, torus_scene(tc.minor, tc.major), {0.0, 0.075, 0.08}, {0.0, 0.0, 0.0});
+    if (slot->gl.ctx) slot->gl.ctx->make_current();
+    for (int i = 0; i < 3 && slot->error.empty(); ++i) slot->render_once();
   }
-  TbrdfGlWorld* w = slot.get();
-  if (w->gl.ctx) w->gl.ctx->make_current();
+  if (slot->gl.ctx) slot->gl.ctx->make_current();
+  return slot.get();
+}
+
+// One frame of `w`; adds the GPU ms of its passes (the frame two before: timer queries arrive late)
+// to `pass_ms` and `cost`. False while those times are not in.
+bool time_triangle_frame(TbrdfGlWorld& w, std::map<std::string, double>& pass_ms, TriangleCost& cost) {
+  w.render_once();
+  const graph::FrameTimings* t = w.renderer->timings(w.renderer->graph().frame() - 2);
+  if (t == nullptr) return false;
+  std::map<std::string, double> frame;
+  for (const auto& p : t->passes)
+    if (p.gpu_ms) frame[p.name] += *p.gpu_ms;
+  if (!frame.contains("scene-gbuffer") || !frame.contains("translucent-brdf-multiple")) return false;
+  for (const auto& [name, ms] : frame) {
+    pass_ms[name] += ms;
+    if (name == "scene-gbuffer") cost.gbuffer_ms += ms;
+    if (name.rfind("translucent-brdf-", 0) == 0) cost.module_ms += ms;
+  }
+  return true;
+}
+
+void run_triangles(benchmark::State& state, const TriangleCase& tc) {
+  TbrdfGlWorld* w = triangle_world(tc);
   if (!w->error.empty()) {
     state.SkipWithError(w->error.c_str());
     return;
   }
-  for (int i = 0; i < 3; ++i) w->render_once();
   std::map<std::string, double> pass_ms;
   TriangleCost cost;
   int n = 0;
-  for (auto _ : state) {
-    w->render_once();
-    const graph::FrameTimings* t = w->renderer->timings(w->renderer->graph().frame() - 2);
-    if (t == nullptr) continue;
-    std::map<std::string, double> frame;
-    for (const auto& p : t->passes)
-      if (p.gpu_ms) frame[p.name] += *p.gpu_ms;
-    if (!frame.contains("scene-gbuffer") || !frame.contains("translucent-brdf-multiple")) continue;
-    for (const auto& [name, ms] : frame) {
-      pass_ms[name] += ms;
-      if (name == "scene-gbuffer") cost.gbuffer_ms += ms;
-      if (name.rfind("translucent-brdf-", 0) == 0) cost.module_ms += ms;
-    }
-    ++n;
-  }
+  for (auto _ : state)
+    if (time_triangle_frame(*w, pass_ms, cost)) ++n;
   if (!w->error.empty()) state.SkipWithError(w->error.c_str());
   const std::size_t triangles = w->scene.meshes[0].primitives[0].triangle_count();
   state.counters["triangles"] = static_cast<double>(triangles);
@@ -426,8 +428,46 @@ void run_triangles(benchmark::State& state, const TriangleCase& tc) {
 
 BENCHMARK(BM_importance)->Name("translucent_brdf/gl/importance/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_naive)->Name("translucent_brdf/gl/naive/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_passes_640)->Name("translucent_brdf/gl/passes/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_passes_1280)->Name("translucent_brdf/gl/passes/1280x720")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_passes_640)->Name("translucent_brdf/gl/passes/640x360")->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK(BM_passes_1280)->Name("translucent_brdf/gl/passes/1280x720")->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+// The four cases in turn, one frame each per iteration, so that the shared machine's load falls on
+// all of them alike: the growth figures of this one are the ones to quote.
+void BM_triangles_interleaved(benchmark::State& state) {
+  constexpr int kCases = 4;
+  TbrdfGlWorld* worlds[kCases];
+  for (int c = 0; c < kCases; ++c) {
+    worlds[c] = triangle_world(kTriangleCases[c]);
+    if (!worlds[c]->error.empty()) {
+      state.SkipWithError(worlds[c]->error.c_str());
+      return;
+    }
+  }
+  std::map<std::string, double> pass_ms[kCases];
+  TriangleCost cost[kCases];
+  int n[kCases] = {0, 0, 0, 0};
+  for (auto _ : state)
+    for (int c = 0; c < kCases; ++c) {
+      worlds[c]->gl.ctx->make_current();
+      if (time_triangle_frame(*worlds[c], pass_ms[c], cost[c])) ++n[c];
+    }
+  for (int c = 0; c < kCases; ++c)
+    if (n[c] == 0) return;
+  const auto total = [&](int c) { return (cost[c].gbuffer_ms + cost[c].module_ms) / n[c]; };
+  for (int c = 0; c < kCases; ++c) {
+    const std::string tag = std::to_string(kTriangleCases[c].paper_triangles);
+    state.counters[tag + "_gbuffer_gpu_ms"] = cost[c].gbuffer_ms / n[c];
+    state.counters[tag + "_module_gpu_ms"] = cost[c].module_ms / n[c];
+    for (const auto& [name, ms] : pass_ms[c])
+      if (name.rfind("translucent-brdf-", 0) == 0) state.counters[tag + "_" + name.substr(17) + "_gpu_ms"] = ms / n[c];
+    if (c == 0) continue;
+    const double ours = total(c) / total(0);
+    const double paper = kTriangleCases[0].paper_fps / kTriangleCases[c].paper_fps;
+    state.counters[tag + "_growth"] = ours;
+    state.counters[tag + "_paper_growth"] = paper;
+    state.counters[tag + "_growth_over_paper"] = ours / paper;
+  }
+}
+
 BENCHMARK_CAPTURE(run_triangles, 2886, kTriangleCases[0])
     ->Name("translucent_brdf/gl/triangles/2886/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
 BENCHMARK_CAPTURE(run_triangles, 19800, kTriangleCases[1])
@@ -436,3 +476,5 @@ BENCHMARK_CAPTURE(run_triangles, 69451, kTriangleCases[2])
     ->Name("translucent_brdf/gl/triangles/69451/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
 BENCHMARK_CAPTURE(run_triangles, 871414, kTriangleCases[3])
     ->Name("translucent_brdf/gl/triangles/871414/640x360")->Unit(benchmark::kMillisecond)->MinTime(5.0)->UseRealTime();
+BENCHMARK(BM_triangles_interleaved)
+    ->Name("translucent_brdf/gl/triangles/interleaved/640x360")->Unit(benchmark::kMillisecond)->Iterations(8)->UseRealTime();
