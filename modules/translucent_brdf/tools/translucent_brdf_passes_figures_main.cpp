@@ -4,8 +4,8 @@
 //   brume-translucent-brdf-figures OUT_DIR  ->  OUT_DIR/spheres_{front,side,back}.png
 //                                               OUT_DIR/translucent_scene_vs_sslpv.png
 //
-// spheres_*: a 2 cm sphere of each Table 1 material and three of Jensen's, one lamp in front, at the
-// side or behind; columns the core's Phong terms, Lss, Lsm, Lcr (each unweighted) and Eq. 4's sum.
+// spheres_*: a 2 cm sphere of each Table 1 material and three of Jensen's, one directional light
+// from the front, the side or behind; columns the core's Phong terms, Lss, Lsm, Lcr (each unweighted) and Eq. 4's sum.
 // The sphere is seen from 9 cm (0.29 mm pixels), so the materials' mean free paths (0.1..7 mm) span
 // pixels and the image-space gather has something to gather.
 // translucent_scene_vs_sslpv: the translucent scene from its camera path (t = 0 front, t = 10 s
@@ -60,7 +60,9 @@ scene::Primitive uv_sphere(float r, int rings, int segments) {
   return p;
 }
 
-// The sphere with `medium`, one point light at `light_pos`, a dim sky for the ambient term.
+// The sphere with `medium`, a directional light shining from `light_pos` towards the centre, a dim
+// sky for the ambient term. Directional: the frame counts it at every pixel, where a point light
+// behind the sphere would be culled from the tiles that see only the sphere's front (README, Lcr).
 scene::SceneData sphere_scene(const scene::TranslucentMaterial& medium, glm::vec3 light_pos) {
   scene::SceneData s;
   scene::Material m;
@@ -77,11 +79,13 @@ scene::SceneData sphere_scene(const scene::TranslucentMaterial& medium, glm::vec
   n.name = "sphere";
   n.mesh = 0;
   s.nodes.push_back(n);
-  s.lights.push_back({"lamp", scene::PointLight{glm::vec3(0.004f), 0.0f, {}}});
+  // 0.6 W/m^2: a 4 mW/sr lamp at 8 cm.
+  s.lights.push_back({"sun", scene::DirectionalLight{glm::vec3(0.6f), 0.0f, {}}});
   scene::Node ln;
-  ln.name = "lamp";
+  ln.name = "sun";
   ln.light = 0;
   ln.local.translation_m = light_pos;
+  ln.local.rotation = glm::quat(scene::look_at_rotation(glm::dvec3(light_pos), {0.0, 0.0, 0.0}));
   s.nodes.push_back(ln);
   s.cameras.push_back(scene::Camera{0.5f, 0.005f, 10.0f, 0.0f});
   scene::Node cam;
@@ -136,7 +140,7 @@ bool sphere_sheet(rhi::Device& device, jobs::JobSystem& jobs, const Light& light
       for (int y = 0; y < kCell; ++y)
         for (int x = 0; x < kCell; ++x) {
           const float* p = &(*px)[(std::size_t(kCell - 1 - y) * kCell + static_cast<std::size_t>(x)) * 4];
-          // Exposure 2: the lamp (4 mW/sr at ~8 cm, 0.6 W/m^2) lights kd 0.8 to ~1 W/(sr m^2), mid-grey.
+          // Exposure 2: kd 0.8 under 0.6 W/m^2 is 0.15 W/(sr m^2), mid-grey once doubled and tone-mapped.
           const figure_kit::Rgba8 c{encode(p[0] * 2.0f), encode(p[1] * 2.0f), encode(p[2] * 2.0f), 255};
           const int cx = kLabel + v * kCell + x, cy = kHeader + row * kCell + y;
           canvas.fill_rect(cx, cy, cx + 1, cy + 1, c);
