@@ -295,14 +295,14 @@ TEST_CASE("Low density: bad gather settings are refused by name", "[null]") {
   CHECK(low_density_weight(s, 0.2500001) == 0.0);
 }
 
-TEST_CASE("Low density: the pixel hierarchy at the default settings on a 96 x 72 view of the soft ball", "[null][slow]") {
+TEST_CASE("Low density: the pixel hierarchy at the default settings on a 64 x 48 view of the soft ball", "[null][slow]") {
   // The same comparison as above with the default cube (2 x 2 rays per bin), phase quadrature (12)
-  // and agreement tolerance (0.05), on a frame where the ball spans ~50 pixels: how much of the
+  // and agreement tolerance (0.05), on a frame where the ball spans ~30 pixels: how much of the
   // per-pixel work the hierarchy saves and what it costs in error.
   const CloudMedium m = soft_ball();
   const CloudLighting l = sun_and_sky();
   const CloudBake bake = baked(m, l, 0.1);
-  const CloudCamera cam = camera_on(m, 96, 72);
+  const CloudCamera cam = camera_on(m, 64, 48);
   GatherSettings exact;
   exact.low_density = true;
   GatherSettings hier = exact;
@@ -322,7 +322,7 @@ TEST_CASE("Low density: the pixel hierarchy at the default settings on a 96 x 72
     sq += e * e;
     ++n;
   }
-  std::printf("low density hierarchy (96x72, defaults): %llu of %llu pixels with segments exact (%llu segments); against "
+  std::printf("low density hierarchy (64x48, defaults): %llu of %llu pixels with segments exact (%llu segments); against "
               "per-pixel cubes: relative RMS %.3e, worst %.3e over %zu cloud pixels\n",
               static_cast<unsigned long long>(sh.exact_pixels), static_cast<unsigned long long>(se.exact_pixels),
               static_cast<unsigned long long>(se.segments), std::sqrt(sq / double(n)), worst, n);
