@@ -5,7 +5,7 @@
 //                            [--resolutions 16,32,64] [--steps 8,16,32,64] [--set NAME=VALUE ...]
 //
 // --set passes a module parameter (sslpv.* or translucent-brdf.*, as the sandbox's --set) to every run.
-// Writes DIR/compare.json (every readout and error) and DIR/compare.md (the tables).
+// Writes DIR/STEM.json (every readout and error) and DIR/STEM.md (the tables); --name STEM, default "compare".
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,7 +51,7 @@ std::vector<int> parse_list(const std::string& s) {
 int usage(const std::string& why) {
   std::fprintf(stderr,
                "brume-subsurface-compare: %s\nusage: brume-subsurface-compare --mc MC.json --out DIR [--size N] "
-               "[--threads T] [--resolutions 16,32,64] [--steps 8,16,32,64] [--set NAME=VALUE ...]\n",
+               "[--threads T] [--resolutions 16,32,64] [--steps 8,16,32,64] [--set NAME=VALUE ...] [--name STEM]\n",
                why.c_str());
   return 2;
 }
@@ -81,7 +81,7 @@ struct Config {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mc_path, out_dir;
+  std::string mc_path, out_dir, stem = "compare";
   FrameSettings fs;
   std::vector<int> resolutions = {16, 32, 64}, steps = {8, 16, 32, 64};
   std::vector<std::pair<std::string, std::string>> parameters;
@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     if (a == "--mc") mc_path = v;
     else if (a == "--out") out_dir = v;
+    else if (a == "--name" && !v.empty() && v.find('/') == std::string::npos) stem = v;
     else if (a == "--size" || a == "--threads") {
       const std::vector<int> n = parse_list(v);
       if (n.size() != 1 || n[0] > 1024) return usage(a + " needs one integer in [1, 1024]");
@@ -276,8 +277,8 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   const std::filesystem::path dir(out_dir);
-  std::ofstream(dir / "compare.json") << doc.dump(1) << "\n";
-  std::ofstream(dir / "compare.md") << md;
-  std::printf("wrote %s and %s\n", (dir / "compare.json").c_str(), (dir / "compare.md").c_str());
+  std::ofstream(dir / (stem + ".json")) << doc.dump(1) << "\n";
+  std::ofstream(dir / (stem + ".md")) << md;
+  std::printf("wrote %s and %s\n", (dir / (stem + ".json")).c_str(), (dir / (stem + ".md")).c_str());
   return 0;
 }
