@@ -20,6 +20,7 @@ brume_add_library(brume_scene
     src/builders/translucent_scene.cpp
     src/builders/slime.cpp
     src/builders/cloudscape.cpp
+    src/builders/village.cpp
   DEPS brume_base brume_math glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

@@ -15,6 +15,7 @@
 #include "brume/scene/pavilion.hpp"
 #include "brume/scene/slime.hpp"
 #include "brume/scene/translucent_scene.hpp"
+#include "brume/scene/village.hpp"
 #include "sandbox_error.hpp"
 
 namespace brume::sandbox {
@@ -38,6 +39,7 @@ constexpr ProceduralScene kScenes[] = {
     {"translucent", scene::build_translucent, scene::translucent_camera_path, 8.0f},
     {"slime", scene::build_slime, scene::slime_camera_path, 8.0f},
     {"cloudscape", scene::build_cloudscape, scene::cloudscape_camera_path, 0.01f},
+    {"village", scene::build_village, scene::village_camera_path, 3.0f},
 };
 
 const ProceduralScene* find_scene(std::string_view name) {

@@ -35,10 +35,12 @@ float value_noise(std::uint64_t seed, float x, float y, float z) {
 
 }  // namespace
 
-DensityGrid cloud_density_grid(std::uint64_t seed) {
+DensityGrid cloud_density_grid(std::uint64_t seed) { return cloud_density_grid(seed, CloudGridShape{}); }
+
+DensityGrid cloud_density_grid(std::uint64_t seed, const CloudGridShape& shape) {
   DensityGrid g;
   g.name = "cumulus";
-  for (int i = 0; i < 3; ++i) g.size[i] = kCloudGridSize[i];
+  for (int i = 0; i < 3; ++i) g.size[i] = shape.size[i];
   g.values.resize(std::size_t(g.size[0]) * g.size[1] * g.size[2]);
   for (std::uint32_t z = 0; z < g.size[2]; ++z) {
     for (std::uint32_t y = 0; y < g.size[1]; ++y) {
@@ -46,10 +48,10 @@ DensityGrid cloud_density_grid(std::uint64_t seed) {
       // Cumulus profile: rises fast above the base, rounds off towards the top.
       const float profile = std::clamp(h / 0.12f, 0.0f, 1.0f) * std::clamp((1.0f - h) / 0.45f, 0.0f, 1.0f);
       for (std::uint32_t x = 0; x < g.size[0]; ++x) {
-        // Positions in kilometres-ish units: the first octave's features span ~800 m.
-        const float px = static_cast<float>(x) * kCloudCellM[0] / 800.0f;
-        const float py = static_cast<float>(y) * kCloudCellM[1] / 800.0f;
-        const float pz = static_cast<float>(z) * kCloudCellM[2] / 800.0f;
+        // In units of the first octave's feature size.
+        const float px = static_cast<float>(x) * shape.cell_m[0] / shape.feature_m;
+        const float py = static_cast<float>(y) * shape.cell_m[1] / shape.feature_m;
+        const float pz = static_cast<float>(z) * shape.cell_m[2] / shape.feature_m;
         float sum = 0.0f, amp = 0.5f, freq = 1.0f;
         for (int o = 0; o < 5; ++o) {
           sum += amp * value_noise(seed + static_cast<std::uint64_t>(o), px * freq, py * freq, pz * freq);
@@ -58,8 +60,7 @@ DensityGrid cloud_density_grid(std::uint64_t seed) {
         }
         // Cloud where the noise clears the coverage threshold; the profile thins it to nothing
         // at base and top. The gain of 6 gives soft edges about one cell wide.
-        const float coverage = 0.55f;
-        const float d = std::clamp((sum - coverage) * 6.0f, 0.0f, 1.0f) * profile;
+        const float d = std::clamp((sum - shape.coverage) * 6.0f, 0.0f, 1.0f) * profile;
         const bool border = y == 0 || y + 1 == g.size[1];
         g.values[g.index(x, y, z)] = border ? 0.0f : d;
       }

@@ -7,6 +7,7 @@
 #include "brume/scene/pavilion.hpp"
 #include "brume/scene/slime.hpp"
 #include "brume/scene/translucent_scene.hpp"
+#include "brume/scene/village.hpp"
 
 namespace brume::scene {
 namespace {
@@ -19,6 +20,7 @@ constexpr ProceduralScene kScenes[] = {
     {"translucent", build_translucent, translucent_camera_path},
     {"slime", build_slime, slime_camera_path},
     {"cloudscape", build_cloudscape, cloudscape_camera_path},
+    {"village", build_village, village_camera_path},
 };
 
 }  // namespace

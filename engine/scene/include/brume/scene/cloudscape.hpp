@@ -19,6 +19,16 @@ inline constexpr float kCloudBaseM = 1000.0f;
 // cumulus height profile (flat base, rounded tops, zero at the grid's top and bottom layers).
 [[nodiscard]] DensityGrid cloud_density_grid(std::uint64_t seed);
 
+// The same cumulus field on any grid: `size` cells of `cell_m` metres, noise features of about
+// `feature_m` (the cloudscape's are 800 m; a village's small clouds over the roofs ~60 m).
+struct CloudGridShape {
+  std::uint32_t size[3] = {kCloudGridSize[0], kCloudGridSize[1], kCloudGridSize[2]};
+  float cell_m[3] = {kCloudCellM[0], kCloudCellM[1], kCloudCellM[2]};
+  float feature_m = 800.0f;
+  float coverage = 0.55f;  // the noise level below which the air is clear
+};
+[[nodiscard]] DensityGrid cloud_density_grid(std::uint64_t seed, const CloudGridShape& shape);
+
 [[nodiscard]] SceneData build_cloudscape(std::uint64_t seed = 1);
 
 // A slow flight under the cloud base, then a climb towards it.

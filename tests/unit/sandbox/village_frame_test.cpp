@@ -1,0 +1,88 @@
+// The village, the scene that holds all five techniques, on the null device: every technique's
+// passes in one frame, and the image the same for any thread count (the null backend's promise).
+// [slow]: ~10 s of CPU here; the sanitizer stage covers the same kernels in each module's own tests.
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "brume/clouds/clouds_module.hpp"
+#include "brume/jobs/job_system.hpp"
+#include "brume/rhi/null/null_device.hpp"
+#include "cli_options.hpp"
+#include "module_setup.hpp"
+#include "sandbox_session.hpp"
+
+namespace {
+
+using namespace brume;
+
+struct VillageFrame {
+  std::vector<std::string> passes;
+  std::vector<std::uint8_t> rgba;
+};
+
+// Frame 0 starts the cloud bake; once it finished, a frame at `time_s` along the camera path.
+VillageFrame render_village(std::uint32_t threads, double time_s) {
+  jobs::JobSystem jobs({.worker_threads = threads});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  sandbox::CliOptions o;
+  o.scene = "village";
+  o.backend = sandbox::BackendKind::null;
+  o.width = 96;
+  o.height = 54;
+  o.max_shadow_resolution = 256;  // the null device rasterises shadow maps on the CPU
+  o.sets = {{"light-volumes.enabled", "true"}};
+  auto s = sandbox::SandboxSession::create(o, *device, jobs, sandbox::make_sandbox_modules({.small_airlight_tables = true}));
+  INFO((s ? std::string() : s.error().message));
+  REQUIRE(s.ok());
+  auto session = std::move(s).value();
+  const double t0 = session->path().path().start_time_s();
+  REQUIRE(session->render_frame(0, t0).ok());
+  auto* clouds = dynamic_cast<clouds::CloudsModule*>(session->renderer().module("clouds"));
+  REQUIRE(clouds != nullptr);
+  clouds->wait_for_bake();
+  const Status st = session->render_frame(1, t0 + time_s);
+  INFO((st ? std::string() : st.error().message));
+  REQUIRE(st.ok());
+  VillageFrame f;
+  const graph::FrameGraph& g = session->renderer().graph();
+  for (std::uint32_t i : g.execution_order()) f.passes.emplace_back(g.pass(i).name);
+  auto pixels = session->renderer().read_output_rgba8();
+  REQUIRE(pixels.ok());
+  f.rgba = std::move(pixels).value();
+  return f;
+}
+
+bool has_pass_with_prefix(const std::vector<std::string>& passes, std::string_view prefix) {
+  for (const std::string& p : passes)
+    if (p.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("The village runs all five techniques in one frame, the same image for 1 and 3 threads", "[null][village][slow]") {
+  // At 8 s the walk reaches the square: the statue and slime (SSLPV), the shop window's candles
+  // (BRDF-SSS) behind them, lanterns in fog, the sun's shadows, the sky with clouds.
+  const VillageFrame one = render_village(1, 8.0);
+  for (std::string_view technique : {"airlight-", "light-volumes-", "sslpv-", "clouds-", "translucent-brdf-"}) {
+    INFO(technique);
+    CHECK(has_pass_with_prefix(one.passes, technique));
+  }
+  REQUIRE(one.rgba.size() == std::size_t(96) * 54 * 4);
+  // Not a blank or saturated frame: a dusk scene spans dark sky to lit walls.
+  std::uint8_t lo = 255, hi = 0;
+  for (std::size_t i = 0; i < one.rgba.size(); i += 4) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      lo = std::min(lo, one.rgba[i + c]);
+      hi = std::max(hi, one.rgba[i + c]);
+    }
+  }
+  CHECK(lo < 40);
+  CHECK(hi > 120);
+  const VillageFrame three = render_village(3, 8.0);
+  CHECK(three.passes == one.passes);
+  CHECK(three.rgba == one.rgba);
+}
