@@ -127,6 +127,7 @@ void run_multigrid(benchmark::State& state, const DiffusionSystem& s, std::uint3
   state.counters["solve_cpu_ms"] = benchmark::Counter(solve_cpu_ms, benchmark::Counter::kAvgIterations);
   const auto& h = report.residual_history;
   state.counters["cycles"] = report.iterations;
+  state.counters["work_sweeps"] = report.work_sweeps;  // fine-grid sweep equivalents (solve_report.hpp)
   state.counters["levels"] = static_cast<double>(levels);
   state.counters["residual"] = report.residual();
   state.counters["factor_mean"] = std::pow(h.back() / h.front(), 1.0 / report.iterations);
@@ -210,6 +211,10 @@ void run_gauss_seidel(benchmark::State& state, std::uint32_t workers) {
   state.counters["sweeps_to_1e-6"] = sweeps_to_tol;
   state.counters["seconds_to_1e-6"] = seconds * sweeps_to_tol / report.iterations;
   state.counters["cpu_ms_to_1e-6"] = cpu_ms * sweeps_to_tol / report.iterations;
+  // Work in fine-grid sweep equivalents (solve_report.hpp): sweeps plus one residual per 100;
+  // extrapolated like the sweeps when the cap stops the run first.
+  const double gs_work = report.work_sweeps * sweeps_to_tol / report.iterations;
+  state.counters["work_sweeps_to_1e-6"] = gs_work;
   // What a 1e-6 residual means for each solver: the max error against a 1e-11 multigrid solution,
   // relative to its max (untimed).
   auto mg = Multigrid::build(s);
@@ -223,6 +228,9 @@ void run_gauss_seidel(benchmark::State& state, std::uint32_t workers) {
     err_mg = std::max(err_mg, std::abs(mg6.phi[p] - tight.phi[p]));
   }
   state.counters["gs_error_at_1e-6"] = err_gs / peak;
+  // The default multigrid's count for the same system and tolerance: the work ratio, independent of the load.
+  state.counters["mg_work_sweeps"] = mg6.work_sweeps;
+  state.counters["work_ratio"] = gs_work / mg6.work_sweeps;
   state.counters["mg_error_at_1e-6"] = err_mg / peak;
 }
 void clouds_diffusion_gauss_seidel(benchmark::State& state) { run_gauss_seidel(state, 1); }

@@ -71,16 +71,30 @@ Status validate(const CloudBakeSettings& s) {
   return {};
 }
 
+CloudMedium transport_medium(const CloudMedium& m, const CloudBakeSettings& s) {
+  if (!s.delta_eddington) return m;
+  CloudMedium t = m;
+  // A backward-peaked phase (g <= 0) has no forward peak to truncate.
+  const double f = m.g > 0.0 ? m.g * m.g : 0.0;
+  const double keep = 1.0 - m.albedo * f;  // > 0: g < 1
+  for (float& k : t.extinction) k = static_cast<float>(static_cast<double>(k) * keep);
+  t.albedo = m.albedo * (1.0 - f) / keep;
+  t.g = (m.g - f) / (1.0 - f);
+  return t;
+}
+
 CloudDiffusionInput diffusion_input(const CloudMedium& m, const IncidentRadiance& incident, const CloudBakeSettings& s) {
+  const CloudMedium t = transport_medium(m, s);
   CloudDiffusionInput in;
-  in.size = m.size;
-  in.spacing = {m.spacing_m.x, m.spacing_m.y, m.spacing_m.z};
-  in.extinction = m.extinction;
-  in.albedo = m.albedo;
-  in.g = m.g;
+  in.size = t.size;
+  in.spacing = {t.spacing_m.x, t.spacing_m.y, t.spacing_m.z};
+  in.extinction = t.extinction;
+  in.albedo = t.albedo;
+  in.g = t.g;
   in.q0 = incident.q0;
   in.q1 = incident.q1;
-  in.empty_extinction = s.empty_optical_depth / std::min({m.spacing_m.x, m.spacing_m.y, m.spacing_m.z});
+  const double keep = s.delta_eddington && m.g > 0.0 ? 1.0 - m.albedo * m.g * m.g : 1.0;
+  in.empty_extinction = keep * s.empty_optical_depth / std::min({m.spacing_m.x, m.spacing_m.y, m.spacing_m.z});
   in.marshak_A = s.marshak_A;
   return in;
 }
@@ -92,7 +106,7 @@ Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const
   IncidentRadianceSettings incident_settings = s.incident;
   incident_settings.progress = nullptr;
   if (s.progress) incident_settings.progress = [&s](double f) { s.progress("incident", f); };
-  auto incident = compute_incident_radiance(m, l, incident_settings, parallel);
+  auto incident = compute_incident_radiance(transport_medium(m, s), l, incident_settings, parallel);
   if (!incident.ok()) return incident.error();
   const double incident_ms = ms_since(t0);
   const IncidentRadiance direct = s.clear_air_iterations > 0 ? incident.value() : IncidentRadiance{};
@@ -137,7 +151,7 @@ Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadianc
   bake.dense.assign(m.voxel_count(), 0);
   bool any = false;  // a dense voxel with a source: else I0 = 0 (and the relative residual is 0 / 0)
   for (std::size_t i = 0; i < m.voxel_count(); ++i) {
-    bake.dense[i] = static_cast<double>(m.extinction[i]) > in.empty_extinction ? 1 : 0;
+    bake.dense[i] = static_cast<double>(in.extinction[i]) > in.empty_extinction ? 1 : 0;
     const bool lit = in.q0[i] != 0.0f || in.q1[i] != glm::vec3(0.0f);
     any = any || (bake.dense[i] && lit);
   }

@@ -63,7 +63,7 @@ Result<CloudsFrameBake> bake_cloud_frame(const CloudMedium& m, const std::array<
   IncidentRadianceSettings incident_settings = s.incident;
   incident_settings.progress = nullptr;
   if (progress) incident_settings.progress = [&progress](double f) { progress("incident", kIncidentShare * f); };
-  auto incident = compute_incident_radiance_channels(m, lighting, incident_settings, parallel);
+  auto incident = compute_incident_radiance_channels(transport_medium(m, s), lighting, incident_settings, parallel);
   if (!incident.ok()) return incident.error();
   CloudsFrameBake out;
   out.report.incident_ms = ms_since(start);

@@ -260,7 +260,9 @@ Result<Multigrid> Multigrid::build(const DiffusionSystem& fine, const MultigridS
     mg.levels_.emplace_back();
     mg.levels_.back().sys = std::move(coarse);
   }
+  mg.fine_active_ = static_cast<double>(std::max<std::size_t>(1, active_count(mg.levels_.front().sys)));
   for (Level& l : mg.levels_) {
+    l.weight = static_cast<double>(active_count(l.sys)) / mg.fine_active_;
     l.e.assign(l.sys.node_count(), 0.0);
     l.Ae.assign(l.sys.node_count(), 0.0);
     l.b.assign(l.sys.node_count(), 0.0);
@@ -335,6 +337,8 @@ void Multigrid::coarse_solve() {
     y[ii] = s / cholesky_[ii * m + ii];
   }
   for (std::size_t i = 0; i < m; ++i) l.x[coarse_unknowns_[i]] += y[i];
+  // The residual, then the two triangular solves' m^2 multiply-adds at 7 a row.
+  work_ += l.weight + static_cast<double>(m * m) / (7.0 * fine_active_);
 }
 
 void Multigrid::cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs) {
@@ -374,6 +378,8 @@ void Multigrid::cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs) 
   const double alpha = energy_step(l.sys, l.e, l.r, l.Ae, jobs);
   for (std::size_t p = 0; p < l.x.size(); ++p) l.x[p] += alpha * l.e[p];
   for (std::uint32_t s = 0; s < settings_.post_smooth; ++s) red_black_sweep(l.sys, l.b, l.x, settings_.relaxation, jobs);
+  // pre + post sweeps, the residual, restriction, prolongation, A e.
+  work_ += l.weight * (settings_.pre_smooth + settings_.post_smooth + 4.0);
 }
 
 SolveReport Multigrid::solve(const SolveSettings& settings, jobs::JobSystem* jobs) {
@@ -381,8 +387,10 @@ SolveReport Multigrid::solve(const SolveSettings& settings, jobs::JobSystem* job
   top.b = top.sys.rhs;
   std::fill(top.x.begin(), top.x.end(), 0.0);
   SolveReport report;
+  work_ = 0.0;
   const double bn = active_norm(top.sys, top.b, jobs);
   auto relative = [&] {
+    work_ += top.weight;
     compute_residual(top.sys, top.x, top.r, jobs);
     const double rn = active_norm(top.sys, top.r, jobs);
     return bn > 0.0 ? rn / bn : rn;
@@ -396,6 +404,7 @@ SolveReport Multigrid::solve(const SolveSettings& settings, jobs::JobSystem* job
     report.residual_history.push_back(res);
   }
   report.converged = res <= settings.tolerance;
+  report.work_sweeps = work_;
   report.phi = top.x;
   apply_known_values(top.sys, report.phi);
   return report;

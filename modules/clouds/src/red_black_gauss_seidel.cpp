@@ -50,14 +50,17 @@ SolveReport solve_gauss_seidel(const DiffusionSystem& s, const SolveSettings& se
   SolveReport report;
   report.phi.assign(s.node_count(), 0.0);
   double res = relative_residual(s, report.phi, jobs);
+  report.work_sweeps += 1.0;
   report.residual_history.push_back(res);
   const std::uint32_t every = settings.check_every > 0 ? settings.check_every : 1;
   while (res > settings.tolerance && report.iterations < settings.max_iterations) {
     for (std::uint32_t n = 0; n < every && report.iterations < settings.max_iterations; ++n) {
       red_black_sweep(s, s.rhs, report.phi, jobs);
       ++report.iterations;
+      report.work_sweeps += 1.0;
     }
     res = relative_residual(s, report.phi, jobs);
+    report.work_sweeps += 1.0;
     report.residual_history.push_back(res);
   }
   report.converged = res <= settings.tolerance;

@@ -1,12 +1,16 @@
 // brume-clouds-mc: the clouds' Monte Carlo ground truth and the pipeline's comparison against it.
 //
 //   brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json
-//     path-traces ground_truth_scene.hpp's scene (all orders, sun + sky) into FILE.json
+//     path-traces ground_truth_scene.hpp's scene (all orders, sun + sky) into FILE.json; --light sun
+//     or sky keeps only that light (the other set to 0), which compare then reads from the file
 //   brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X]
 //     runs the pipeline (bake + gather) on the same scene and prints, per stage, its error
 //     against the ground truth as one JSON line; --png writes MC / pipeline panels side by side;
 //     --empty-optical-depth sets the bake's clear-air threshold, --marshak-a the boundary's A,
-//     --clear-air N the clear-air iterations (0, 1, 2) (defaults CloudBakeSettings')
+//     --clear-air N the clear-air iterations (0, 1, 2), --delta-eddington 0|1 the forward-peak
+//     scaling (defaults CloudBakeSettings'); --dump writes the pipeline's images (single, single +
+//     diffusion, view transmittance, per pixel) and the cloud-pixel mask as JSON for inspection;
+//     --border 1 adds the border correction (the gather's low-density segments) as a stage
 // The multiple scattering alone (pipeline: the diffusion's in-scattering, single + diffusion minus
 // single; MC: its orders >= 2) is compared too, over all cloud pixels, over the thin ones (view
 // transmittance >= 0.05: edges) and the opaque ones, to say where the diffusion loses light.
@@ -36,16 +40,18 @@ namespace {
 using namespace brume::clouds;
 
 constexpr const char* kUsage =
-    "usage: brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] --out FILE.json\n"
-    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X] [--marshak-a A] [--clear-air N]\n";
+    "usage: brume-clouds-mc trace --size small|tiny --spp N [--seed S] [--threads N] [--light all|sun|sky] --out FILE.json\n"
+    "       brume-clouds-mc compare --mc FILE.json [--threads N] [--png FILE.png] [--empty-optical-depth X] [--marshak-a A] [--clear-air N] [--delta-eddington 0|1] [--border 0|1] [--dump FILE.json]\n";
 
 struct Args {
-  std::string command, size = "small", out, mc, png;
+  std::string command, size = "small", out, mc, png, dump, light = "all";
   std::uint32_t spp = 0, threads = 2;
   std::uint64_t seed = 1;
   double empty_optical_depth = CloudBakeSettings{}.empty_optical_depth;
   double marshak_A = CloudBakeSettings{}.marshak_A;
   std::uint32_t clear_air = CloudBakeSettings{}.clear_air_iterations;
+  bool delta_eddington = CloudBakeSettings{}.delta_eddington;
+  bool border = false;
 };
 
 bool parse_number(std::string_view s, std::uint64_t& v) {
@@ -78,10 +84,14 @@ bool parse_args(const std::vector<std::string_view>& a, Args& out) {
     else if (k == "--out") out.out = v;
     else if (k == "--mc") out.mc = v;
     else if (k == "--png") out.png = v;
+    else if (k == "--dump") out.dump = v;
+    else if (k == "--light" && (v == "all" || v == "sun" || v == "sky")) out.light = v;
     else if (k == "--seed" && parse_number(v, n)) out.seed = n;
     else if (k == "--empty-optical-depth" && parse_real(v, out.empty_optical_depth)) {}
     else if (k == "--marshak-a" && parse_real(v, out.marshak_A)) {}
     else if (k == "--clear-air" && parse_number(v, n) && n <= 2) out.clear_air = static_cast<std::uint32_t>(n);
+    else if (k == "--delta-eddington" && parse_number(v, n) && n <= 1) out.delta_eddington = n == 1;
+    else if (k == "--border" && parse_number(v, n) && n <= 1) out.border = n == 1;
     else if (k == "--spp" && parse_number(v, n) && n >= 1 && n <= (1u << 20)) out.spp = static_cast<std::uint32_t>(n);
     else if (k == "--threads" && parse_number(v, n) && n >= 1 && n <= 64) out.threads = static_cast<std::uint32_t>(n);
     else return false;
@@ -114,12 +124,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Keeps only the named light of the scene ("all": both).
+void keep_light(const std::string& light, CloudLighting& l) {
+  if (light == "sun") l.sky_zenith = l.sky_horizon = 0.0;
+  if (light == "sky") l.sun_irradiance = 0.0;
+}
+
 int trace(const Args& a) {
   ground_truth::Scene scene;
   if (!ground_truth::make_scene(a.size, scene)) {
     std::cerr << "brume-clouds-mc: --size: " << a.size << " (must be small or tiny)\n";
     return 2;
   }
+  keep_light(a.light, scene.lighting);
   brume::jobs::JobSystem js({.worker_threads = a.threads - 1});
   PathTracerSettings s;
   s.samples_per_pixel = a.spp;
@@ -134,6 +151,7 @@ int trace(const Args& a) {
   nlohmann::json j;
   j["tool"] = "brume-clouds-mc trace";
   j["size"] = a.size;
+  j["light"] = a.light;
   j["samples_per_pixel"] = a.spp;
   j["seed"] = a.seed;
   j["width"] = img->width;
@@ -200,6 +218,12 @@ int compare(const Args& a) {
     std::cerr << "brume-clouds-mc: " << a.mc << ": size: " << j["size"] << " (must be small or tiny)\n";
     return 1;
   }
+  const std::string light = j.value("light", std::string("all"));
+  if (light != "all" && light != "sun" && light != "sky") {
+    std::cerr << "brume-clouds-mc: " << a.mc << ": light: " << light << " (must be all, sun or sky)\n";
+    return 1;
+  }
+  keep_light(light, scene.lighting);
   const std::size_t np = static_cast<std::size_t>(scene.camera.width) * scene.camera.height;
   for (const char* field : {"background", "single", "multiple", "variance"}) {
     if (!j.contains(field) || !j[field].is_array() || j[field].size() != np) {
@@ -218,6 +242,7 @@ int compare(const Args& a) {
   bake_settings.empty_optical_depth = a.empty_optical_depth;
   bake_settings.marshak_A = a.marshak_A;
   bake_settings.clear_air_iterations = a.clear_air;
+  bake_settings.delta_eddington = a.delta_eddington;
   bake_settings.solver.solve.max_iterations = 400;  // a threshold of 0 keeps the thin fringe: slower cycles
   auto bake = bake_cloud(scene.medium, scene.lighting, bake_settings, &js);
   if (!bake.ok()) {
@@ -238,13 +263,30 @@ int compare(const Args& a) {
   auto g_ss = gather_cloud(scene.medium, scene.lighting, *bake, fine, single, pf);
   auto g_full = gather_cloud(scene.medium, scene.lighting, *bake, fine, GatherSettings{}, pf);
   auto g_moment = gather_cloud(scene.medium, scene.lighting, *bake, fine, moment, pf);
+  // The border correction: the gather's low-density segments (thin voxels' Poisson-weighted
+  // i-fold phase convolutions of a viewing cube) on top of single scattering + diffusion.
+  // Off unless asked (--border 1): its viewing cubes take minutes at 4 x 4 rays per pixel.
+  GatherSettings border;
+  border.low_density = true;
+  if (!a.border) {
+    border = single;  // a cheap placeholder; its error is not printed
+    border.single_scattering = false;
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  auto g_border = gather_cloud(scene.medium, scene.lighting, *bake, fine, border, pf);
+  const double border_s = seconds_since(t2);
+  if (!g_border.ok()) {
+    std::cerr << "brume-clouds-mc: gather (low density): " << g_border.error().message << "\n";
+    return 1;
+  }
   if (!g_ss.ok() || !g_full.ok() || !g_moment.ok()) {
     std::cerr << "brume-clouds-mc: gather: " << (g_ss.ok() ? g_full.error() : g_ss.error()).message << "\n";
     return 1;
   }
   const CloudImage ss_img = downsample(*g_ss, scene.camera), full_img = downsample(*g_full, scene.camera);
   const CloudImage moment_img = downsample(*g_moment, scene.camera);
-  const double gather_s = seconds_since(t1) / (3.0 * kSuper * kSuper);  // per frame at the camera's size
+  const double gather_s = (seconds_since(t1) - border_s) / (3.0 * kSuper * kSuper);  // per frame at the camera's size
+  const CloudImage border_img = downsample(*g_border, scene.camera);
 
   // Cloud pixels: where the view ray loses more than 1% to the cloud.
   std::vector<bool> cloud(np);
@@ -265,6 +307,11 @@ int compare(const Args& a) {
   const StageError e_full = compare_stage(full_img.radiance, ref_all, cloud);
   const StageError e_ss_vs_all = compare_stage(ss_img.radiance, ref_all, cloud);
   const StageError e_moment = compare_stage(moment_img.radiance, ref_all, cloud);
+  const StageError e_border = compare_stage(border_img.radiance, ref_all, cloud);
+  char border_row[160] = "null";
+  if (a.border)
+    std::snprintf(border_row, sizeof border_row, "{\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}", e_border.rms, e_border.bias,
+                  e_border.max_abs);
   std::vector<float> pipe_ms(np);
   std::vector<double> ref_ms(np);
   std::vector<bool> edge(np), core(np);
@@ -284,15 +331,34 @@ int compare(const Args& a) {
       " \"single_scattering_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"single_plus_diffusion_with_first_moment_vs_mc_all\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
-      " \"marshak_A\": %g, \"clear_air_iterations\": %u, \"clear_air_seconds\": %.3f, \"edge_pixels\": %zu,\n"
+      " \"single_plus_diffusion_plus_border_vs_mc_all\": %s, \"border_gather_seconds\": %.3f,\n"
+      " \"marshak_A\": %g, \"delta_eddington\": %d, \"clear_air_iterations\": %u, \"clear_air_seconds\": %.3f, \"edge_pixels\": %zu,\n"
       " \"diffusion_vs_mc_multiple\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"diffusion_vs_mc_multiple_edge\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f},\n"
       " \"diffusion_vs_mc_multiple_core\": {\"rms\": %.4f, \"bias\": %.4f, \"max\": %.4f}}\n",
       a.mc.c_str(), a.empty_optical_depth, count, std::sqrt(noise / sum_all), bake_s, gather_s, bake->cycles, e_ss.rms, e_ss.bias, e_ss.max_abs,
       e_ss_vs_all.rms, e_ss_vs_all.bias, e_ss_vs_all.max_abs, e_full.rms, e_full.bias, e_full.max_abs, e_moment.rms, e_moment.bias, e_moment.max_abs,
-      a.marshak_A, a.clear_air, bake->timings.clear_air_ms * 1e-3, edge_count, e_ms.rms, e_ms.bias, e_ms.max_abs, e_ms_edge.rms, e_ms_edge.bias, e_ms_edge.max_abs, e_ms_core.rms,
+      border_row, a.border ? border_s / (kSuper * kSuper) : 0.0,
+      a.marshak_A, a.delta_eddington ? 1 : 0, a.clear_air, bake->timings.clear_air_ms * 1e-3, edge_count, e_ms.rms, e_ms.bias, e_ms.max_abs, e_ms_edge.rms, e_ms_edge.bias, e_ms_edge.max_abs, e_ms_core.rms,
       e_ms_core.bias, e_ms_core.max_abs);
 
+  if (!a.dump.empty()) {
+    nlohmann::json d;
+    d["width"] = scene.camera.width;
+    d["height"] = scene.camera.height;
+    d["single"] = ss_img.radiance;
+    d["single_plus_diffusion"] = full_img.radiance;
+    d["transmittance"] = full_img.transmittance;
+    std::vector<int> mask(np);
+    for (std::size_t i = 0; i < np; ++i) mask[i] = cloud[i] ? 1 : 0;
+    d["cloud"] = mask;
+    std::ofstream o(a.dump);
+    o << d.dump() << "\n";
+    if (!o) {
+      std::cerr << "brume-clouds-mc: " << a.dump << ": cannot write\n";
+      return 1;
+    }
+  }
   if (!a.png.empty()) {
     // Panels, left to right: MC all orders, pipeline single + diffusion, MC single, pipeline single.
     const int w = static_cast<int>(scene.camera.width), h = static_cast<int>(scene.camera.height), scale = 2;

@@ -201,3 +201,51 @@ TEST_CASE("Bake: the Marshak A reaches the solve (a larger A keeps more light in
   REQUIRE_FALSE(bad.ok());
   CHECK_THAT(bad.error().message, Catch::Contains("marshak_A"));
 }
+
+TEST_CASE("Bake: delta-Eddington keeps sigma_tr and sigma_a and a slab bakes to the scaled slab's analytic solution", "[null]") {
+  // The scaling moves f = g^2 of the phase into the unscattered beam; the diffusion's two
+  // coefficients are identities of it: kappa' (1 - a' g') = kappa (1 - a g), kappa' (1 - a') = kappa (1 - a).
+  CloudBakeSettings s = tight();
+  s.delta_eddington = true;
+  for (const double g : {-0.9, -0.3, 0.0, 0.4, 0.85, 0.95}) {
+    for (const double a : {0.0, 0.5, 0.9, 0.99, 1.0}) {
+      CloudMedium m;
+      m.size = {1, 1, 1};
+      m.extinction = {3.0f};
+      m.albedo = a;
+      m.g = g;
+      const CloudMedium t = transport_medium(m, s);
+      const double k = 3.0, kt = t.extinction[0];
+      CHECK(kt * (1.0 - t.albedo * t.g) == Approx(k * (1.0 - a * g)).epsilon(1e-6));
+      CHECK(kt * (1.0 - t.albedo) == Approx(k * (1.0 - a)).margin(1e-6));
+      CHECK(t.albedo >= 0.0);
+      CHECK(t.albedo <= 1.0);
+      CHECK(std::abs(t.g) < 1.0);
+      if (g <= 0.0) CHECK(kt == Approx(k).epsilon(1e-7));  // no forward peak: unchanged
+    }
+  }
+  // A thick slab under a normal sun: the bake of the scaled medium is the slab of kappa', a', g'.
+  const double L = 8.0, kappa = 2.0, a = 0.9, g = 0.85, E = 1.0;
+  const double f = g * g, kp = kappa * (1.0 - a * f), ap = a * (1.0 - f) / (1.0 - a * f), gp = g / (1.0 + g);
+  const SlabSolution exact = slab_solution(L, kp, ap, gp, E);
+  CloudLighting light;
+  light.sun_travel = {0.0, -1.0, 0.0};
+  light.sun_irradiance = E;
+  const std::uint32_t N = 32;
+  const CloudMedium m = slab(N, L, kappa, a, g);
+  auto bake = bake_cloud(m, light, s);
+  REQUIRE(bake.ok());
+  double peak = 0.0;
+  for (int i = 0; i <= 100; ++i) peak = std::max(peak, exact(L * i / 100.0));
+  auto node = [&](std::uint32_t y) { return static_cast<double>(bake->i0[m.index(kLateral / 2, y, kLateral / 2)]); };
+  double e = 0.0;
+  for (const std::uint32_t face : {N / 4, N / 2, 3 * N / 4})
+    e = std::max(e, std::abs(0.5 * (node(face - 1) + node(face)) - exact(L * face / N)) / peak);
+  // The sun's voxel-average transmittance is the scaled beam's: (e^{-k' y0} - e^{-k' y1}) / (k' h) below the top face.
+  const double h = L / N;
+  const double top = static_cast<double>(bake->incident.sun_transmittance[m.index(kLateral / 2, N - 1, kLateral / 2)]);
+  std::printf("bake slab, delta-Eddington, N=%u: max error relative to max I0 (%.5e): %.3e; top voxel T %.6f\n", N, peak, e, top);
+  CHECK(top == Approx((1.0 - std::exp(-kp * h)) / (kp * h)).epsilon(1e-5));
+  // kappa' h = 0.17 here (0.5 unscaled): better resolved than the plain slab at the same N (2.8e-3).
+  CHECK(e < 1.5e-3);
+}

@@ -36,6 +36,16 @@ struct CloudBakeSettings {
   // at every border voxel (costly on big clouds: off by default).
   std::uint32_t clear_air_iterations = 0;
   int clear_air_cube_subcells = 2;
+  // delta-Eddington scaling of the forward peak (f = g^2 of the HG phase counted as unscattered;
+  // f = 0 for g <= 0): the incident walk and the diffusion see kappa (1 - a f), albedo
+  // a (1 - f) / (1 - a f) and g' = (g - f) / (1 - f) = g / (1 + g) (transport_medium). sigma_tr = kappa (1 - a g) and sigma_a = kappa (1 - a) are
+  // unchanged by it; what changes is how deep the first-scattered source lies: with g = 0.85 the
+  // light scattered into the peak travels on as if unscattered, which the plain P1 source puts at the
+  // lit face. The gather needs no change: its sun and sky transmittance are then the scaled ones,
+  // so its single scattering also carries the light that scattered only into the peak.
+  // Off: measured against the Monte Carlo ground truth it darkens the small cumulus from -15.7% to
+  // -32.4% (README, "Where the light is lost").
+  bool delta_eddington = false;
   DiffusionSolverSettings solver = default_solver();
   // Called on the calling thread as the bake advances: ("incident", fraction of directions walked),
   // then ("solve", 0) once the system is assembled and ("solve", 1) when I0 and J are done. The
@@ -72,8 +82,13 @@ struct CloudBake {
 // a solve that does not reach its tolerance is an error naming the residual.
 [[nodiscard]] Status validate(const CloudBakeSettings& s);
 
+// The medium light is transported through in the bake: m itself, or its delta-Eddington scaling
+// (delta_eddington above). Voxel layout and spacing are m's.
+[[nodiscard]] CloudMedium transport_medium(const CloudMedium& m, const CloudBakeSettings& s);
+
 // The diffusion problem of a medium and its sources: kappa, albedo, g, Q0, Q1 per voxel, the
-// clear-air threshold as empty_extinction.
+// clear-air threshold as empty_extinction; m is the cloud's own medium (the transport scaling is
+// applied here, the threshold scaled with kappa so the same voxels are dense).
 [[nodiscard]] CloudDiffusionInput diffusion_input(const CloudMedium& m, const IncidentRadiance& incident,
                                                   const CloudBakeSettings& s);
 
@@ -82,7 +97,7 @@ struct CloudBake {
                                            jobs::JobSystem* jobs = nullptr);
 
 // The bake from an incident radiance already computed (compute_incident_radiance_channels shares
-// one walk between colour channels); its timings report no incident time.
+// one walk between colour channels) through transport_medium(m, s); its timings report no incident time.
 [[nodiscard]] Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadiance incident,
                                                          const CloudBakeSettings& s, jobs::JobSystem* jobs = nullptr);
 

@@ -65,6 +65,7 @@ class Multigrid {
     std::array<std::uint32_t, 3> factor{1, 1, 1};  // coarsening to the next level
     std::vector<double> inv_weight;                // 1 / sum of the active coarse weights, per node
     std::vector<double> b, x, r, e, Ae;            // work vectors
+    double weight = 1.0;                           // active nodes over the finest level's (SolveReport::work_sweeps)
   };
   void cycle(std::size_t level, CycleType type, jobs::JobSystem* jobs);
   void coarse_solve();
@@ -73,6 +74,8 @@ class Multigrid {
   std::vector<Level> levels_;
   std::vector<std::size_t> coarse_unknowns_;  // coarsest level: node index of each unknown
   std::vector<double> cholesky_;              // its dense lower factor, row-major
+  double work_ = 0.0;                         // SolveReport::work_sweeps of the solve under way
+  double fine_active_ = 1.0;                  // the finest level's active nodes
 };
 
 }  // namespace brume::clouds
