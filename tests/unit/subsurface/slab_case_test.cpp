@@ -5,8 +5,8 @@
 // The bound is a factor of 2 either way on pi L / T(0) per channel. The models' own errors on this
 // case are far inside it (docs/subsurface/compare.md, 192^2: SSLPV 16^3 x 8 -16% with
 // sslpv.remove_exiting, +4% without; Lsm -4%; at 32^2 the same) and leave room for the modules'
-// changes, while a
-// broken term fails it: zero or NaN output, a missing or doubled 1/pi (x 3.14), 10x too bright.
+// changes, while a broken term fails it: zero or NaN output, a missing or doubled 1/pi (x 3.14),
+// 10x too bright.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
