@@ -28,8 +28,8 @@ void set_view(test::TbrdfFrame& f, DebugView v, double lambda3 = 1.0) {
 }
 
 test::TbrdfFrame slab_frame(rhi::Device& device, jobs::JobSystem& jobs, bool card = false, std::uint32_t w = test::kTbrdfW,
-                            std::uint32_t h = test::kTbrdfH) {
-  return test::TbrdfFrame(device, jobs, test::tbrdf_slab_scene(kSlab, card), test::kTbrdfSlabEye, glm::dvec3(0.0), w, h);
+                            std::uint32_t h = test::kTbrdfH, double thickness = kSlab) {
+  return test::TbrdfFrame(device, jobs, test::tbrdf_slab_scene(thickness, card), test::kTbrdfSlabEye, glm::dvec3(0.0), w, h);
 }
 
 // The pixel's ray through the slab: where it enters the front face and leaves by the back face,
@@ -39,12 +39,12 @@ struct Chord {
   glm::dvec3 front{0.0}, back{0.0};
   double cos_o = 0.0;
 };
-Chord chord(const test::TbrdfFrame& f, double sx, double sy, double margin) {
+Chord chord(const test::TbrdfFrame& f, double sx, double sy, double margin, double thickness = kSlab) {
   Chord c;
   const glm::dvec3 d = f.ray_dir(sx, sy);
   const glm::dvec3 eye = test::kTbrdfSlabEye;
-  c.front = eye + d * ((kSlab / 2 - eye.z) / d.z);
-  c.back = eye + d * ((-kSlab / 2 - eye.z) / d.z);
+  c.front = eye + d * ((thickness / 2 - eye.z) / d.z);
+  c.back = eye + d * ((-thickness / 2 - eye.z) / d.z);
   const double lim = test::kTbrdfSlabHalf - margin;
   c.inside = std::abs(c.back.x) < lim && std::abs(c.back.y) < lim;
   c.cos_o = -d.z;
@@ -61,35 +61,61 @@ translucent_brdf::DipoleMaterial channel(int c) {
 TEST_CASE("A slab lit from behind: the frame's Lcr is lcr_term with the slab's chord at every pixel", "[translucent_brdf]") {
   // Per pixel: d = |x_back - x_front| along the pixel's ray (t / cos), cos_o = N.V, cos_back = 1
   // (the light meets the back face at normal incidence), E_back the light's irradiance, per
-  // channel lcr_term. The thickness view shows d (x 100 / m). Budget: float arithmetic and the
-  // depth32f of both depth targets (the chord rebuilt from two window depths 1.3 cm apart at
-  // 1.5 m): measured worst 7.1e-5 on Lcr, 9.4e-5 on d; bound 5e-4.
+  // channel lcr_term; thickness t from 0.5 mm (e^{-sigma_t' d} ~ 0.98) to 10 cm (~0.03). The
+  // thickness view shows d (x 100 / m). Budget: float arithmetic and the depth32f of both depth
+  // targets (the chord rebuilt from two window depths at 1.5 m, an absolute error of a few um in d):
+  // measured worst on Lcr 7.9e-5 (0.5 mm), 7.1e-5 (2 cm), 1.2e-4 (10 cm); on d 3.1e-6 m; bounds
+  // 5e-4 relative and 1e-5 m.
   jobs::JobSystem jobs({.worker_threads = 0});
   auto device = rhi::create_null_device({.jobs = &jobs});
-  test::TbrdfFrame f = slab_frame(*device, jobs);
-  set_view(f, DebugView::transmission);
-  const std::vector<float> lcr = f.render();
-  set_view(f, DebugView::thickness);
-  const std::vector<float> thick = f.render();
-  double worst_lcr = 0.0, worst_d = 0.0;
-  int n = 0;
-  for (std::uint32_t y = 0; y < f.height(); ++y)
-    for (std::uint32_t x = 0; x < f.width(); ++x) {
-      const Chord c = chord(f, x + 0.5, y + 0.5, 0.02);
-      if (!c.inside) continue;
-      ++n;
-      const std::size_t i = (std::size_t{y} * f.width() + x) * 4;
-      const double d = glm::length(c.back - c.front);
-      worst_d = std::max(worst_d, std::abs(thick[i] / BRUME_TBRDF_THICKNESS_VIEW_PER_M - d) / d);
-      for (int ch = 0; ch < 3; ++ch) {
-        const double expect = translucent_brdf::lcr_term(channel(ch), c.cos_o, 1.0, d, test::kTbrdfSlabSun[ch]);
-        worst_lcr = std::max(worst_lcr, std::abs(lcr[i + static_cast<std::size_t>(ch)] - expect) / expect);
-      }
+  for (const double t : {0.0005, kSlab, 0.1}) {
+    DYNAMIC_SECTION("thickness " << t << " m") {
+      test::TbrdfFrame f = slab_frame(*device, jobs, false, test::kTbrdfW, test::kTbrdfH, t);
+      set_view(f, DebugView::transmission);
+      const std::vector<float> lcr = f.render();
+      set_view(f, DebugView::thickness);
+      const std::vector<float> thick = f.render();
+      double worst_lcr = 0.0, worst_d = 0.0;
+      int n = 0;
+      for (std::uint32_t y = 0; y < f.height(); ++y)
+        for (std::uint32_t x = 0; x < f.width(); ++x) {
+          const Chord c = chord(f, x + 0.5, y + 0.5, 0.02, t);
+          if (!c.inside) continue;
+          ++n;
+          const std::size_t i = (std::size_t{y} * f.width() + x) * 4;
+          const double d = glm::length(c.back - c.front);
+          worst_d = std::max(worst_d, std::abs(thick[i] / BRUME_TBRDF_THICKNESS_VIEW_PER_M - d));
+          for (int ch = 0; ch < 3; ++ch) {
+            const double expect = translucent_brdf::lcr_term(channel(ch), c.cos_o, 1.0, d, test::kTbrdfSlabSun[ch]);
+            worst_lcr = std::max(worst_lcr, std::abs(lcr[i + static_cast<std::size_t>(ch)] - expect) / expect);
+          }
+        }
+      REQUIRE(n > 2500);
+      WARN("slab " << t << " m, Lcr vs lcr_term: worst " << worst_lcr << ", thickness worst " << worst_d << " m over " << n
+                   << " pixels");
+      CHECK(worst_lcr < 5e-4);
+      CHECK(worst_d < 1e-5);
     }
-  REQUIRE(n > 3000);
-  WARN("slab Lcr vs lcr_term: worst " << worst_lcr << ", thickness worst " << worst_d << " over " << n << " pixels");
-  CHECK(worst_lcr < 5e-4);
-  CHECK(worst_d < 5e-4);
+  }
+}
+
+TEST_CASE("An open mesh has no back face: Lcr and d are 0 on the floor", "[translucent_brdf]") {
+  // The floor frame's single quad: the thickness pass culls its only (front) face, so no pixel has
+  // a back face and the transmission pass leaves Lcr out, under a low lamp that lights it from above.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  test::TbrdfFrame f(*device, jobs, test::TbrdfLight::low_point, true, 80, 45);
+  for (const DebugView v : {DebugView::transmission, DebugView::thickness}) {
+    set_view(f, v);
+    const std::vector<float> img = f.render();
+    float peak = 0.0f;
+    for (std::size_t i = 0; i < img.size(); ++i)
+      if (i % 4 != 3) peak = std::max(peak, img[i]);
+    CHECK(peak == 0.0f);
+  }
+  set_view(f, DebugView::irradiance);
+  const std::vector<float> irr = f.render();
+  CHECK(*std::max_element(irr.begin(), irr.end()) > 0.0f);  // the floor is lit: the zeros are Lcr's own
 }
 
 TEST_CASE("Eq. 4 with lambda3: on the back-lit slab the full frame is lambda3 Lcr", "[translucent_brdf]") {
