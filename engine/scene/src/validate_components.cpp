@@ -197,6 +197,16 @@ Status validate(const LpvVolume& v) {
     return make_error(kInvalid, "LpvVolume.propagation_iterations = {}: must lie in [1, 256]",
                       v.propagation_iterations);
   }
+  if (v.bounds_mode != LpvBoundsMode::fixed && v.bounds_mode != LpvBoundsMode::follow) {
+    return make_error(kInvalid, "LpvVolume.bounds_mode = {}: must be fixed (0) or follow (1)",
+                      static_cast<int>(v.bounds_mode));
+  }
+  for (int i = 0; v.bounds_mode == LpvBoundsMode::follow && i < 3; ++i) {
+    if (2 * v.follow_margin_cells >= v.resolution[i]) {
+      return make_error(kInvalid, "LpvVolume.follow_margin_cells = {}: must leave cells for the object (resolution[{}] = {})",
+                        v.follow_margin_cells, i, v.resolution[i]);
+    }
+  }
   return {};
 }
 

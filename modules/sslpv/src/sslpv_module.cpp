@@ -310,7 +310,41 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
   }
   const GridDims dims{per_axis[0], per_axis[1], per_axis[2]};
   BRUME_TRY(validate_dims(dims, "SslpvModule"));
-  const glm::vec3 origin = vol.bounds_min_m;
+  glm::vec3 origin = vol.bounds_min_m;
+  if (vol.bounds_mode == scene::LpvBoundsMode::follow) {
+    // This frame's box of the translucent draws that meet the volume's region; the grid centred on
+    // it with follow_margin_cells empty cells at least on each side.
+    render::WorldBounds region, followed;
+    region.add(vol.bounds_min_m);
+    region.add(vol.bounds_max_m);
+    const auto& fm = ctx.scene.meshes();
+    const auto nmat = ctx.scene.translucent_materials().size();
+    for (std::size_t i = 0; i < view.draws.size(); ++i) {
+      const std::uint32_t mi = view.draws.mesh[i];
+      if (mi >= fm.size()) continue;
+      bool translucent = false;
+      for (const render::GpuPrimitive& p : fm[mi].primitives)
+        translucent = translucent || (p.translucent >= 0 && static_cast<std::size_t>(p.translucent) < nmat);
+      if (!translucent) continue;
+      const render::WorldBounds wb = mesh_world_bounds(fm[mi], view.draws.world[i]);
+      if (overlaps(wb, region)) followed.add(wb);
+    }
+    if (followed.empty()) return {};
+    const std::uint32_t m = vol.follow_margin_cells;
+    cell = 0.0f;
+    for (int a = 0; a < 3; ++a) {
+      if (2 * m >= per_axis[a])
+        return make_error(SslpvErrc::bad_grid, "sslpv.resolution = {} leaves no cells inside follow_margin_cells = {}",
+                          per_axis[a], m);
+      cell = std::max(cell, (followed.max[a] - followed.min[a]) / static_cast<float>(per_axis[a] - 2 * m));
+    }
+    // Cell widths on a lattice of powers of 2^(1/4), origins on multiples of the cell: an object
+    // that moves shifts its grid by whole cells and one that deforms a little keeps its cells, so
+    // the grid does not resample the light every frame (a flicker source).
+    cell = std::exp2(std::ceil(4.0f * std::log2(std::max(cell, 1e-6f))) / 4.0f);
+    const glm::vec3 centre = 0.5f * (followed.min + followed.max);
+    origin = cell * glm::floor(centre / cell + 0.5f) - cell * glm::vec3(dims.nx / 2, dims.ny / 2, dims.nz / 2);
+  }
   render::WorldBounds grid_box;
   grid_box.add(origin);
   grid_box.add(origin + cell * glm::vec3(dims.nx, dims.ny, dims.nz));

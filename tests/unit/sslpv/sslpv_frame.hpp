@@ -190,6 +190,10 @@ class SslpvFrame {
     return out;
   }
 
+  // The frame's registry and entities (to move the block, node 1, or change the volume).
+  ecs::Registry& registry() { return registry_; }
+  [[nodiscard]] const render::SceneInstance& instance() const { return inst_; }
+
  private:
   rhi::Device& device_;
   scene::SceneData scene_;

@@ -284,6 +284,67 @@ TEST_CASE("sslpv.remove_exiting (default on) zeroes the medium of the cells outs
   }
 }
 
+TEST_CASE("An LpvVolume in follow mode centres the grid on the block's world box, and moves with it",
+          "[sslpv][null]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs);
+  ecs::Registry& reg = f.registry();
+  reg.view<scene::LpvVolume>().each([](ecs::Entity, scene::LpvVolume& v) {
+    v.bounds_mode = scene::LpvBoundsMode::follow;
+    v.follow_margin_cells = 2;
+  });
+  auto& block = reg.get<scene::Transform>(f.instance().nodes[1]);
+  // The block's box is 0.6 x 0.5 x 0.4 m: 16 cells less 2 x 2 of margin over its 0.6 m is 0.05 m,
+  // rounded up to the lattice 2^(k/4): 2^(-17/4) = 0.0526 m; origins on multiples of it.
+  const float cell = std::exp2(-17.0f / 4.0f);
+  REQUIRE(cell >= 2.0f * test::kBlockHalf.x / 12.0f);
+  glm::vec3 first_origin{0.0f};
+  for (const glm::vec3 shift : {glm::vec3(0.0f), glm::vec3(0.07f, 0.05f, -0.03f), 3.0f * glm::vec3(cell, -cell, 2.0f * cell)}) {
+    INFO("shift " << shift.x << " " << shift.y << " " << shift.z);
+    const glm::vec3 centre = test::kBlockCentre + shift;
+    block.translation_m = centre;
+    (void)f.render();
+    const sslpv::SslpvFrameInfo& info = f.module().last_frame();
+    REQUIRE(info.active);
+    CHECK(info.cell_m == Approx(cell).epsilon(1e-6));
+    for (int a = 0; a < 3; ++a) {
+      const float o = info.origin_m[a];
+      // On the lattice, and the block inside the grid with at least one cell of margin.
+      CHECK(std::fabs(o / cell - std::round(o / cell)) < 1e-4f);
+      CHECK(o + cell <= centre[a] - test::kBlockHalf[a]);
+      CHECK(o + 15.0f * cell >= centre[a] + test::kBlockHalf[a]);
+    }
+    if (shift == glm::vec3(0.0f)) first_origin = info.origin_m;
+    // A shift by whole cells moves the grid by exactly those cells.
+    if (shift.x > 0.1f)
+      for (int a = 0; a < 3; ++a) CHECK(info.origin_m[a] - first_origin[a] == Approx(shift[a]).margin(1e-5));
+    const sslpv::LpvGrid acc = test::grid_channel(f.grids(), info.dims, SSLPV_GRID_ACCUM, 1);
+    CHECK(acc.sum_c0() > 0.0);
+  }
+  // Moved out of the volume's region: nothing to follow, no pass.
+  block.translation_m = {5.0f, 5.0f, 5.0f};
+  (void)f.render();
+  CHECK_FALSE(f.module().last_frame().active);
+}
+
+TEST_CASE("LpvVolume's follow mode is validated: the margin must leave cells, the mode must be known", "[sslpv][null]") {
+  scene::LpvVolume v;
+  v.resolution[1] = 8;
+  v.bounds_mode = scene::LpvBoundsMode::follow;
+  v.follow_margin_cells = 3;
+  CHECK(scene::validate(v).ok());
+  v.follow_margin_cells = 4;
+  const Status st = scene::validate(v);
+  REQUIRE_FALSE(st.ok());
+  CHECK(st.error().message.find("follow_margin_cells = 4") != std::string::npos);
+  CHECK(st.error().message.find("resolution[1] = 8") != std::string::npos);
+  v.bounds_mode = scene::LpvBoundsMode::fixed;  // a fixed volume ignores the margin
+  CHECK(scene::validate(v).ok());
+  v.bounds_mode = static_cast<scene::LpvBoundsMode>(7);
+  CHECK(scene::validate(v).error().message.find("bounds_mode = 7") != std::string::npos);
+}
+
 TEST_CASE("SSLPV null frames are bit-identical for 1 and 3 worker threads", "[sslpv][null]") {
   std::vector<float> img[2], grid[2];
   for (int r = 0; r < 2; ++r) {
