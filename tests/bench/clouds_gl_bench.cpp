@@ -7,14 +7,20 @@
 // The bake (one, before the first benchmark: ~10-30 s on 2 cores) is not timed here: it runs when
 // the cloud or the sun change (tests/bench/clouds_bench.cpp times it). Each iteration renders one
 // frame and waits for the GPU; the counter `clouds_gpu_ms` is the pass's own timer-query time,
-// averaged over the iterations.
+// averaged over the iterations. `steps_empty_per_px` and `steps_cloud_per_px` count, per pixel,
+// the voxels the view ray walks through (the pass's exact walk, on the CPU over the same camera)
+// that are empty and that hold cloud: an empty step costs the shader one texel fetch, a cloud
+// step `substeps` pieces of five trilinear fetches, which bounds what skipping empty space over a
+// mipmapped density could save.
 #include <benchmark/benchmark.h>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <memory>
 #include <string>
 
 #include "brume/clouds/clouds_module.hpp"
+#include "brume/clouds/grid_traversal.hpp"
 #include "brume/ecs/registry.hpp"
 #include "brume/jobs/job_system.hpp"
 #include "brume/render/extract.hpp"
@@ -44,6 +50,7 @@ struct CloudWorld {
     clouds::CloudsModule* module = nullptr;
     render::FrameView view;
     std::uint64_t frame = 0;
+    double steps_empty = 0.0, steps_cloud = 0.0;  // per pixel
   };
   std::unique_ptr<View> views[2];
 
@@ -106,7 +113,31 @@ struct CloudWorld {
       (void)render_once(*views[i]);
       views[i]->module->wait_for_bake();
       if (!views[i]->module->bake_state().last_error.empty()) error = views[i]->module->bake_state().last_error;
+      count_steps(*views[i]);
     }
+  }
+
+  static void count_steps(View& v) {
+    const auto bake = v.module->current_bake();
+    if (!bake) return;
+    const clouds::CloudMedium& m = bake->medium;
+    const render::CameraView& c = v.view.camera;
+    const glm::dvec3 eye(c.position_m);
+    std::uint64_t empty = 0, cloud = 0;
+    for (std::uint32_t y = 0; y < v.h; ++y)
+      for (std::uint32_t x = 0; x < v.w; ++x) {
+        const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(v.w);
+        const float t = (static_cast<float>(y) + 0.5f) / static_cast<float>(v.h);
+        const glm::vec4 far = c.inv_view_proj * glm::vec4(u * 2.0f - 1.0f, t * 2.0f - 1.0f, 1.0f, 1.0f);
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(glm::vec3(far) / far.w) - eye);
+        clouds::traverse_grid(m, eye, dir, 1e12, [&](std::size_t i, double, double) {
+          (m.extinction[i] > 0.0f ? cloud : empty) += 1;
+          return true;
+        });
+      }
+    const double px = static_cast<double>(v.w) * v.h;
+    v.steps_empty = static_cast<double>(empty) / px;
+    v.steps_cloud = static_cast<double>(cloud) / px;
   }
 
   // Renders one frame and waits for it; the GPU ms of clouds-gather two frames back (-1: none).
@@ -144,6 +175,10 @@ void run(benchmark::State& state, int view, bool clouds_on) {
   }
   if (!w->error.empty()) state.SkipWithError(w->error.c_str());
   state.counters["clouds_gpu_ms"] = gpu_n ? gpu_sum / gpu_n : -1.0;
+  if (clouds_on) {
+    state.counters["steps_empty_per_px"] = v.steps_empty;
+    state.counters["steps_cloud_per_px"] = v.steps_cloud;
+  }
   v.renderer->set_module_enabled("clouds", true);
 }
 
