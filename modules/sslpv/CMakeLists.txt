@@ -27,4 +27,6 @@ if(TARGET brume_figure_kit)
   brume_add_executable(brume-sslpv-fig8 SOURCES tools/sslpv_fig8_main.cpp DEPS brume_sslpv brume_figure_kit)
   # brume-sslpv-gap-leak: light across a one-cell air gap between two slabs (docs/sslpv/gap_leak*).
   brume_add_executable(brume-sslpv-gap-leak SOURCES tools/sslpv_gap_leak_main.cpp DEPS brume_sslpv brume_figure_kit)
+  # brume-sslpv-flicker: frame-to-frame change of SSLPV's light in sandbox frame sequences.
+  brume_add_executable(brume-sslpv-flicker SOURCES tools/sslpv_flicker_main.cpp DEPS PkgConfig::STB)
 endif()
