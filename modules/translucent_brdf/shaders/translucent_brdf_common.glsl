@@ -124,6 +124,35 @@ float tbrdf_cube_face_psa(int f, vec3 n) {
   return 0.5 * abs(sum);
 }
 
+// cube_face_vector (cube_light_box.hpp): face f's vector irradiance per unit radiance above the plane
+// of n, oriented so dot(n, F) >= 0; the face as a directional light from F / |F| of irradiance L |F|.
+vec3 tbrdf_cube_face_vector(int f, vec3 n) {
+  int a = f / 2;
+  vec3 c = vec3(0.0), u = vec3(0.0), v = vec3(0.0);
+  c[a] = f % 2 == 0 ? 1.0 : -1.0;
+  u[(a + 1) % 3] = 1.0;
+  v[(a + 2) % 3] = 1.0;
+  vec3 quad[4] = vec3[4](c - u - v, c + u - v, c + u + v, c - u + v);
+  vec3 poly[8];
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    vec3 p = quad[i], q = quad[(i + 1) % 4];
+    float dp = dot(n, p), dq = dot(n, q);
+    if (dp >= 0.0) poly[count++] = p;
+    if ((dp >= 0.0) != (dq >= 0.0)) poly[count++] = p + (q - p) * (dp / (dp - dq));
+  }
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < count; ++i) {
+    vec3 p = normalize(poly[i]), q = normalize(poly[(i + 1) % count]);
+    vec3 x = cross(p, q);
+    float len = length(x);
+    if (len <= 1e-7) continue;
+    sum += acos(clamp(dot(p, q), -1.0, 1.0)) * (x / len);
+  }
+  sum *= 0.5;
+  return dot(n, sum) < 0.0 ? -sum : sum;
+}
+
 // The environment's irradiance on a plane of normal n: the cube light box's six faces, or the sky's closed form.
 vec3 tbrdf_ambient_irradiance(vec3 n) {
   if (u_box.x == 0) return tbrdf_sky_irradiance(n);

@@ -6,7 +6,8 @@
 // s_k the length along the refracted eye path to where the refracted light path entering at the
 // neighbour x_k meets it (closest approach when skew), sigma_tc = sigma_t (1 + |N.wo'| / |N.wi'|),
 // alpha = sigma_s / sigma_t. sigma_s in 2 sigma_s alpha is in 1/mm, the unit of the paper's Table 1
-// (BRUME_TBRDF_LSS_LENGTH_M), for which Eq. 7 was fitted; (N.H)^tau of Eq. 9 with tau = 0.
+// (BRUME_TBRDF_LSS_LENGTH_M), for which Eq. 7 was fitted; (N.H)^tau of Eq. 9 with tau = 0. With the
+// cube light box on, its six faces are lights here too.
 // CPU twin: single_kernel (translucent_brdf_kernels.cpp).
 #include "translucent_brdf_common.glsl"
 
@@ -78,6 +79,21 @@ void main() {
     if (cos_s <= 0.0) continue;
     vec3 l_brdf = el * (kd * cos_s + ks_n.rgb * pow(max(dot(r, l), 0.0), max(ks_n.a, 1.0)));
     lss += tbrdf_lss_light(m, p, n, to_eye, l, l_brdf, t, b);
+  }
+  // The paper's single scattering under the cube light box: each face as the directional light of
+  // its vector irradiance (tbrdf_cube_face_vector).
+  if (u_flags.z != 0 && u_box.x != 0) {
+    for (int f = 0; f < BRUME_TBRDF_CUBE_FACES; ++f) {
+      vec3 fv = tbrdf_cube_face_vector(f, n);
+      float len = length(fv);
+      if (len <= 1e-7) continue;
+      vec3 l = fv / len;
+      float cos_s = dot(n, l);
+      if (cos_s <= 0.0) continue;
+      vec3 el = u_box_radiance[f].rgb * len;
+      vec3 l_brdf = el * (kd * cos_s + ks_n.rgb * pow(max(dot(r, l), 0.0), max(ks_n.a, 1.0)));
+      lss += tbrdf_lss_light(m, p, n, to_eye, l, l_brdf, t, b);
+    }
   }
   o_lss = vec4(lss, 1.0);
 }

@@ -16,6 +16,31 @@ glm::dvec3 axis(int a) { return a == 0 ? glm::dvec3(1, 0, 0) : a == 1 ? glm::dve
 
 }  // namespace
 
+glm::dvec3 cube_face_vector(int face, glm::dvec3 n) {
+  const int a = face / 2;
+  const double s = face % 2 == 0 ? 1.0 : -1.0;
+  const glm::dvec3 c = s * axis(a), u = axis((a + 1) % 3), v = axis((a + 2) % 3);
+  const glm::dvec3 quad[4] = {c - u - v, c + u - v, c + u + v, c - u + v};
+  glm::dvec3 poly[8];
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    const glm::dvec3 p = quad[i], q = quad[(i + 1) % 4];
+    const double dp = glm::dot(n, p), dq = glm::dot(n, q);
+    if (dp >= 0.0) poly[count++] = p;
+    if ((dp >= 0.0) != (dq >= 0.0)) poly[count++] = p + (q - p) * (dp / (dp - dq));
+  }
+  glm::dvec3 f(0.0);
+  for (int i = 0; i < count; ++i) {
+    const glm::dvec3 p = glm::normalize(poly[i]), q = glm::normalize(poly[(i + 1) % count]);
+    const glm::dvec3 x = glm::cross(p, q);
+    const double len = glm::length(x);
+    if (len <= 1e-12) continue;
+    f += std::acos(std::clamp(glm::dot(p, q), -1.0, 1.0)) * (x / len);
+  }
+  f *= 0.5;
+  return glm::dot(n, f) < 0.0 ? -f : f;
+}
+
 double cube_face_projected_solid_angle(int face, glm::dvec3 n) {
   const int a = face / 2;
   const double s = face % 2 == 0 ? 1.0 : -1.0;

@@ -134,6 +134,34 @@ inline float cube_face_psa(int f, const glm::vec3& n) {
   return 0.5f * std::abs(sum);
 }
 
+// tbrdf_cube_face_vector.
+inline glm::vec3 cube_face_vector(int f, const glm::vec3& n) {
+  const int a = f / 2;
+  glm::vec3 c(0.0f), u(0.0f), v(0.0f);
+  c[a] = f % 2 == 0 ? 1.0f : -1.0f;
+  u[(a + 1) % 3] = 1.0f;
+  v[(a + 2) % 3] = 1.0f;
+  const glm::vec3 quad[4] = {c - u - v, c + u - v, c + u + v, c - u + v};
+  glm::vec3 poly[8];
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    const glm::vec3 p = quad[i], q = quad[(i + 1) % 4];
+    const float dp = glm::dot(n, p), dq = glm::dot(n, q);
+    if (dp >= 0.0f) poly[count++] = p;
+    if ((dp >= 0.0f) != (dq >= 0.0f)) poly[count++] = p + (q - p) * (dp / (dp - dq));
+  }
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < count; ++i) {
+    const glm::vec3 p = normalize(poly[i]), q = normalize(poly[(i + 1) % count]);
+    const glm::vec3 x = glm::cross(p, q);
+    const float len = glm::length(x);
+    if (len <= 1e-7f) continue;
+    sum += std::acos(std::clamp(glm::dot(p, q), -1.0f, 1.0f)) * (x / len);
+  }
+  sum *= 0.5f;
+  return glm::dot(n, sum) < 0.0f ? -sum : sum;
+}
+
 // tbrdf_ambient_irradiance.
 inline glm::vec3 ambient_irradiance(const TranslucentBrdfBlock& blk, const glm::vec3& n) {
   if (blk.box.x == 0) return sky_irradiance(blk, n);

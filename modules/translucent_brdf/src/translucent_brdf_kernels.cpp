@@ -138,6 +138,20 @@ rhi::CpuFragmentKernel single_kernel() {
           el * (kd * cos_s + glm::vec3(ks_n) * std::pow(std::max(glm::dot(r, l), 0.0f), std::max(ks_n.a, 1.0f)));
       lss += lss_light(b, cam, blk, px.m, px.p, n, to_eye, l, l_brdf, t, bt);
     });
+    if (blk.flags.z != 0 && blk.box.x != 0) {
+      for (int f = 0; f < BRUME_TBRDF_CUBE_FACES; ++f) {
+        const glm::vec3 fv = cube_face_vector(f, n);
+        const float len = glm::length(fv);
+        if (len <= 1e-7f) continue;
+        const glm::vec3 l = fv / len;
+        const float cos_s = glm::dot(n, l);
+        if (cos_s <= 0.0f) continue;
+        const glm::vec3 el = glm::vec3(blk.box_radiance[static_cast<std::size_t>(f)]) * len;
+        const glm::vec3 l_brdf =
+            el * (kd * cos_s + glm::vec3(ks_n) * std::pow(std::max(glm::dot(r, l), 0.0f), std::max(ks_n.a, 1.0f)));
+        lss += lss_light(b, cam, blk, px.m, px.p, n, to_eye, l, l_brdf, t, bt);
+      }
+    }
     out.colors[0] = {lss.x, lss.y, lss.z, 1.0f};
   };
 }

@@ -129,7 +129,7 @@ TEST_CASE("translucent-brdf's Lcr on GL matches the null device pixel by pixel o
 
 TEST_CASE("translucent-brdf's cube light box on GL matches the null device on the floor under a Sky", "[gl]") {
   // The six faces clipped to the floor's plane and Lambert's formula in each driver's float (acos):
-  // the irradiance view and the composed frame, box on and off. Worst 1e-2 relative (or 1% of
+  // the irradiance view, Lss (the faces as lights) and the composed frame, box on and off. Worst 1e-2 relative (or 1% of
   // the view's peak), mean 1e-3, as the floor frames above.
   jobs::JobSystem jobs({.worker_threads = 0});
   auto gl = rhi::create_gl_device({});
@@ -140,7 +140,7 @@ TEST_CASE("translucent-brdf's cube light box on GL matches the null device on th
   for (test::TbrdfFrame* f : {&gl_frame, &null_frame})
     f->registry().emplace<scene::Sky>(f->registry().create(), scene::Sky{{0.3f, 0.4f, 0.9f}, {0.2f, 0.15f, 0.1f}});
   for (const bool box : {true, false})
-    for (const DebugView v : {DebugView::irradiance, DebugView::full}) {
+    for (const DebugView v : {DebugView::irradiance, DebugView::single, DebugView::full}) {
       DYNAMIC_SECTION("cube-light-box " << box << ", view " << static_cast<int>(v)) {
         for (test::TbrdfFrame* f : {&gl_frame, &null_frame}) {
           translucent_brdf::TranslucentBrdfSettings s = f->module().settings();

@@ -121,3 +121,19 @@ TEST_CASE("Cube light box on the core's sky: its error against the exact sky irr
                                                                                           << worst);
   CHECK(worst < 0.21);
 }
+
+TEST_CASE("Cube light box: the face's vector irradiance projects onto n as its projected solid angle", "[translucent_brdf]") {
+  // n.F = 1/2 sum theta_i (n.u_i): the same sum as the scalar form, so the face as a directional
+  // light from F / |F| of irradiance L |F| gives the face's irradiance on the plane. F's length is
+  // at least n.F (it is a projection), and F = 0 for a face wholly behind the plane.
+  double worst = 0.0;
+  for (const glm::dvec3& n : normals())
+    for (int f = 0; f < kCubeFaces; ++f) {
+      const glm::dvec3 v = cube_face_vector(f, n);
+      const double p = cube_face_projected_solid_angle(f, n);
+      worst = std::max(worst, std::abs(glm::dot(n, v) - p));
+      CHECK(glm::length(v) >= p - 1e-12);
+    }
+  CHECK(worst < 1e-12);
+  CHECK(glm::length(cube_face_vector(3, {0, 1, 0})) == 0.0);
+}

@@ -53,6 +53,59 @@ TEST_CASE("Under a Sky the floor's irradiance carries the cube light box, or the
   }
 }
 
+TEST_CASE("Under a Sky the floor's Lss with the box is Lss of the faces as directional lights", "[translucent_brdf]") {
+  // The single-scattering pass lights with each face of the box as a directional light from F / |F|
+  // of irradiance L_f |F| (cube_face_vector at the floor's normal +y): the same frame with those five
+  // lights (the -y face is below the floor) in place of the Sky has the same Lss, up to the float
+  // of the two routes to each light's direction and irradiance. Budget 1e-4 relative.
+  jobs::JobSystem jobs({.worker_threads = 0});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  const scene::Sky sky{{0.3f, 0.4f, 0.9f}, {0.2f, 0.15f, 0.1f}};
+  test::TbrdfFrame with_sky(*device, jobs, test::TbrdfLight::overhead_sun);
+  with_sky.registry().emplace<scene::Sky>(with_sky.registry().create(), sky);
+  scene::SceneData lit = test::tbrdf_floor_scene(test::TbrdfLight::overhead_sun);
+  const auto faces = translucent_brdf::cube_box_sky_radiance(glm::dvec3(sky.zenith_radiance_w_per_m2_sr),
+                                                             glm::dvec3(sky.horizon_radiance_w_per_m2_sr));
+  int added = 0;
+  for (int f = 0; f < translucent_brdf::kCubeFaces; ++f) {
+    const glm::dvec3 v = translucent_brdf::cube_face_vector(f, {0.0, 1.0, 0.0});
+    if (glm::length(v) == 0.0) continue;
+    ++added;
+    const glm::dvec3 travel = -glm::normalize(v);
+    const glm::dvec3 from(0.0, 0.0, -1.0);  // a light's travel direction in its node's frame
+    const glm::dquat q = glm::normalize(glm::dquat(1.0 + glm::dot(from, travel), glm::cross(from, travel)));
+    lit.lights.push_back({"face", scene::DirectionalLight{glm::vec3(faces[static_cast<std::size_t>(f)] * glm::length(v)), 0.0f, {}}});
+    scene::Node node;
+    node.name = "face";
+    node.light = static_cast<std::int32_t>(lit.lights.size() - 1);
+    node.local.rotation = glm::quat(q);
+    lit.nodes.push_back(node);
+  }
+  REQUIRE(added == 5);
+  test::TbrdfFrame with_lights(*device, jobs, std::move(lit), test::TbrdfFrame::kEye, test::TbrdfFrame::kTarget);
+  for (test::TbrdfFrame* fr : {&with_sky, &with_lights})
+    REQUIRE(fr->module().set_parameter("translucent-brdf.debug_view", "single").ok());
+  const std::vector<float> a = with_sky.render();
+  const std::vector<float> b = with_lights.render();
+  REQUIRE(a.size() == b.size());
+  // Floor pixels only: elsewhere the single view passes SceneColor through, the Sky in one frame.
+  double worst = 0.0;
+  int n = 0;
+  for (std::uint32_t y = 0; y < with_sky.height(); ++y)
+    for (std::uint32_t x = 0; x < with_sky.width(); ++x) {
+      if (!with_sky.floor_hit(x + 0.5, y + 0.5)) continue;
+      ++n;
+      const std::size_t i = (std::size_t{y} * with_sky.width() + x) * 4;
+      for (std::size_t c = 0; c < 3; ++c) {
+        REQUIRE(b[i + c] > 0.0f);
+        worst = std::max(worst, std::abs(static_cast<double>(a[i + c]) - b[i + c]) / b[i + c]);
+      }
+    }
+  REQUIRE(n > 3000);
+  WARN("Lss, box vs its faces as directional lights: worst relative " << worst);
+  CHECK(worst < 1e-4);
+}
+
 TEST_CASE("translucent-brdf.cube-light-box is a boolean on the panel, on by default", "[translucent_brdf]") {
   translucent_brdf::TranslucentBrdfModule m;
   CHECK(m.parameter_value("translucent-brdf.cube-light-box") == "true");

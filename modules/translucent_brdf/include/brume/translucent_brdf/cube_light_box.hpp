@@ -20,6 +20,11 @@ inline constexpr int kCubeFaces = 6;
 // The projected solid angle (sr) of face f's part above the plane of unit normal n.
 [[nodiscard]] double cube_face_projected_solid_angle(int face, glm::dvec3 n);
 
+// The vector form of the same (the face's vector irradiance per unit radiance, oriented so n.F >= 0):
+// F = 1/2 sum_edges theta_i u_i over the clipped face, n.F its projected solid angle. As a light,
+// the face is a directional one from F / |F| carrying irradiance radiance x |F| (normal to it).
+[[nodiscard]] glm::dvec3 cube_face_vector(int face, glm::dvec3 n);
+
 // sum_f radiance[f] x cube_face_projected_solid_angle(f, n).
 [[nodiscard]] glm::dvec3 cube_box_irradiance(const std::array<glm::dvec3, kCubeFaces>& radiance, glm::dvec3 n);
 
