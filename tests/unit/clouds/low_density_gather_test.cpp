@@ -249,6 +249,36 @@ TEST_CASE("Low density: the pixel hierarchy against per-pixel evaluation on a so
   CHECK(with > without);
 }
 
+TEST_CASE("Low density: a thin conservative box in a uniform sky looks like the sky (furnace)", "[null]") {
+  // Albedo 1 in a uniform radiance 1: the exact radiance is 1 along every ray. The box (voxels of
+  // optical depth 0.08, below the bake's clear-air threshold, so no diffusion) has only single
+  // scattering without the segments; with them the orders up to the Poisson tail come back.
+  CloudMedium m = uniform_box(0.08);
+  m.albedo = 1.0;
+  CloudLighting sky;
+  sky.sky_zenith = sky.sky_horizon = 1.0;
+  const CloudBake bake = baked(m, sky, 0.1);
+  const CloudCamera cam = camera_on(m, 12, 9);
+  GatherSettings off, on;
+  on.low_density = true;
+  auto a = gather_cloud(m, sky, bake, cam, off);
+  auto b = gather_cloud(m, sky, bake, cam, on);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  double worst_off = 0.0, worst_on = 0.0;
+  for (std::size_t i = 0; i < a->radiance.size(); ++i) {
+    if (a->transmittance[i] > 0.999f) continue;
+    worst_off = std::max(worst_off, std::abs(1.0 - double(a->radiance[i])));
+    worst_on = std::max(worst_on, std::abs(1.0 - double(b->radiance[i])));
+  }
+  std::printf("low density furnace (voxel optical depth 0.08, albedo 1): worst |L - 1| %.4e without the segments, %.4e with\n",
+              worst_off, worst_on);
+  // Measured 0.131 without, 0.023 with: the bound holds the segments to it and to beating the
+  // single scattering they replace.
+  CHECK(worst_on < 0.03);
+  CHECK(worst_on < 0.25 * worst_off);
+}
+
 TEST_CASE("Low density: the hierarchical gather is bit-identical for 0 and 3 worker threads", "[null]") {
   const CloudMedium m = soft_ball();
   const CloudLighting l = sun_and_sky();
