@@ -1,7 +1,10 @@
 #!/bin/sh
 # The light-volume pictures of docs/light_volumes: the cathedral (sun and spot light, both shadowed)
 # on GL at 320x180, exact HG at g = 0, 0.5, 0.9 with light volumes, and g = 0.5 without them (the
-# airlight's unshadowed point-light in-scatter only: no shafts). Run from the repository root.
+# airlight's unshadowed point-light in-scatter only: no shafts); at g = 0.5 the same view ray marched
+# (light-volumes.method=raymarch, midpoint rule, not jittered) at 32, 128 and 400 samples per shadow
+# face beside the light volumes at mesh step 1 (exact for the shadow map's mesh) and at the auto step.
+# Run from the repository root.
 set -e
 exe=${1:-build/release/sandbox/brume-sandbox}
 out=docs/light_volumes
@@ -15,4 +18,9 @@ shot cathedral_g0 --set light-volumes.enabled=true --set medium.g=0
 shot cathedral_g05 --set light-volumes.enabled=true --set medium.g=0.5
 shot cathedral_g09 --set light-volumes.enabled=true --set medium.g=0.9
 shot cathedral_g05_off --set light-volumes.enabled=false --set medium.g=0.5
+shot cathedral_exact_step1 --set light-volumes.enabled=true --set medium.g=0.5 --set light-volumes.mesh_step=1
+for n in 32 128 400; do
+  shot cathedral_march$n --set light-volumes.enabled=true --set medium.g=0.5 --set light-volumes.method=raymarch \
+    --set light-volumes.march_samples=$n
+done
 rm -rf "$tmp"

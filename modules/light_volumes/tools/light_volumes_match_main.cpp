@@ -6,15 +6,16 @@
 // reference is a double march of the frame's own shadow maps (read back), 4096 midpoint samples
 // per face over the same stretch of each ray as the pass marches (the spot cone, the cascade's
 // slab, to the scene depth or the face's reach), lit by the mesh's surface (ShadowReading::kMesh),
-// on every --stride-th pixel in x and y (default 4); the light volumes at --mesh-step (default 0, auto). Error of a frame: the mean over those pixels
+// times the medium's albedo, on every --stride-th pixel in x and y (default 4); the light volumes at --mesh-step (default 0, auto). Error of a frame: the mean over those pixels
 // of |frame - reference| / max(reference, 1% of the reference's peak). The light volumes' error
 // first; then light-volumes-raymarch at N = 2, 4, 8, ... until its error is at most the light
-// volumes', then a bisection between the last two N: the smallest N found whose error is at most
+// volumes' (at most 2048), then a bisection between the last two N: the smallest N found whose error is at most
 // the light volumes' (the march's error falls with N but not strictly monotonically, so "smallest"
 // is over the N this search visits). Prints JSON to stdout.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -160,7 +161,7 @@ Result<std::vector<double>> reference(const Frame& f, const render::FrameView& v
   const glm::dvec3 eye(f.camera.position_m);
   const glm::mat4& v = f.camera.view;
   const glm::dvec3 forward = glm::normalize(glm::dvec3(-v[0][2], -v[1][2], -v[2][2]));
-  const double kt = view.medium.medium.extinction_per_m.x;
+  const double kt = view.medium.medium.extinction_per_m.x, albedo = view.medium.medium.albedo.x;
   std::vector<RefFace> faces;
   for (const render::ShadowRecord& rec : f.maps.records_host) {
     const auto li = static_cast<std::size_t>(rec.info.x);
@@ -237,7 +238,7 @@ Result<std::vector<double>> reference(const Frame& f, const render::FrameView& v
           s += airlight::phase_value(phase, -glm::dot(lp, dir) / d) * std::exp(-kt * (d + xk)) / (d * d);
         }
       }
-      sum += kt * rf.intensity * dx * s;
+      sum += albedo * kt * rf.intensity * dx * s;
     }
     out[i] = sum;
    }
@@ -290,6 +291,17 @@ int main(int argc, char** argv) {
   auto ref = reference(*lv, c.view(), o, c.jobs());
   if (!ref) return usage(ref.error().message.c_str());
   const double lv_error = mean_error(*lv, *ref, o);
+  if (const char* dump = std::getenv("BRUME_LV_MATCH_DUMP"); dump != nullptr) {
+    // Per sampled pixel: x y reference light-volumes depth, for looking at where the error lies.
+    std::FILE* fp = std::fopen(dump, "w");
+    const std::uint32_t nx = (o.width + o.stride - 1) / o.stride;
+    for (std::size_t i = 0; fp != nullptr && i < ref->size(); ++i) {
+      const std::uint32_t x = static_cast<std::uint32_t>(i) % nx * o.stride, y = static_cast<std::uint32_t>(i) / nx * o.stride;
+      std::fprintf(fp, "%u %u %.9g %.9g %.9g\n", x, y, (*ref)[i], lv->inscatter[(std::size_t{y} * o.width + x) * 4],
+                   lv->depth[std::size_t{y} * o.width + x]);
+    }
+    if (fp != nullptr) std::fclose(fp);
+  }
   nlohmann::json runs = nlohmann::json::array();
   auto march_error = [&](int n) -> double {
     auto m = c.render("raymarch", n);
@@ -300,7 +312,9 @@ int main(int argc, char** argv) {
     return e;
   };
   int below = 0, above = 0;
-  for (int n = 2; n <= kMaxMarchSamples; n *= 2) {
+  // Up to half the reference's samples: beyond, the march shares too many of the reference's own
+  // sample points to be an independent estimate (at 4096 they are the same points).
+  for (int n = 2; n <= kReferenceSamples / 2; n *= 2) {
     const double e = march_error(n);
     if (!std::isfinite(e)) return usage("a march frame failed");
     if (e <= lv_error) {
