@@ -250,6 +250,9 @@ TEST_CASE("sslpv.remove_exiting (default on) zeroes the medium of the cells outs
   REQUIRE(inside > 0);
   REQUIRE(inside < d.cells());
   const std::size_t pc = std::size_t{d.nx + 2} * (d.ny + 2) * (d.nz + 2);
+  REQUIRE(f.module().set_parameter("sslpv.steps", "8").ok());
+  (void)f.render();
+  const std::vector<float> buf = f.grids();
   for (int ch = 0; ch < 3; ++ch) {
     INFO("channel " << ch);
     sslpv::LpvMedium expected = block_medium(d, cell, ch);
@@ -270,9 +273,6 @@ TEST_CASE("sslpv.remove_exiting (default on) zeroes the medium of the cells outs
           }
     CHECK(lit > 0);
     // And the frame's propagation is LpvPropagator's over that medium.
-    REQUIRE(f.module().set_parameter("sslpv.steps", "8").ok());
-    (void)f.render();
-    const std::vector<float> buf = f.grids();
     auto prop = sslpv::LpvPropagator::create(std::move(expected));
     REQUIRE(prop.ok());
     prop->current() = inj;
@@ -280,11 +280,10 @@ TEST_CASE("sslpv.remove_exiting (default on) zeroes the medium of the cells outs
     prop->run(8);
     const sslpv::LpvGrid acc = test::grid_channel(buf, d, SSLPV_GRID_ACCUM, ch);
     for (int k = 0; k < 4; ++k) CHECK(std::memcmp(acc.data(k), prop->accumulated().data(k), pc * sizeof(float)) == 0);
-    REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
   }
 }
 
-TEST_CASE("An LpvVolume in follow mode centres the grid on the block's world box, and moves with it",
+TEST_CASE("An LpvVolume in follow mode puts the grid around the block's world box on a cell lattice, and moves with it",
           "[sslpv][null]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto dev = rhi::create_null_device({.jobs = &jobs});
