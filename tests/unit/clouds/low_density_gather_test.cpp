@@ -295,6 +295,36 @@ TEST_CASE("Low density: the hierarchical gather is bit-identical for 0 and 3 wor
   CHECK(a->radiance == b->radiance);
 }
 
+TEST_CASE("Low density: the hierarchy on degenerate image sizes (1 x 1, a row, a column, 9 x 9)", "[null]") {
+  // Every pixel with segments is exact or interpolated, none left out, and the image matches the
+  // per-pixel gather within the soft-ball test's bound.
+  const CloudMedium m = soft_ball();
+  const CloudLighting l = sun_and_sky();
+  const CloudBake bake = baked(m, l, 0.1);
+  for (const auto& [w, h] : {std::pair{1u, 1u}, std::pair{17u, 1u}, std::pair{1u, 17u}, std::pair{9u, 9u}}) {
+    CloudCamera cam = camera_on(m, w, h);
+    cam.vertical_fov_rad = 0.3;  // the ball's rim in view
+    GatherSettings exact;
+    exact.low_density = true;
+    exact.cube_subcells = 1;
+    exact.phase_subcells = 4;
+    GatherSettings hier = exact;
+    exact.hierarchical = false;
+    hier.agree_tolerance = 0.5;
+    GatherStats se, sh;
+    auto a = gather_cloud(m, l, bake, cam, exact, {}, &se);
+    auto b = gather_cloud(m, l, bake, cam, hier, {}, &sh);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(se.exact_pixels > 0);  // rays cross the ball's thin shell (17 x 1: 3 of them; the row is wide)
+    CHECK(sh.exact_pixels + sh.interpolated_pixels == se.exact_pixels);
+    std::printf("low density hierarchy %ux%u: %llu exact, %llu interpolated\n", w, h,
+                static_cast<unsigned long long>(sh.exact_pixels), static_cast<unsigned long long>(sh.interpolated_pixels));
+    for (std::size_t i = 0; i < a->radiance.size(); ++i)
+      CHECK(std::abs(double(b->radiance[i]) - double(a->radiance[i])) <= 0.03 * double(a->radiance[i]) + 1e-9);
+  }
+}
+
 TEST_CASE("Low density: bad gather settings are refused by name", "[null]") {
   const auto refused = [](GatherSettings s, const char* field) {
     const auto st = validate(s);
