@@ -74,19 +74,17 @@ render::WorldBounds mesh_world_bounds(const render::GpuMesh& m, const glm::mat4&
   return out;
 }
 
-// The faces of every light that reaches the target sphere (centre c, radius r), in FrameView order.
+// The faces of the lights that reach the target sphere (centre c, radius r), the brightest at the
+// sphere first: with more lights than SSLPV_MAX_FACES faces (a village's lanterns), the ones left out
+// are the dimmest there, not the last ones listed. Ties keep FrameView order (deterministic).
 std::vector<RsmFaceBlock> light_faces(const render::FrameView& view, glm::vec3 c, float r, std::uint32_t texels) {
-  std::vector<RsmFaceBlock> faces;
-  bool dropped = false;
-  const auto push = [&](std::vector<RsmFaceBlock> fs) {
-    if (faces.size() + fs.size() > SSLPV_MAX_FACES) {
-      dropped = true;
-      return;
-    }
-    for (RsmFaceBlock& f : fs) {
-      f.frame.z = static_cast<float>(texels);
-      faces.push_back(f);
-    }
+  struct Candidate {
+    float irradiance;  // the largest channel's, at the sphere's nearest point (W/m^2)
+    std::vector<RsmFaceBlock> faces;
+  };
+  std::vector<Candidate> candidates;
+  const auto push = [&](std::vector<RsmFaceBlock> fs, float irradiance) {
+    candidates.push_back({irradiance, std::move(fs)});
   };
   const auto point_like = [&](glm::vec3 pos, glm::vec3 intensity, float range, int type, glm::vec3 axis, float cos_outer,
                               float cos_inner) {
@@ -114,7 +112,8 @@ std::vector<RsmFaceBlock> light_faces(const render::FrameView& view, glm::vec3 c
       f.spot = glm::vec4(axis, cos_outer);
       f.frame.x = cos_inner;
     }
-    push(std::move(fs));
+    const float nearest = std::max(d - r, 0.1f * r);
+    push(std::move(fs), std::max({intensity.x, intensity.y, intensity.z}) / (nearest * nearest));
   };
   const auto& pl = view.point_lights;
   for (std::size_t i = 0; i < pl.size(); ++i)
@@ -134,9 +133,27 @@ std::vector<RsmFaceBlock> light_faces(const render::FrameView& view, glm::vec3 c
     f.intensity = glm::vec4(dl.irradiance_w_per_m2[i], 0.0f);
     const float side = 2.0f * r / static_cast<float>(texels);
     f.frame.y = side * side;
-    push({f});
+    const glm::vec3 e = dl.irradiance_w_per_m2[i];
+    push({f}, std::max({e.x, e.y, e.z}));
   }
-  if (dropped) BRUME_LOG_WARN("sslpv: more than {} RSM faces this frame; the lights beyond are left out", SSLPV_MAX_FACES);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.irradiance > b.irradiance; });
+  std::vector<RsmFaceBlock> faces;
+  std::size_t dropped = 0;
+  for (Candidate& cand : candidates) {
+    if (faces.size() + cand.faces.size() > SSLPV_MAX_FACES) {
+      ++dropped;
+      continue;
+    }
+    for (RsmFaceBlock& f : cand.faces) {
+      f.frame.z = static_cast<float>(texels);
+      faces.push_back(f);
+    }
+  }
+  if (dropped > 0) {
+    BRUME_LOG_WARN("sslpv: {} lights reach the volume, {} left out for want of RSM faces (at most {}); the brightest there are kept",
+                   candidates.size(), dropped, SSLPV_MAX_FACES);
+  }
   return faces;
 }
 

@@ -184,6 +184,40 @@ TEST_CASE("A sun straight down injects T(0) E times the block's top area", "[ssl
   }
 }
 
+TEST_CASE("With more lights than RSM faces, the brightest at the volume are kept: the sun beats nine faint lamps", "[sslpv][null]") {
+  // The sun straight down of the case above, plus nine faint lamps listed before it (point lights
+  // come first in the FrameView), each far enough to need one face: ten faces for eight slots.
+  // Kept in FrameView order, the sun would be dropped and the injected flux would be the lamps'
+  // ~1e-9 of it; kept by irradiance at the volume, it is the sun's T(0) E A (to the 0.75 % of the
+  // case above) and seven lamps fill the other faces.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto dev = rhi::create_null_device({.jobs = &jobs});
+  test::SslpvFrame f(*dev, jobs, true, true, true);
+  ecs::Registry& reg = f.registry();
+  for (int k = 0; k < 9; ++k) {
+    const ecs::Entity lamp = reg.create();
+    const float a = 0.7f * static_cast<float>(k);
+    reg.emplace<scene::Transform>(lamp, scene::Transform{{2.5f * std::cos(a), 1.5f, 2.5f * std::sin(a)}, glm::quat(1, 0, 0, 0), glm::vec3(1)});
+    reg.emplace<scene::PointLight>(lamp, scene::PointLight{glm::vec3(1e-6f), 0.0f, {}});
+  }
+  REQUIRE(f.module().set_parameter("sslpv.steps", "1").ok());
+  REQUIRE(f.module().set_parameter("sslpv.rsm_resolution", "512").ok());
+  (void)f.render();
+  REQUIRE(f.view().point_lights.size() == 9);
+  const sslpv::SslpvFrameInfo& info = f.module().last_frame();
+  REQUIRE(info.active);
+  CHECK(info.faces == SSLPV_MAX_FACES);
+  const double r = (test::kBlockEta - 1.0) / (test::kBlockEta + 1.0);
+  const double area = 4.0 * double{test::kBlockHalf.x} * test::kBlockHalf.z;
+  const std::vector<float> buf = f.grids();
+  for (int ch = 0; ch < 3; ++ch) {
+    const double flux = 2.0 * std::sqrt(M_PI) * test::grid_channel(buf, info.dims, SSLPV_GRID_A, ch).sum_c0();
+    const double expected = (1.0 - r * r) * double{test::kSunE[ch]} * area;
+    INFO("channel " << ch << ": injected " << flux << " W, the sun's closed form " << expected << " W");
+    CHECK(flux == Approx(expected).epsilon(7.5e-3));
+  }
+}
+
 TEST_CASE("SSLPV propagation on the null device is the CPU core's LpvPropagator, bit for bit", "[sslpv][null]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto dev = rhi::create_null_device({.jobs = &jobs});
