@@ -82,9 +82,11 @@ SceneData build_translucent(std::uint64_t seed) {
   Light fill{"", SpotLight{{1.5f, 1.5f, 1.6f}, 0.0f, 0.4f, 0.7f, {}}};
   const std::int32_t f = add_light(s, "front-fill", root, {0.5f, 2.0f, 2.5f}, fill);
   s.nodes[static_cast<std::size_t>(f)].local.rotation = glm::quat(look_at_rotation({0.5, 2.0, 2.5}, {0.0, 1.0, 0.0}));
+  // The volume holds the statue only: the statue is SSLPV's, the ear and the slab BRDF-SSS's, so
+  // the two techniques show side by side (and the statue's 32^3 cells are ~3 cm, not 12.5 cm).
   LpvVolume lpv;
-  lpv.bounds_min_m = {-2.0f, 0.0f, -2.0f};
-  lpv.bounds_max_m = {2.0f, 2.5f, 2.0f};
+  lpv.bounds_min_m = {-1.3f, 0.75f, -0.4f};
+  lpv.bounds_max_m = {-0.5f, 1.85f, 0.4f};
   s.lpv_volumes.push_back(lpv);
 
   s.cameras.push_back(Camera{0.7f, 0.02f, 50.0f, 0.0f});
