@@ -4,8 +4,18 @@
 // writes DIR/cloudscape_stages.png: the cloudscape (scene::build_cloudscape(1): its CloudVolume,
 // DensityGrid, sun and Sky, from its first camera keyframe on the ground) in three panels,
 // single scattering only | diffusion only | both, one bake per RGB channel (one incident-radiance
-// walk shared by the three); prints the bake's stage times and the gather's as one JSON line. Exit 0 done, 1 failure (named), 2 bad arguments.
+// walk shared by the three); prints the bake's stage times and the gather's as one JSON line.
+//   brume-clouds-figures --out DIR --sequence [--clear-air] [--threads N] [--width W --height H]
+// writes instead DIR/paper_sequence.png, the paper's sequence of Figs. 4-8 on the same view:
+// single scattering only | diffusion only | single + diffusion + border correction (the gather's
+// low-density segments) | with --clear-air, the same after one clear-air iteration of the bake
+// (its viewing cubes at every border voxel of the 100 x 80 x 60 cloud ran over 10 minutes per
+// channel on the loaded 2-core machine, so it is not in the default sequence); and DIR/sunset.png:
+// the sun lowered to 4 degrees above the horizon on the same azimuth, its irradiance reddened by
+// the air mass there (stated below), single + diffusion + border. Exit 0 done, 1 failure (named),
+// 2 bad arguments.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,20 +64,162 @@ bool parse_u32(std::string_view s, std::uint32_t lo, std::uint32_t hi, std::uint
   return true;
 }
 
+using Rgb = std::array<CloudImage, 3>;
+
+// The three channels' bakes: one shared incident walk, or (clear air on) bake_cloud per channel,
+// which the clear-air iteration needs.
+Result<std::array<CloudBake, 3>> bake_rgb(const CloudMedium& m, const std::vector<CloudLighting>& ch, const CloudBakeSettings& s,
+                                          jobs::JobSystem& js) {
+  std::array<CloudBake, 3> out;
+  if (s.clear_air_iterations > 0) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      auto b = bake_cloud(m, ch[c], s, &js);
+      if (!b.ok()) return b.error();
+      out[c] = std::move(*b);
+    }
+    return out;
+  }
+  auto incident = compute_incident_radiance_channels(m, ch, s.incident, jobs::ParallelFor(js));
+  if (!incident.ok()) return incident.error();
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto b = bake_cloud_from_incident(m, std::move((*incident)[c]), s, &js);
+    if (!b.ok()) return b.error();
+    out[c] = std::move(*b);
+  }
+  return out;
+}
+
+Result<Rgb> gather_rgb(const CloudMedium& m, const std::vector<CloudLighting>& ch, const std::array<CloudBake, 3>& bakes,
+                       const CloudCamera& camera, const GatherSettings& g, jobs::JobSystem& js) {
+  Rgb out;
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto img = gather_cloud(m, ch[c], bakes[c], camera, g, jobs::ParallelFor(js));
+    if (!img.ok()) return img.error();
+    out[c] = std::move(*img);
+  }
+  return out;
+}
+
+// Panels side by side, one exposure: 1.5 over the 90th percentile of the last panel.
+Status write_panels(const std::string& path, const std::vector<const char*>& names, const std::vector<Rgb>& panels, int w, int h) {
+  const int label = 12, gap = 4, n = static_cast<int>(panels.size());
+  figure_kit::Canvas canvas(n * w + (n - 1) * gap, h + label, {40, 40, 40, 255});
+  std::vector<float> all;
+  for (const CloudImage& img : panels.back()) all.insert(all.end(), img.radiance.begin(), img.radiance.end());
+  std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(all.size() * 9 / 10), all.end());
+  const double exposure = 1.5 / std::max(1e-9, static_cast<double>(all[all.size() * 9 / 10]));
+  for (int p = 0; p < n; ++p) {
+    const int x0 = p * (w + gap);
+    canvas.draw_text(x0 + 2, 2, names[static_cast<std::size_t>(p)], {230, 230, 230, 255});
+    const Rgb& rgb = panels[static_cast<std::size_t>(p)];
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y * w + x);
+        canvas.fill_rect(x0 + x, label + y, x0 + x + 1, label + y + 1,
+                         {tone(rgb[0].radiance[i], exposure), tone(rgb[1].radiance[i], exposure), tone(rgb[2].radiance[i], exposure), 255});
+      }
+  }
+  return canvas.write_png(path);
+}
+
+// The paper's sequence and the sunset (the header says what each panel is).
+int render_sequence(const std::string& out, const CloudMedium& m, const scene::DirectionalLight& light, const glm::dvec3& sun_travel,
+                    const scene::Sky& sky, const CloudCamera& camera, bool with_clear_air, jobs::JobSystem& js) {
+  const auto channels_of = [&](const scene::DirectionalLight& l, const glm::dvec3& travel) -> Result<std::vector<CloudLighting>> {
+    std::vector<CloudLighting> ch;
+    for (int c = 0; c < 3; ++c) {
+      auto lc = lighting_channel(l, travel, sky, c);
+      if (!lc.ok()) return lc.error();
+      ch.push_back(*lc);
+    }
+    return ch;
+  };
+  const auto fail = [](std::string_view what, const Error& e) {
+    std::cerr << "brume-clouds-figures: " << what << ": " << e.message << "\n";
+    return 1;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ch = channels_of(light, sun_travel);
+  if (!ch.ok()) return fail("lighting", ch.error());
+  auto plain = bake_rgb(m, *ch, CloudBakeSettings{}, js);
+  if (!plain.ok()) return fail("bake", plain.error());
+  const double bake_s = seconds_since(t0);
+  CloudBakeSettings clear;
+  clear.clear_air_iterations = 1;
+  const auto t1 = std::chrono::steady_clock::now();
+  Result<std::array<CloudBake, 3>> cleared = std::array<CloudBake, 3>{};
+  if (with_clear_air) cleared = bake_rgb(m, *ch, clear, js);
+  if (!cleared.ok()) return fail("bake with one clear-air iteration", cleared.error());
+  const double clear_s = seconds_since(t1);
+  GatherSettings single, diffusion, border;
+  single.diffusion = false;
+  diffusion.single_scattering = false;
+  border.low_density = true;
+  const auto t2 = std::chrono::steady_clock::now();
+  std::vector<Rgb> panels;
+  for (const GatherSettings* g : {&single, &diffusion, &border}) {
+    auto img = gather_rgb(m, *ch, *plain, camera, *g, js);
+    if (!img.ok()) return fail("gather", img.error());
+    panels.push_back(std::move(*img));
+  }
+  if (with_clear_air) {
+    auto last = gather_rgb(m, *ch, *cleared, camera, border, js);
+    if (!last.ok()) return fail("gather", last.error());
+    panels.push_back(std::move(*last));
+  }
+  const double gather_s = seconds_since(t2);
+  const int w = static_cast<int>(camera.width), h = static_cast<int>(camera.height);
+  const std::string seq = out + "/paper_sequence.png";
+  std::vector<const char*> names = {"single only", "diffusion only", "+ border"};
+  if (with_clear_air) names.push_back("+ 1 clear-air");
+  if (auto st = write_panels(seq, names, panels, w, h); !st.ok())
+    return fail("png", st.error());
+
+  // The sunset: the sun at 4 degrees on the same azimuth. Its irradiance is reddened by Rayleigh
+  // extinction through the extra air mass, e^{-(M - 1) tau_R}, M = 12.3 at 4 degrees (Kasten and
+  // Young's air mass), tau_R = 0.042, 0.099, 0.224 at 680, 550, 450 nm (0.0088 lambda^-4.05, lambda
+  // in micrometres): factors 0.63, 0.33, 0.080. The sky is the scene's own (not a sunset sky).
+  const glm::dvec3 flat = glm::normalize(glm::dvec3(sun_travel.x, 0.0, sun_travel.z));
+  const double e = 4.0 * 3.14159265358979323846 / 180.0;
+  const glm::dvec3 low = glm::normalize(flat * std::cos(e) + glm::dvec3(0.0, -std::sin(e), 0.0));
+  const double M = 12.3, tau[3] = {0.042, 0.099, 0.224};
+  scene::DirectionalLight red = light;
+  for (int c = 0; c < 3; ++c) red.irradiance_w_per_m2[c] = static_cast<float>(light.irradiance_w_per_m2[c] * std::exp(-(M - 1.0) * tau[c]));
+  auto ch_low = channels_of(red, low);
+  if (!ch_low.ok()) return fail("sunset lighting", ch_low.error());
+  const auto t3 = std::chrono::steady_clock::now();
+  auto sunset = bake_rgb(m, *ch_low, CloudBakeSettings{}, js);
+  if (!sunset.ok()) return fail("sunset bake", sunset.error());
+  auto sunset_img = gather_rgb(m, *ch_low, *sunset, camera, border, js);
+  if (!sunset_img.ok()) return fail("sunset gather", sunset_img.error());
+  const double sunset_s = seconds_since(t3);
+  const std::string sun_path = out + "/sunset.png";
+  if (auto st = write_panels(sun_path, {"sunset: sun 4 deg up, reddened"}, {std::move(*sunset_img)}, w, h); !st.ok())
+    return fail("png", st.error());
+  std::printf(
+      "{\"pngs\": [\"%s\", \"%s\"], \"pixels\": [%u, %u], \"bake_s\": %.2f, \"bake_clear_air_s\": %.2f, \"gathers_s\": %.2f, "
+      "\"sunset_s\": %.2f}\n",
+      seq.c_str(), sun_path.c_str(), camera.width, camera.height, bake_s, clear_s, gather_s, sunset_s);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string_view> args(argv + 1, argv + argc);
   std::string out;
   std::uint32_t threads = 2, width = 160, height = 120;
+  bool sequence = false, clear_air = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const bool has = i + 1 < args.size();
     if (args[i] == "--out" && has) out = args[++i];
+    else if (args[i] == "--sequence") sequence = true;
+    else if (args[i] == "--clear-air") clear_air = true;
     else if (args[i] == "--threads" && has && parse_u32(args[++i], 1, 64, threads)) {}
     else if (args[i] == "--width" && has && parse_u32(args[++i], 1, 4096, width)) {}
     else if (args[i] == "--height" && has && parse_u32(args[++i], 1, 4096, height)) {}
     else {
-      std::cerr << "usage: brume-clouds-figures --out DIR [--threads N] [--width W --height H]\n";
+      std::cerr << "usage: brume-clouds-figures --out DIR [--sequence [--clear-air]] [--threads N] [--width W --height H]\n";
       return 2;
     }
   }
@@ -107,6 +259,7 @@ int main(int argc, char** argv) {
 
   jobs::JobSystem js({.worker_threads = threads - 1});
   const jobs::ParallelFor pf(js);
+  if (sequence) return render_sequence(out, *medium, *light, sun_travel, *s.sky, camera, clear_air, js);
   GatherSettings only_single, only_diffusion, both;
   only_single.diffusion = false;
   only_diffusion.single_scattering = false;
