@@ -7,11 +7,24 @@
 #include <filesystem>
 #include <fstream>
 
+#include "brume/clouds/clouds_module.hpp"
 #include "canvas.hpp"
 #include "progress_bar.hpp"
 #include "sandbox_error.hpp"
 
 namespace brume::sandbox {
+
+namespace {
+
+// True when a bake was running (and has now finished).
+bool wait_for_cloud_bake(render::Renderer& renderer) {
+  auto* clouds = dynamic_cast<clouds::CloudsModule*>(renderer.module("clouds"));
+  if (clouds == nullptr || !clouds->bake_state().baking) return false;
+  clouds->wait_for_bake();
+  return true;
+}
+
+}  // namespace
 
 Result<std::unique_ptr<Capture>> Capture::start(const CliOptions& o, SandboxSession& session,
                                                 rhi::NullDevice* null_device, std::string renderer_name) {
@@ -49,6 +62,9 @@ Status Capture::frame(std::uint32_t i) {
   if (d > 0.0 && offset > d) offset = std::fmod(offset, d);
   const double t = session_.path().path().start_time_s() + offset;
   BRUME_TRY(session_.render_frame(i, t));
+  // A capture is a record of the scene, so its first frame waits for the cloud bake that frame
+  // started and is drawn again with the cloud (a window shows the cloud when it is ready instead).
+  if (i == 0 && wait_for_cloud_bake(renderer)) BRUME_TRY(session_.render_frame(i, t));
   if (i == 0) first_graph_frame_ = renderer.graph().frame();
   FrameTiming ft;
   ft.index = i;
