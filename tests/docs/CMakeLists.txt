@@ -21,7 +21,7 @@ if(_snippets)
   add_library(brume_doc_snippets OBJECT ${_snippets})
   # A snippet may use any public library; it sees exactly the headers a host linking them sees.
   foreach(lib brume_base brume_math brume_jobs brume_ecs brume_graph brume_rhi brume_rhi_null brume_scene
-              brume_scene_ecs brume_assets brume_render brume_airlight)
+              brume_scene_ecs brume_assets brume_render brume_airlight brume_umbrella)
     if(TARGET ${lib})
       target_link_libraries(brume_doc_snippets PRIVATE ${lib})
     endif()
