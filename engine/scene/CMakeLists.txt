@@ -11,6 +11,7 @@ brume_add_library(brume_scene
     src/camera_path_json.cpp
     # The procedural scenes and what only they use (parametric meshes, the seeded generator,
     # marching tetrahedra), apart from the component types above.
+    src/translucent_presets.cpp
     src/builders/procedural_scenes.cpp
     src/builders/geometry.cpp
     src/builders/marching_tetrahedra.cpp

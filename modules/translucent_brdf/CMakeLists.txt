@@ -2,7 +2,7 @@
 # core: Jensen's dipole and its sampler, the material presets, a double reference of each term of
 # Eq. 4. The frame passes build on it in their own library.
 brume_add_library(brume_translucent_brdf
-  SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/dipole_plane_gather.cpp src/translucent_presets.cpp
+  SOURCES src/dipole.cpp src/dipole_sample_pattern.cpp src/dipole_plane_gather.cpp
     src/brdf_sss_terms.cpp src/cube_light_box.cpp
   DEPS brume_math brume_base brume_scene)
 

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "brume/assets/light_units.hpp"
+#include "brume/scene/translucent_presets.hpp"
 #include "gltf_load_sections.hpp"
 #include "json_fields.hpp"
 
@@ -48,10 +49,21 @@ Status load_translucent(const json& ext, const std::string& w, Material& m) {
   t.sigma_a_per_m = sigma_a_from_volume(t.attenuation_color, t.attenuation_distance_m);
   if (brume != nullptr) {
     const std::string bw = w + ".BRUME_translucent";
+    // A measured material by name (Wang et al.'s Table 1, Jensen et al.'s set): its coefficients and
+    // eta are the defaults the explicit fields below override; KHR_materials_ior, if given, keeps its ior.
+    glm::vec3 sigma_s_default(0.0f);
+    if (const json* preset = jf::find(*brume, "preset")) {
+      if (!preset->is_string()) return make_error(jf::kInvalid, "{}.preset: expected a preset name, got {}", bw, preset->dump());
+      auto named = find_translucent_preset(preset->get<std::string>());
+      if (!named) return make_error(jf::kInvalid, "{}.preset: {}", bw, named.error().message);
+      t.sigma_a_per_m = named->sigma_a_per_m;
+      sigma_s_default = named->sigma_s_reduced_per_m;
+      if (ior == nullptr) t.ior = named->ior;
+    }
     auto sa = jf::vec<3>(*brume, bw, "sigmaA", t.sigma_a_per_m);
     if (!sa) return sa.error();
     t.sigma_a_per_m = *sa;
-    auto ss = jf::vec<3>(*brume, bw, "sigmaSReduced", glm::vec3(0.0f));
+    auto ss = jf::vec<3>(*brume, bw, "sigmaSReduced", sigma_s_default);
     if (!ss) return ss.error();
     t.sigma_s_reduced_per_m = *ss;
     auto g = jf::number_f(*brume, bw, "g", 0.0);

@@ -11,7 +11,7 @@
 #include "brume/translucent_brdf/translucent_brdf_error.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes.hpp"
 #include "brume/translucent_brdf/translucent_brdf_passes_shaders.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 #include "translucent_brdf_kernels.hpp"
 #include "translucent_brdf_passes_graph.hpp"
 #include "translucent_brdf_thickness_pass.hpp"
@@ -132,7 +132,7 @@ Status TranslucentBrdfModule::add_passes(graph::FrameGraph& graph, const render:
   auto block = std::make_shared<TranslucentBrdfBlock>();
   std::optional<scene::TranslucentMaterial> preset;
   if (!settings_.preset.empty()) {
-    auto p = find_translucent_preset(settings_.preset);
+    auto p = scene::find_translucent_preset(settings_.preset);
     BRUME_TRY(p);
     preset = *p;
   }
@@ -214,7 +214,7 @@ Status TranslucentBrdfModule::set_settings(const TranslucentBrdfSettings& s) {
     return make_error(TranslucentBrdfErrc::bad_sample, "{}: {} is outside [1, {}]", kNaiveRadius, s.naive_radius_px,
                       BRUME_TBRDF_MAX_NAIVE_RADIUS_PX);
   BRUME_TRY(validate(s.weights));
-  if (!s.preset.empty()) BRUME_TRY(find_translucent_preset(s.preset));
+  if (!s.preset.empty()) BRUME_TRY(scene::find_translucent_preset(s.preset));
   settings_ = s;
   return {};
 }
@@ -224,7 +224,7 @@ std::vector<render::ParameterInfo> TranslucentBrdfModule::parameter_infos() cons
   std::vector<std::string> views(kViewNames.begin(), kViewNames.end());
   std::vector<std::string> gathers(kGatherNames.begin(), kGatherNames.end());
   std::vector<std::string> presets{std::string(kScenePreset)};
-  for (const TranslucentPresetRow& row : translucent_preset_rows()) presets.emplace_back(row.name);
+  for (const scene::TranslucentPresetRow& row : scene::translucent_preset_rows()) presets.emplace_back(row.name);
   return {
       {std::string(kSamples), Kind::integer, 1, BRUME_TBRDF_MAX_SAMPLES, {},
        "dipole gather samples per colour channel (importance gather; also Lss's neighbourhood)"},
@@ -261,7 +261,7 @@ std::string TranslucentBrdfModule::parameter_value(std::string_view name) const 
   if (name == kCubeLightBox) return render::format_boolean_parameter(settings_.cube_light_box);
   if (name == kPreset) {
     if (settings_.preset.empty()) return std::string(kScenePreset);
-    auto row = find_translucent_preset_row(settings_.preset);
+    auto row = scene::find_translucent_preset_row(settings_.preset);
     return row ? std::string(row->name) : settings_.preset;
   }
   return {};

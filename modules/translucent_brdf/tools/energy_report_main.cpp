@@ -25,7 +25,7 @@
 #include "brume/translucent_brdf/dipole.hpp"
 #include "brume/translucent_brdf/dipole_plane_gather.hpp"
 #include "brume/translucent_brdf/dipole_sample_pattern.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 
 namespace {
 
@@ -70,7 +70,7 @@ struct Study {
 
 double rel(double got, double want) { return std::fabs(got - want) / want; }
 
-Study run(const TranslucentPresetRow& row) {
+Study run(const scene::TranslucentPresetRow& row) {
   Study s{std::string(row.name), {row.sigma_s_prime_per_mm[1], row.sigma_a_per_mm[1], row.eta}, {}};
   const DipoleCoefficients c = dipole_coefficients(s.m);
   const double total = dipole_rd_total(c);
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   std::vector<Study> studies;
-  for (const char* name : {"Sphere", "Dinosaur", "Bunny", "Dragon"}) studies.push_back(run(*find_translucent_preset_row(name)));
+  for (const char* name : {"Sphere", "Dinosaur", "Bunny", "Dragon"}) studies.push_back(run(*scene::find_translucent_preset_row(name)));
   write_md(studies, out / "energy_vs_samples.md");
   const Status st = write_png(studies, out / "energy_vs_samples.png");
   if (!st.ok()) {

@@ -11,7 +11,7 @@
 #include "brume/subsurface_mc/albedo_problem.hpp"
 #include "brume/subsurface_mc/random_walk.hpp"
 #include "brume/translucent_brdf/dipole.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 
 namespace {
 
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   const char* ch_name[] = {"R", "G", "B"};
   for (const char* name : {"Sphere", "Dinosaur", "Bunny", "Dragon"}) {
-    const TranslucentPresetRow row = *find_translucent_preset_row(name);
+    const scene::TranslucentPresetRow row = *scene::find_translucent_preset_row(name);
     for (std::size_t c = 0; c < 3; ++c) {
       const DipoleMaterial m{row.sigma_s_prime_per_mm[c], row.sigma_a_per_mm[c], row.eta};
       const double dip = dipole_rd_total(m);
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   }
 
   {
-    const TranslucentPresetRow row = *find_translucent_preset_row("Sphere");
+    const scene::TranslucentPresetRow row = *scene::find_translucent_preset_row("Sphere");
     const DipoleMaterial m{row.sigma_s_prime_per_mm[1], row.sigma_a_per_mm[1], row.eta};
     SlabSettings s;
     s.photons = photons;
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   const std::pair<const char*, std::size_t> runs[] = {{"Sphere", 0}, {"Sphere", 1}, {"Sphere", 2},
                                                        {"Dinosaur", 1}, {"Bunny", 1}, {"Dragon", 1}};
   for (const auto& [name, c] : runs) {
-    const TranslucentPresetRow row = *find_translucent_preset_row(name);
+    const scene::TranslucentPresetRow row = *scene::find_translucent_preset_row(name);
     SphereSettings s;
     s.photons = photons / 4;
     s.radius = 10.0;

@@ -27,7 +27,7 @@
 #include "brume/scene/translucent_scene.hpp"
 #include "brume/sslpv/sslpv_module.hpp"
 #include "brume/translucent_brdf/translucent_brdf_module.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 #include "figure_frame.hpp"
 
 using namespace brume;
@@ -121,7 +121,7 @@ bool sphere_sheet(rhi::Device& device, jobs::JobSystem& jobs, const Light& light
   for (int v = 0; v < kViews; ++v) canvas.draw_text(kLabel + v * kCell + 8, 8, view_names[v], kInk, 1);
   const figures::FigureCamera camera{kEye, scene::look_at_rotation(kEye, {0.0, 0.0, 0.0}), 0.5};
   for (int row = 0; row < kRows; ++row) {
-    auto medium = translucent_brdf::find_translucent_preset(materials[row]);
+    auto medium = scene::find_translucent_preset(materials[row]);
     if (!medium) return fail(medium.error()), false;
     canvas.draw_text(6, kHeader + row * kCell + kCell / 2, materials[row], kInk, 1);
     std::vector<std::unique_ptr<render::RenderModule>> modules;

@@ -196,5 +196,5 @@ TEST_CASE("The catalogue's codes lie in the translucent_brdf row", "[null][trans
     CHECK(e.code >= 5400);
     CHECK(e.code <= 5499);
   }
-  CHECK(error_name(TranslucentBrdfErrc::unknown_preset) == "unknown_preset");
+  CHECK(error_name(TranslucentBrdfErrc::bad_material) == "bad_material");
 }

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "brume/base/error.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 
 namespace brume::subsurface_cases {
 
@@ -25,9 +25,9 @@ struct ChannelMedium {
   double sigma_s_prime_per_mm, sigma_a_per_mm, eta;
 };
 [[nodiscard]] inline Result<std::array<ChannelMedium, 3>> case_medium(std::string_view preset) {
-  const Result<translucent_brdf::TranslucentPresetRow> found = translucent_brdf::find_translucent_preset_row(preset);
+  const Result<scene::TranslucentPresetRow> found = scene::find_translucent_preset_row(preset);
   if (!found.ok()) return found.error();
-  const translucent_brdf::TranslucentPresetRow& row = *found;
+  const scene::TranslucentPresetRow& row = *found;
   std::array<ChannelMedium, 3> out{};
   for (std::size_t c = 0; c < 3; ++c) out[c] = {row.sigma_s_prime_per_mm[c], row.sigma_a_per_mm[c], row.eta};
   return out;

@@ -23,7 +23,7 @@
 #include "brume/scene/camera_path.hpp"
 #include "brume/sslpv/sslpv_module.hpp"
 #include "brume/translucent_brdf/translucent_brdf_module.hpp"
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 #include "subsurface_cases.hpp"
 
 namespace brume::subsurface_cases {
@@ -78,7 +78,7 @@ constexpr double kSphereVolumeHalfMm = 12.5;
 // The object of `row`'s medium, its diffuse colour the table's reflectance column (what a surface
 // shader without subsurface transport would be given), a directional light of E = 1 W/m^2 along -z,
 // no sky (no ambient), an LpvVolume around it when `with_volume`.
-scene::SceneData case_scene(Object object, const translucent_brdf::TranslucentPresetRow& row, bool with_volume) {
+scene::SceneData case_scene(Object object, const scene::TranslucentPresetRow& row, bool with_volume) {
   scene::SceneData s;
   scene::Material m;
   m.name = std::string(row.name);
@@ -86,7 +86,7 @@ scene::SceneData case_scene(Object object, const translucent_brdf::TranslucentPr
                                   static_cast<float>(row.diffuse_reflectance[2]), 1.0f);
   m.metallic_factor = 0.0f;
   m.roughness_factor = 0.5f;
-  m.translucent = translucent_brdf::to_translucent_material(row);
+  m.translucent = scene::to_translucent_material(row);
   s.materials.push_back(m);
   scene::Node n;
   n.name = "object";
@@ -259,7 +259,7 @@ std::string readout_method() {
 }
 
 Result<Readout> render_case(Object object, const std::string& preset, const Technique& technique, const FrameSettings& fs) {
-  auto row = translucent_brdf::find_translucent_preset_row(preset);
+  auto row = scene::find_translucent_preset_row(preset);
   if (!row.ok()) return row.error();
   const bool sslpv = technique.kind == Technique::Kind::sslpv;
   const scene::SceneData s = case_scene(object, *row, sslpv);

@@ -11,7 +11,8 @@ namespace brume::scene {
   X(invalid_scene, 4001, "a SceneData index or hierarchy is inconsistent")                \
   X(camera_path_syntax, 4010, "a camera path file is not valid JSON")                     \
   X(camera_path_invalid, 4011, "a key is missing, has the wrong type or an invalid value") \
-  X(io, 4020, "a file could not be read or written")
+  X(io, 4020, "a file could not be read or written")                                     \
+  X(unknown_preset, 4030, "no translucent material preset has this name")
 
 BRUME_ERROR_CATALOGUE(SceneErrc, scene, BRUME_SCENE_ERRORS);
 

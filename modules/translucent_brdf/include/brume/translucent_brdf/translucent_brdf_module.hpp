@@ -46,7 +46,7 @@ struct TranslucentBrdfSettings {
   // area lights of each face's mean sky radiance, cube_light_box.hpp); off: the sky's closed form.
   // No effect without a Sky.
   bool cube_light_box = true;
-  // Empty: each material's own coefficients; else a preset name (translucent_presets.hpp) whose
+  // Empty: each material's own coefficients; else a preset name (brume/scene/translucent_presets.hpp) whose
   // sigma_a, sigma_s' and eta replace those of every translucent material.
   std::string preset;
 };

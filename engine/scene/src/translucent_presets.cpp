@@ -1,12 +1,12 @@
 // The published tables, as printed (1/mm), and their conversion to scene materials (1/m).
-#include "brume/translucent_brdf/translucent_presets.hpp"
+#include "brume/scene/translucent_presets.hpp"
 
 #include <cctype>
 #include <string>
 
-#include "brume/translucent_brdf/translucent_brdf_error.hpp"
+#include "brume/scene/scene_error.hpp"
 
-namespace brume::translucent_brdf {
+namespace brume::scene {
 namespace {
 
 constexpr std::string_view kWang = "Wang et al. 2012, Table 1";
@@ -42,9 +42,9 @@ bool same_name(std::string_view a, std::string_view b) {
 
 std::span<const TranslucentPresetRow> translucent_preset_rows() { return kRows; }
 
-scene::TranslucentMaterial to_translucent_material(const TranslucentPresetRow& row) {
+TranslucentMaterial to_translucent_material(const TranslucentPresetRow& row) {
   constexpr double kPerMmToPerM = 1000.0;
-  scene::TranslucentMaterial m;
+  TranslucentMaterial m;
   m.ior = static_cast<float>(row.eta);
   for (int c = 0; c < 3; ++c) {
     const auto i = static_cast<std::size_t>(c);
@@ -62,14 +62,14 @@ Result<TranslucentPresetRow> find_translucent_preset_row(std::string_view name) 
     if (!known.empty()) known += ", ";
     known += r.name;
   }
-  return make_error(TranslucentBrdfErrc::unknown_preset, "translucent preset '{}' is not known (known: {})", name,
+  return make_error(SceneErrc::unknown_preset, "translucent preset '{}' is not known (known: {})", name,
                     known);
 }
 
-Result<scene::TranslucentMaterial> find_translucent_preset(std::string_view name) {
+Result<TranslucentMaterial> find_translucent_preset(std::string_view name) {
   auto row = find_translucent_preset_row(name);
   if (!row) return row.error();
   return to_translucent_material(*row);
 }
 
-}  // namespace brume::translucent_brdf
+}  // namespace brume::scene

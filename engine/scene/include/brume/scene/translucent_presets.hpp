@@ -9,7 +9,8 @@
 // marble, whose column needs eta = 1.5 (the presets test shows both): marble carries 1.5, the
 // rest 1.3. Two columns are not the dipole of their own row: chicken1's (= Dinosaur's) blue 0.10
 // (the row gives 0.126 at any eta) and Dragon's 0.81 0.81 0.69 (skimmilk's; the row is skin2's).
-// Names match case-insensitively.
+// Names match case-insensitively. They are scene data (any technique renders them; glTF's
+// BRUME_translucent names them with "preset"), so they live with the components.
 #pragma once
 
 #include <array>
@@ -19,7 +20,7 @@
 #include "brume/base/error.hpp"
 #include "brume/scene/translucent_material.hpp"
 
-namespace brume::translucent_brdf {
+namespace brume::scene {
 
 // One row of a table as published (1/mm), with the table's diffuse reflectance column.
 struct TranslucentPresetRow {
@@ -35,10 +36,10 @@ struct TranslucentPresetRow {
 
 // The row as a scene material: sigma in 1/m, ior = eta, g = 0 (the tables give reduced
 // scattering only), transmission 0, homogeneous.
-[[nodiscard]] scene::TranslucentMaterial to_translucent_material(const TranslucentPresetRow& row);
+[[nodiscard]] TranslucentMaterial to_translucent_material(const TranslucentPresetRow& row);
 
 // The preset called `name`; an unknown name is an error naming it and listing the known ones.
-[[nodiscard]] Result<scene::TranslucentMaterial> find_translucent_preset(std::string_view name);
+[[nodiscard]] Result<TranslucentMaterial> find_translucent_preset(std::string_view name);
 [[nodiscard]] Result<TranslucentPresetRow> find_translucent_preset_row(std::string_view name);
 
-}  // namespace brume::translucent_brdf
+}  // namespace brume::scene
