@@ -298,20 +298,24 @@ CameraPath village_camera_path() {
   // Stop and look up at the clouds over the roofs.
   p.segments.push_back(segment(SegmentType::hold, Ease::in_out));
   p.keyframes.push_back(key(17.0, {4.5, eye, 5.0}, {-20.0, 60.0, -60.0}, 70.0));
-  // Walk to the shop's door, looking at the lit window, and through it; inside, the head turns
-  // back to the candles in the window (the keyframes' orientations, not the walking direction).
+  // Walk to the shop's door, looking at the lit window, and straight through the door's middle
+  // (the keyframes' orientations, not the walking direction: the head turns into the shop).
   p.segments.push_back(segment(SegmentType::spline, Ease::in_out));
   p.keyframes.push_back(key(23.0, {0.0, eye, door_z + 3.0}, {2.0, 1.2, door_z}));
   CameraSegment enter = segment(SegmentType::walk, Ease::in_out);
   enter.face_forward = false;
   p.segments.push_back(enter);
-  p.keyframes.push_back(key(28.0, {-1.5, eye, door_z - 3.5}, {2.0, 1.1, door_z - 0.45}));
-  // Inside: turn from the candles to the door.
+  p.keyframes.push_back(key(26.0, {0.0, eye, door_z - 1.5}, {0.0, eye, door_z - 6.0}));
+  // Inside: step aside and turn to the candles in the window, then to the door.
+  p.segments.push_back(segment(SegmentType::spline, Ease::in_out));
+  p.keyframes.push_back(key(29.0, {-1.5, eye, door_z - 3.5}, {2.0, 1.1, door_z - 0.45}));
   p.segments.push_back(segment(SegmentType::hold, Ease::in_out));
-  p.keyframes.push_back(key(31.0, {-1.5, eye, door_z - 3.5}, {0.0, eye, door_z + 6.0}));
-  // Come back out into the square.
+  p.keyframes.push_back(key(32.0, {-1.5, eye, door_z - 3.5}, {0.0, eye, door_z + 6.0}));
+  // Back to the door's middle, and out into the square.
+  p.segments.push_back(segment(SegmentType::spline, Ease::in_out));
+  p.keyframes.push_back(key(34.0, {0.0, eye, door_z - 1.0}, {0.0, eye, door_z + 6.0}));
   p.segments.push_back(segment(SegmentType::walk, Ease::in_out));
-  p.keyframes.push_back(key(36.0, {0.0, eye, door_z + 5.0}, {0.0, eye, 10.0}));
+  p.keyframes.push_back(key(38.0, {0.0, eye, door_z + 5.0}, {0.0, eye, 10.0}));
   return p;
 }
 
