@@ -13,7 +13,7 @@ install(FILES shaders/sslpv_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bru
 # own so the CPU core stays free of the render layer.
 if(TARGET brume_render)
   brume_add_library(brume_sslpv_passes
-    SOURCES src/sslpv_module.cpp src/sslpv_kernels.cpp
+    SOURCES src/sslpv_module.cpp src/sslpv_kernels.cpp src/sslpv_density_medium.cpp
     DEPS brume_sslpv brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_sslpv_passes NAMESPACE brume::sslpv::shaders HEADER brume/sslpv/sslpv_shaders.hpp
     FILES shaders/sslpv_common.glsl shaders/sslpv_rsm_blocks.glsl shaders/sslpv_rsm.vert shaders/sslpv_rsm.frag

@@ -33,8 +33,18 @@ Status GpuScene::upload(rhi::Device& device, const scene::SceneData& scene) {
       return make_error(RenderErrc::invalid_desc, "materials[{}]: more than {} translucent materials (the G-buffer surface id's range)",
                         m, kMaxTranslucentMaterials);
     translucent_of_material[m] = static_cast<std::int32_t>(translucent_.size());
-    translucent_.push_back({*scene.materials[m].translucent, static_cast<std::uint32_t>(m),
-                            phong_from_metallic_roughness(scene.materials[m])});
+    const scene::TranslucentMaterial& t = *scene.materials[m].translucent;
+    scene::DensityGrid density;
+    if (t.density_grid >= 0) {
+      if (static_cast<std::size_t>(t.density_grid) >= scene.grids.size())
+        return make_error(RenderErrc::invalid_desc, "materials[{}].translucent.density_grid = {}: the scene has {} grids", m,
+                          t.density_grid, scene.grids.size());
+      density = scene.grids[static_cast<std::size_t>(t.density_grid)];
+      if (Status v = scene::validate(density); !v)
+        return make_error(RenderErrc::invalid_desc, "materials[{}].translucent.density_grid = {}: {}", m, t.density_grid,
+                          v.error().message);
+    }
+    translucent_.push_back({t, static_cast<std::uint32_t>(m), phong_from_metallic_roughness(scene.materials[m]), std::move(density)});
   }
   meshes_.reserve(scene.meshes.size());
   for (std::size_t mi = 0; mi < scene.meshes.size(); ++mi) {

@@ -22,6 +22,7 @@
 #include "brume/sslpv/lpv_propagator.hpp"
 #include "brume/sslpv/sslpv_error.hpp"
 #include "brume/sslpv/sslpv_shaders.hpp"
+#include "sslpv_density_medium.hpp"
 #include "sslpv_kernels.hpp"
 
 namespace brume::sslpv {
@@ -58,6 +59,7 @@ RsmFaceBlock perspective_face(glm::vec3 eye, glm::vec3 dir, float t, float near_
 struct LitBox {
   render::WorldBounds box;
   int material = -1;  // GpuScene translucent material of the first translucent draw in the grid
+  render::WorldBounds material_box;  // that draw's world box (a density grid's extent)
 };
 
 bool overlaps(const render::WorldBounds& a, const render::WorldBounds& b) {
@@ -398,7 +400,10 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
         clipped.add(glm::min(wb.max, grid_box.max));
         lit.box.add(clipped);
         object_boxes.push_back(clipped);
-        if (lit.material < 0) lit.material = p.translucent;
+        if (lit.material < 0) {
+          lit.material = p.translucent;
+          lit.material_box = wb;
+        }
       }
     }
   }
@@ -432,10 +437,23 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
             }
         }
   }
+  // A material with a density grid scales sigma_a and sigma_s' per cell (the grid over its object's box).
+  const scene::DensityGrid& density = materials[static_cast<std::size_t>(lit.material)].density;
+  const std::vector<double> scale =
+      density.values.empty() ? std::vector<double>{}
+                             : density_scale_per_cell(density, lit.material_box.min, lit.material_box.max, origin, cell, dims);
   for (int c = 0; c < 3; ++c) {
     const double sa = mat.sigma_a_per_m[c], ss = mat.sigma_s_reduced_per_m[c];
     const double s = 1.0 - std::exp(-ss * static_cast<double>(cell));
-    auto m = LpvMedium::homogeneous(dims, {.sigma_t = sa, .sigma_s_prime = s, .g = 0.0}, static_cast<double>(cell));
+    Result<LpvMedium> m = LpvMedium::homogeneous(dims, {.sigma_t = sa, .sigma_s_prime = s, .g = 0.0}, static_cast<double>(cell));
+    if (!scale.empty()) {
+      std::vector<double> sigma_t(scale.size()), s_prime(scale.size()), g(scale.size(), 0.0);
+      for (std::size_t i = 0; i < scale.size(); ++i) {
+        sigma_t[i] = sa * scale[i];
+        s_prime[i] = 1.0 - std::exp(-ss * scale[i] * static_cast<double>(cell));
+      }
+      m = LpvMedium::heterogeneous(dims, sigma_t, s_prime, g, static_cast<double>(cell));
+    }
     if (!m) return m.error().with_context(fmt::format("sslpv: the medium of translucent material {}", lit.material));
     if (remove_exiting_) BRUME_TRY(m->remove_outside(occupancy));
     std::memcpy(medium.data() + static_cast<std::size_t>(c) * pc, m->band0(), pc * sizeof(float));

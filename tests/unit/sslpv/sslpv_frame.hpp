@@ -118,7 +118,10 @@ class SslpvFrame {
  public:
   SslpvFrame(rhi::Device& device, jobs::JobSystem& jobs, bool with_module = true, bool with_volume = true,
              bool directional = false)
-      : device_(device), scene_(sslpv_scene(with_volume, directional)) {
+      : SslpvFrame(device, jobs, sslpv_scene(with_volume, directional), with_module) {}
+  // Any scene (sslpv_scene changed by the caller), the same camera.
+  SslpvFrame(rhi::Device& device, jobs::JobSystem& jobs, scene::SceneData scene, bool with_module = true)
+      : device_(device), scene_(std::move(scene)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
     REQUIRE(inst.ok());

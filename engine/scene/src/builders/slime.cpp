@@ -119,9 +119,13 @@ SceneData build_slime(std::uint64_t seed) {
   key.local.translation_m = {1.5f, 2.5f, 2.5f};
   key.local.rotation = glm::quat(look_at_rotation({1.5, 2.5, 2.5}, {0.0, 0.0, 0.0}));
   s.nodes.push_back(key);
+  // Follow mode: the grid sits on the slime's box, not on the field's whole cube, so its cells stay
+  // as small as the blobs allow while they orbit, merge and split (the cube is the region only).
   LpvVolume lpv;
   lpv.bounds_min_m = glm::vec3(-kSlimeHalfExtent);
   lpv.bounds_max_m = glm::vec3(kSlimeHalfExtent);
+  lpv.bounds_mode = LpvBoundsMode::follow;
+  lpv.follow_margin_cells = 1;
   s.lpv_volumes.push_back(lpv);
   s.cameras.push_back(Camera{0.8f, 0.05f, 50.0f, 0.0f});
   Node cam{"camera", kNone, Transform{}, kNone, 0, kNone};

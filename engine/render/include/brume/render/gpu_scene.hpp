@@ -44,6 +44,9 @@ struct GpuTranslucentMaterial {
   scene::TranslucentMaterial params;
   std::uint32_t scene_material = 0;  // index into SceneData::materials
   PhongMaterial surface;             // the same material's Phong terms (what the G-buffer holds)
+  // A copy of SceneData::grids[params.density_grid], the per-position scale of sigma_a and sigma_s'
+  // over the box of each object drawn with this material; empty (size 0) when homogeneous.
+  scene::DensityGrid density;
 };
 
 class GpuScene {
