@@ -22,7 +22,7 @@ Result<std::uint32_t> parse_u32(const std::string& flag, const std::string& v, s
 std::string cli_usage(const std::string& parameters) {
   return R"(usage: brume-sandbox [options]
   --scene NAME|FILE    pavilion, atrium, cathedral, translucent, slime, cloudscape,
-                       village, or a .gltf/.glb file                       [pavilion]
+                       village, fan, cage, or a .gltf/.glb file            [pavilion]
   --backend gl|null    GL renders; null runs the same frame graph on the CPU device and
                        reports a trace hash per frame (no images)          [gl]
   --headless           render through EGL even when a display exists

@@ -10,8 +10,10 @@
 
 #include "brume/assets/gltf_loader.hpp"
 #include "brume/scene/atrium.hpp"
+#include "brume/scene/cage.hpp"
 #include "brume/scene/cathedral.hpp"
 #include "brume/scene/cloudscape.hpp"
+#include "brume/scene/fan.hpp"
 #include "brume/scene/pavilion.hpp"
 #include "brume/scene/slime.hpp"
 #include "brume/scene/translucent_scene.hpp"
@@ -40,6 +42,8 @@ constexpr ProceduralScene kScenes[] = {
     {"slime", scene::build_slime, scene::slime_camera_path, 8.0f},
     {"cloudscape", scene::build_cloudscape, scene::cloudscape_camera_path, 0.01f},
     {"village", scene::build_village, scene::village_camera_path, 3.0f},
+    {"fan", scene::build_fan, scene::fan_camera_path, 4.0f},
+    {"cage", scene::build_cage, scene::cage_camera_path, 8.0f},
 };
 
 const ProceduralScene* find_scene(std::string_view name) {

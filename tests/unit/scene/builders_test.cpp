@@ -11,9 +11,10 @@
 
 using namespace brume::scene;
 
-TEST_CASE("the procedural catalogue lists the README's seven scenes, each found by its name", "[null][scene]") {
+TEST_CASE("the procedural catalogue lists the README's nine scenes, each found by its name", "[null][scene]") {
   // engine/scene/README.md and `brume-sandbox --help` name these, pavilion first (the default).
-  const std::string_view documented[] = {"pavilion", "atrium", "cathedral", "translucent", "slime", "cloudscape", "village"};
+  const std::string_view documented[] = {"pavilion", "atrium", "cathedral", "translucent", "slime", "cloudscape", "village",
+                                         "fan", "cage"};
   const auto scenes = procedural_scenes();
   REQUIRE(scenes.size() == std::size(documented));
   for (std::size_t i = 0; i < scenes.size(); ++i) {

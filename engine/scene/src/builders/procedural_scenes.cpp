@@ -2,8 +2,10 @@
 #include "brume/scene/procedural_scenes.hpp"
 
 #include "brume/scene/atrium.hpp"
+#include "brume/scene/cage.hpp"
 #include "brume/scene/cathedral.hpp"
 #include "brume/scene/cloudscape.hpp"
+#include "brume/scene/fan.hpp"
 #include "brume/scene/pavilion.hpp"
 #include "brume/scene/slime.hpp"
 #include "brume/scene/translucent_scene.hpp"
@@ -21,6 +23,8 @@ constexpr ProceduralScene kScenes[] = {
     {"slime", build_slime, slime_camera_path},
     {"cloudscape", build_cloudscape, cloudscape_camera_path},
     {"village", build_village, village_camera_path},
+    {"fan", build_fan, fan_camera_path},
+    {"cage", build_cage, cage_camera_path},
 };
 
 }  // namespace
