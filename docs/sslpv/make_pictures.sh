@@ -21,3 +21,6 @@ done
 # The slime: four frames 1.5 s apart along its camera path (the blobs merge and split).
 "$sb" --scene slime --headless --size 320x180 --dt 1.5 --frames 4 --out "$tmp/slime" >/dev/null
 for i in 0 1 2 3; do cp "$tmp/slime/frame_000$i.png" "$out/slime_$i.png"; done
+# The subjects (jade statue, thin ear, veined block; lit from behind and from the side; SSLPV off and
+# on) and the slime rebuilt at t = 0..5 s (the sandbox draws the slime's t = 0 mesh only).
+build/release/modules/sslpv/brume-sslpv-pictures "$out" >/dev/null

@@ -30,3 +30,10 @@ if(TARGET brume_figure_kit)
   # brume-sslpv-flicker: frame-to-frame change of SSLPV's light in sandbox frame sequences.
   brume_add_executable(brume-sslpv-flicker SOURCES tools/sslpv_flicker_main.cpp DEPS PkgConfig::STB)
 endif()
+
+# brume-sslpv-pictures OUT_DIR: docs/sslpv/subjects.png (statue, thin ear, veined block; behind and side;
+# SSLPV off and on) and docs/sslpv/slime_strip.png, on GL (headless).
+if(TARGET brume_figure_kit AND TARGET brume_rhi_gl AND TARGET brume_sslpv_passes)
+  brume_add_executable(brume-sslpv-pictures SOURCES tools/sslpv_pictures_main.cpp
+    DEPS brume_sslpv_passes brume_render brume_rhi_gl brume_scene brume_scene_ecs brume_jobs brume_figure_kit)
+endif()
