@@ -1,6 +1,7 @@
 #version 450 core
 // light-volumes-accumulate, vertex stage: vertex gl_VertexID of one face's light-volume mesh, built
-// from the shadow map with no vertex buffer (lv_corner): a grid node displaced along its texel's
+// from the shadow map with no vertex buffer (lv_node; an index buffer names each triangle's three
+// nodes, so each node is shaded once, not once per triangle corner): a grid node displaced along its texel's
 // light ray to the stored depth (texelFetch of the face's tile), its copy on the near plane
 // (orthographic faces), or the apex (perspective faces: the matrix's centre of projection).
 // CPU twin: light_volume_vertex_kernel.
@@ -19,7 +20,7 @@ void main() {
     gl_Position = vec4(p, 0.0, 1.0);
     return;
   }
-  ivec3 c = lv_corner(gl_VertexID, u_grid.z, u_grid.w != 0, u_intensity.w > 0.5);
+  ivec3 c = lv_node(gl_VertexID, u_grid.z, u_grid.w != 0);
   vec4 w;
   if (c.z == 2) {
     w = u_face_inv_view_proj * vec4(0.0, 0.0, 1.0, 0.0);

@@ -1,6 +1,6 @@
 // What the light-volume passes read: the per-face block (mirrored in C++ by
 // light_volumes::LightVolumeDrawBlock, size pinned by a static_assert), the vertex-id layout of a
-// face's draw and the spot cone along a ray (twins of light_volume_draw.hpp / .cpp).
+// face's indexed draw and the spot cone along a ray (twins of light_volume_draw.hpp / .cpp).
 #include "shader_bindings.h"
 
 layout(std140, binding = BRUME_UBO_PASS) uniform LightVolumeBlock {
@@ -38,41 +38,15 @@ void lv_boundary_edge(int e, int nodes, out ivec2 n0, out ivec2 n1) {
   }
 }
 
-// Grid node and kind (0 surface, 1 near plane, 2 apex) of vertex `id`: light_volume_corner().
-ivec3 lv_corner(int id, int nodes, bool ortho, bool flip) {
-  int cells = nodes - 1;
-  int corner = id % 3;
-  if (flip && corner != 0) corner = 3 - corner;
-  int surface = 6 * cells * cells;
-  if (id < surface) {
-    const int di[6] = int[6](0, 1, 1, 0, 1, 0);
-    const int dj[6] = int[6](0, 0, 1, 0, 1, 1);
-    int q = id / 6;
-    int c = (id % 6) / 3 * 3 + corner;
-    return ivec3(q % cells + di[c], q / cells + dj[c], 0);
-  }
-  int rest = id - surface;
+// Grid node and kind (0 surface, 1 near plane, 2 apex) of vertex `id` of the indexed draw:
+// light_volume_node(). The triangles' corners are the index buffer's (light_volume_indices()).
+ivec3 lv_node(int id, int nodes, bool ortho) {
+  int surface = nodes * nodes;
+  if (id < surface) return ivec3(id % nodes, id / nodes, 0);
+  if (!ortho) return ivec3(0, 0, 2);
   ivec2 n0, n1;
-  if (!ortho) {
-    lv_boundary_edge(rest / 3, nodes, n0, n1);
-    if (corner == 0) return ivec3(n1, 0);
-    if (corner == 1) return ivec3(n0, 0);
-    return ivec3(0, 0, 2);
-  }
-  int sides = 4 * cells * 6;
-  if (rest < sides) {
-    lv_boundary_edge(rest / 6, nodes, n0, n1);
-    int c = (rest % 6) / 3 * 3 + corner;
-    if (c == 0 || c == 3) return ivec3(n1, 0);
-    if (c == 1) return ivec3(n0, 0);
-    if (c == 2 || c == 4) return ivec3(n0, 1);
-    return ivec3(n1, 1);
-  }
-  const int ci[6] = int[6](0, 0, 1, 0, 1, 1);
-  const int cj[6] = int[6](0, 1, 1, 0, 1, 0);
-  int last = nodes - 1;
-  int c = (rest - sides) / 3 * 3 + corner;
-  return ivec3(ci[c] * last, cj[c] * last, 1);
+  lv_boundary_edge(id - surface, nodes, n0, n1);
+  return ivec3(n0, 1);
 }
 
 // The eye inside the face's volume by the mesh's surface at the eye: eye_inside_face().

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <tuple>
 #include <memory>
 #include <optional>
+#include <span>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -90,9 +93,24 @@ struct LightVolumesModule::Gpu {
   rhi::TextureHandle h_exact;
   std::optional<double> table_g;
   std::shared_ptr<LightVolumeKernelTable> cpu_table = std::make_shared<LightVolumeKernelTable>();
+  // light_volume_indices(nodes, orthographic, flip), uploaded once per key.
+  std::map<std::tuple<int, bool, bool>, rhi::BufferHandle> indices;
+
+  Result<rhi::BufferHandle> index_buffer(int nodes, bool orthographic, bool flip) {
+    const auto key = std::make_tuple(nodes, orthographic, flip);
+    if (auto it = indices.find(key); it != indices.end()) return it->second;
+    const std::vector<std::uint32_t> idx = light_volume_indices(nodes, orthographic, flip);
+    const auto bytes = std::as_bytes(std::span(idx));
+    auto b = device->create_buffer(
+        {.name = "light-volumes-indices", .size = bytes.size(), .usage = rhi::BufferUsage::index, .initial_data = bytes});
+    BRUME_TRY(b);
+    indices.emplace(key, *b);
+    return *b;
+  }
 
   ~Gpu() {
     if (device == nullptr) return;
+    for (const auto& [key, b] : indices) (void)device->destroy(b);
     (void)device->destroy(volume_pipeline);
     (void)device->destroy(volume_shader);
     render::destroy_fullscreen_pipeline(*device, compose);
@@ -195,6 +213,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   const glm::vec3 alb = m.albedo;
   const bool grey = kt.x == kt.y && kt.y == kt.z && alb.x == alb.y && alb.y == alb.z;
   std::vector<LightVolumeDrawBlock> blocks;
+  std::vector<rhi::BufferHandle> block_indices;  // per block: its index buffer, or none (a 3-vertex full-screen draw)
   const glm::mat4& cam_view = view.camera.view;
   const glm::vec3 forward = glm::normalize(glm::vec3(-cam_view[0][2], -cam_view[1][2], -cam_view[2][2]));
   // Spot lights without a shadow map: one full-screen draw each, the ray's interval in the cone.
@@ -209,6 +228,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
     blk.grid = glm::ivec4(0);
     blk.tile = glm::ivec4(0, 0, 0, 3);
     blocks.push_back(blk);
+    block_indices.emplace_back();
   }
   const std::vector<render::ShadowRecord> no_records;
   for (const render::ShadowRecord& rec : maps != nullptr && !analytic ? maps->records_host : no_records) {
@@ -248,6 +268,9 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       blk.eye_face = glm::vec4((ndc.x * 0.5f + 0.5f) * rf, (ndc.y * 0.5f + 0.5f) * rf, ndc.z * 0.5f + 0.5f,
                                ortho || clip.w > 0.0f ? 1.0f : 0.0f);
       const glm::mat4 inv = glm::mat4(glm::inverse(glm::dmat4(vp)));
+      // A face whose volume lies outside the view pyramid adds nothing (no fragment of its mesh, no
+      // lit march sample): its draw and eye term are dropped.
+      if (desc_.cull_faces && !face_volume_reaches_view(inv, ortho, view.camera.view_proj)) continue;
       blk.inv_view_proj = inv;
       blk.view_proj = vp;
       blk.march = glm::vec4(static_cast<float>(desc_.march_samples), face_reach(inv, view.camera.position_m), 0.0f, 0.0f);
@@ -261,6 +284,12 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       blk.tile = glm::ivec4(static_cast<int>(tile.origin_texel.x), static_cast<int>(tile.origin_texel.y),
                             static_cast<int>(tile.layer), march ? 3 : light_volume_vertex_count(nodes, ortho));
       blocks.push_back(blk);
+      block_indices.emplace_back();
+      if (!march) {
+        auto ib = gpu_->index_buffer(nodes, ortho, blk.intensity.w > 0.5f);
+        BRUME_TRY(ib);
+        block_indices.back() = *ib;
+      }
       if (march) continue;  // the march needs no eye term: it samples the ray from the eye
       // The eye term of a face whose clamp may start beyond the eye, where the eye lies over its
       // texel square (which of its depths holds it, the shader's lv_eye_inside reads).
@@ -272,6 +301,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         term.grid.z = 0;
         term.tile.w = 3;
         blocks.push_back(term);
+        block_indices.emplace_back();
       }
     }
   }
@@ -311,7 +341,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         d.color = b.write(b.create_texture("light-volumes-inscatter", out), graph::TextureUsage::color_target);
         d.framebuffer = ctx.framebuffers.request({d.color});
       },
-      [volume_pipeline, face_pipeline, camera, nearest, linear, framebuffers, blocks](
+      [volume_pipeline, face_pipeline, camera, nearest, linear, framebuffers, blocks, block_indices](
           const DrawData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
         rhi::RenderPassDesc rp;
@@ -319,7 +349,9 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         rp.colors[0].op = rhi::LoadOp::clear;
         cl.begin_render_pass(rp);
         rhi::PipelineHandle bound;
-        for (const LightVolumeDrawBlock& blk : blocks) {
+        rhi::BufferHandle bound_indices;
+        for (std::size_t k = 0; k < blocks.size(); ++k) {
+          const LightVolumeDrawBlock& blk = blocks[k];
           const rhi::PipelineHandle want = blk.grid.x == 0 ? volume_pipeline : face_pipeline;
           if (!(want == bound)) {
             bound = want;
@@ -331,7 +363,15 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
               cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
           }
           cl.push_uniforms(BRUME_UBO_PASS, blk);
-          cl.draw(static_cast<std::uint32_t>(blk.tile.w));
+          if (block_indices[k].valid()) {
+            if (!(block_indices[k] == bound_indices)) {
+              bound_indices = block_indices[k];
+              cl.bind_index_buffer(bound_indices, rhi::IndexType::uint32);
+            }
+            cl.draw_indexed(static_cast<std::uint32_t>(blk.tile.w));
+          } else {
+            cl.draw(static_cast<std::uint32_t>(blk.tile.w));
+          }
         }
         cl.end_render_pass();
       });

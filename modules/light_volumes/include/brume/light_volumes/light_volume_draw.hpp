@@ -1,6 +1,6 @@
 // One light-volume draw as the GPU builds it: the per-face uniform block, the grid a vertex id names, the spot cone along a ray.
 //
-// A face's mesh has no vertex buffer: vertex `id` of the draw is a corner of one triangle of the
+// A face's mesh has no vertex buffer: vertex `id` of the (non-indexed) draw is a corner of one triangle of the
 // grid over the shadow-map tile (nodes every `step` texels, the last node on the last texel),
 // displaced to the stored depth, or of the side faces that close it (to the apex for a
 // perspective face; to the near plane, plus the near cap, for an orthographic one). The triangle
@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 #include <utility>
+#include <vector>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
@@ -68,6 +69,25 @@ struct LightVolumeCorner {
 // boundary edge and 6 for the near cap (orthographic).
 [[nodiscard]] int light_volume_vertex_count(int nodes, bool orthographic);
 [[nodiscard]] LightVolumeCorner light_volume_corner(int vertex_id, int nodes, bool orthographic, bool flip);
+
+// The indexed form of the same draw: one vertex per node that a triangle uses, so the vertex stage
+// runs once per node rather than once per triangle corner (six times per surface node). Vertex ids:
+// surface node (i, j) is j * nodes + i; then the near-plane copies of the boundary nodes in the
+// boundary edges' order (orthographic), or the apex (perspective). Index k of
+// light_volume_indices names the vertex of light_volume_corner(k, ...), so the triangles, their
+// order and winding are the non-indexed draw's.
+[[nodiscard]] int light_volume_node_count(int nodes, bool orthographic);
+[[nodiscard]] int light_volume_node_id(const LightVolumeCorner& c, int nodes);
+[[nodiscard]] LightVolumeCorner light_volume_node(int node_id, int nodes, bool orthographic);
+[[nodiscard]] std::vector<std::uint32_t> light_volume_indices(int nodes, bool orthographic, bool flip);
+
+// Whether a face's light volume can put a fragment on the screen: false when the hull of its
+// frustum (the apex and the far square of a perspective face, the box of an orthographic one), which
+// holds every vertex of its mesh, lies wholly outside one side plane of the camera's view pyramid
+// (|x| <= w, |y| <= w in clip space). The near and far planes do not cull: the pass clamps depth
+// instead of clipping there. Conservative: a face it keeps may still draw nothing.
+[[nodiscard]] bool face_volume_reaches_view(const glm::mat4& face_inv_view_proj, bool orthographic,
+                                            const glm::mat4& camera_view_proj);
 
 // Whether the eye (block.eye_face) lies inside the face's light volume, by the mesh's surface: the
 // depth interpolated over the grid triangle above the eye (planar in window coordinates), `fetch`

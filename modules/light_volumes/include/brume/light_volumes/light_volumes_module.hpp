@@ -52,6 +52,8 @@ struct LightVolumesModuleDesc {
   // vertex per texel up to 129^2 texels, coarser above: a 1024^2 face at step 8, 16x fewer
   // vertices for a rasteriser that runs on the CPU, such as llvmpipe).
   int mesh_step = 0;
+  // Drop the faces whose light volume lies outside the camera's view pyramid (no pixel changes).
+  bool cull_faces = true;
   int h_size_a = 512;   // the exact-HG H table (BRUME_AIRLIGHT_H_SIZE_A / _B: airlight's own sizes)
   int h_size_b = 1024;
 };
