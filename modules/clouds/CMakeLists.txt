@@ -5,7 +5,7 @@ brume_add_library(brume_clouds
   SOURCES src/diffusion_system.cpp src/red_black_gauss_seidel.cpp src/multigrid.cpp src/diffusion_solver.cpp
     src/box_problem.cpp src/cloud_diffusion.cpp
     src/cloud_medium.cpp src/direction_bins.cpp src/cloud_lighting.cpp src/incident_radiance.cpp src/cloud_bake.cpp
-    src/cloud_camera.cpp src/cloud_gather.cpp src/cloud_path_tracer.cpp src/cloud_low_density.cpp src/cloud_viewing_cube.cpp src/cloud_clear_air.cpp
+    src/cloud_camera.cpp src/cloud_gather.cpp src/cloud_path_tracer.cpp src/cloud_low_density.cpp src/cloud_viewing_cube.cpp src/cloud_clear_air.cpp src/cloud_cube_field.cpp
   DEPS brume_jobs brume_scene brume_math brume_base glm::glm)
 
 # brume_clouds_passes: technique 4 in the frame: CloudsModule (the three-channel frame bake on the job

@@ -33,6 +33,7 @@
 
 #include "brume/clouds/cloud_bake.hpp"
 #include "brume/clouds/cloud_diffusion.hpp"
+#include "brume/clouds/cloud_cube_field.hpp"
 #include "brume/clouds/cloud_gather.hpp"
 #include "brume/clouds/multigrid.hpp"
 #include "brume/clouds/red_black_gauss_seidel.hpp"
@@ -341,5 +342,40 @@ void clouds_pipeline(benchmark::State& state) {
   state.counters["cycles"] = cycles;
 }
 BENCHMARK(clouds_pipeline)->Name("clouds/pipeline/100x80x60/480x360")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// clouds/cube_field/100x80x60/stride<N>: the low-density segments' cube field on the cloudscape
+// (one channel, one bake before timing, 2 threads): probes every N voxels, 1 x 1 rays per bin,
+// SH to band 4. Counters: the probes rendered (those next to thin voxels) of all, and ms per probe.
+void run_cube_field(benchmark::State& state, int stride) {
+  CloudscapeSetup setup;
+  if (!cloudscape_setup(state, setup)) return;
+  brume::jobs::JobSystem js({.worker_threads = 1});
+  auto bake = bake_cloud(setup.medium, setup.lighting, CloudBakeSettings{}, &js);
+  if (!bake.ok()) {
+    state.SkipWithError(bake.error().message.c_str());
+    return;
+  }
+  const GatherFields f = gather_fields(setup.medium, setup.lighting, *bake);
+  CubeFieldSettings fs;
+  fs.probe_stride = stride;
+  double rendered = 0.0, all = 0.0;
+  for (auto _ : state) {
+    auto field = build_cube_field(f, std::span<const CloudLighting>(&setup.lighting, 1), GatherSettings{}, fs,
+                                  brume::jobs::ParallelFor(js));
+    if (!field.ok()) {
+      state.SkipWithError(field.error().message.c_str());
+      return;
+    }
+    rendered = static_cast<double>(field->probes_rendered);
+    all = static_cast<double>(field->probe_count());
+    benchmark::DoNotOptimize(field->coefficients.data());
+  }
+  state.counters["probes_rendered"] = rendered;
+  state.counters["probes"] = all;
+}
+void clouds_cube_field_4(benchmark::State& state) { run_cube_field(state, 4); }
+BENCHMARK(clouds_cube_field_4)->Name("clouds/cube_field/100x80x60/stride4")->Unit(benchmark::kMillisecond)->Iterations(1);
+void clouds_cube_field_8(benchmark::State& state) { run_cube_field(state, 8); }
+BENCHMARK(clouds_cube_field_8)->Name("clouds/cube_field/100x80x60/stride8")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

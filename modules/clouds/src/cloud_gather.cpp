@@ -144,7 +144,10 @@ std::vector<LowDensitySegment> low_density_segments(const CloudMedium& m, const 
     run.clear();
   };
   traverse_grid(m, origin, dir, t_max, [&](std::size_t v, double t0, double t1) {
-    if (voxel_weight(m, s, h_min, v) > 0.0 && t1 > t0)
+    // A visit of zero length (the ray through a voxel edge or corner) neither extends nor closes a
+    // run: in float (the GL pass) such visits fall elsewhere than in double.
+    if (t1 <= t0) return true;
+    if (voxel_weight(m, s, h_min, v) > 0.0)
       run.push_back({t0, t1, static_cast<double>(m.extinction[v])});
     else
       close();
@@ -185,8 +188,10 @@ RayGather gather_ray(const GatherFields& f, const glm::dvec3& origin, const glm:
   std::size_t next_segment = 0;
   bool in_run = false;
   traverse_grid(m, origin, dir, t_max, [&](std::size_t v, double t0, double t1) {
+    // Zero-length visits add nothing and leave the run as it is (low_density_segments' rule).
+    if (t1 <= t0) return true;
     const double kappa = m.extinction[v];
-    double w = thin_segments && t1 > t0 ? voxel_weight(m, s, h_min, v) : 0.0;
+    double w = thin_segments ? voxel_weight(m, s, h_min, v) : 0.0;
     const SegmentSource* thin = nullptr;
     if (w > 0.0) {
       if (!in_run) ++next_segment;
@@ -256,6 +261,13 @@ Result<std::vector<double>> segment_convolutions(const GatherFields& f, const Cl
   return convolved_cube(*cube, f.medium->g, -dir, low_density_orders(seg.optical_depth, ls), s.phase_subcells);
 }
 
+double sun_transmittance_at(const GatherFields& f, const glm::dvec3& p) {
+  double Ts = 0.0;
+  average(stencil_at(*f.medium, p), [](std::size_t) { return true; },
+          [&](std::size_t i) { return static_cast<double>(f.sun_transmittance[i]); }, Ts);
+  return Ts;
+}
+
 double segment_source(const GatherFields& f, const LowDensitySegment& seg, const glm::dvec3& dir, std::span<const double> conv) {
   const CloudMedium& m = *f.medium;
   const double D = seg.optical_depth;
@@ -263,10 +275,7 @@ double segment_source(const GatherFields& f, const LowDensitySegment& seg, const
   if (orders == 0) return 0.0;
   auto q = poisson_weights(D, orders);
   if (!q.ok()) return 0.0;
-  double Ts = 0.0;
-  average(stencil_at(m, seg.centre), [](std::size_t) { return true; },
-          [&](std::size_t i) { return static_cast<double>(f.sun_transmittance[i]); }, Ts);
-  const double sun = f.channels[0].sun_irradiance * Ts;
+  const double sun = f.channels[0].sun_irradiance * sun_transmittance_at(f, seg.centre);
   const double mu = std::clamp(glm::dot(f.sun_travel, -dir), -1.0, 1.0);
   double V = 0.0, ai = 1.0;
   for (std::size_t i = 1; i <= orders; ++i) {

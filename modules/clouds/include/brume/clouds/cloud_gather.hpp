@@ -146,6 +146,9 @@ using SegmentSource = std::array<double, 3>;
                                                                const LowDensitySegment& seg, const glm::dvec3& dir,
                                                                const GatherSettings& s);
 
+// T_s at p: trilinear between all voxel centres, clamped at the box (the march's stencil).
+[[nodiscard]] double sun_transmittance_at(const GatherFields& f, const glm::dvec3& p);
+
 // V / (1 - e^{-D}) of channel 0 from the segment's convolutions (at least low_density_orders(D)).
 [[nodiscard]] double segment_source(const GatherFields& f, const LowDensitySegment& seg, const glm::dvec3& dir,
                                     std::span<const double> convolutions);

@@ -9,7 +9,9 @@
 // cube face (16 x 16 per bin); subcells = 16 is that, 2 (the default) a quick look.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <span>
 
 #include <glm/vec3.hpp>
 
@@ -29,5 +31,13 @@ struct ViewingCubeSettings {
 // settings, a point that is not finite, fields without a medium.
 [[nodiscard]] Result<ViewingCube> render_viewing_cube(const GatherFields& f, const CloudLighting& l, const glm::dvec3& point,
                                                       const ViewingCubeSettings& s = {});
+
+// Every channel of the fields at once (f.channel_count of them; the cube's rays march all channels
+// together), lighting[c] the sky behind channel c (at least channel_count entries). Channel 0 is
+// render_viewing_cube's cube bit for bit.
+[[nodiscard]] Result<std::array<ViewingCube, 3>> render_viewing_cube_channels(const GatherFields& f,
+                                                                             std::span<const CloudLighting> lighting,
+                                                                             const glm::dvec3& point,
+                                                                             const ViewingCubeSettings& s = {});
 
 }  // namespace brume::clouds
