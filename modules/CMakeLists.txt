@@ -14,7 +14,8 @@ if(TARGET brume_airlight AND TARGET brume_render)
     DEPS brume_airlight brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_airlight_passes NAMESPACE brume::airlight::shaders
     HEADER brume/airlight/airlight_passes_shaders.hpp
-    FILES airlight/shaders/airlight_pass_inputs.glsl airlight/shaders/airlight_surface.frag airlight/shaders/airlight_resolve.frag
+    FILES airlight/shaders/airlight_pass_inputs.glsl airlight/shaders/airlight_inscatter_cull.glsl
+    airlight/shaders/airlight_surface.frag airlight/shaders/airlight_resolve.frag
     airlight/shaders/airlight_raymarch.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/airlight/shaders)
 endif()

@@ -2,7 +2,7 @@
 set(_airlight_sources
   src/airlight_params.cpp src/airlight_exact.cpp src/h_table.cpp src/j_table.cpp src/airlight_tabulated.cpp
   src/surface_radiance.cpp src/airlight_pixel.cpp src/airlight_shader_sources.cpp
-  src/airlight_tables.cpp)
+  src/airlight_tables.cpp src/inscatter_cull.cpp)
 # Table builds run through jobs::ParallelFor (serial when given none).
 brume_add_library(brume_airlight
   SOURCES ${_airlight_sources}

@@ -14,4 +14,5 @@ layout(std140, binding = BRUME_UBO_PASS) uniform AirlightBlock {
   vec4 u_w_hi;    // k = 4..7
   vec4 u_params;  // x: g, y: 1 in exact mode, z: ray-march samples per ray, w: 1 = La only (debug view)
   vec4 u_albedo;  // rgb: sigma_s / kappa_t (scattered light scales with it, attenuation does not); w: 0 = leave shadowed point lights out of La
+  vec4 u_cull;    // x: p_max pi / cutoff, the in-scatter cull radius scale (airlight_inscatter_cull.glsl); < 0: every point light, no tile list
 };

@@ -16,6 +16,7 @@
 #include "brume/render/texture_upload.hpp"
 #include "brume/scene/participating_medium.hpp"
 #include "brume/airlight/airlight_params.hpp"
+#include "brume/airlight/inscatter_cull.hpp"
 
 namespace brume::airlight {
 namespace {
@@ -23,6 +24,14 @@ namespace {
 constexpr std::string_view kMethod = "airlight.method";
 constexpr std::string_view kSamples = "airlight.raymarch_samples";
 constexpr std::string_view kDebugView = "airlight.debug_view";
+constexpr std::string_view kCutoff = "airlight.inscatter_cutoff";
+
+Status validate_cutoff(float c) {
+  if (!std::isfinite(c) || c < 0.0f || c > kMaxInscatterCutoff)
+    return make_error(AirlightErrc::invalid_desc, "AirlightModuleDesc.inscatter_cutoff_w_per_m2_sr = {}: must be in [0, {}]", c,
+                      kMaxInscatterCutoff);
+  return {};
+}
 
 // The four textures one phase mode samples (exact mode: one H and one J texture serve both halves).
 struct TableTextures {
@@ -91,6 +100,7 @@ Status AirlightModule::init(render::ModuleContext& ctx) {
   if (desc_.raymarch_samples < kMinRaymarchSamples || desc_.raymarch_samples > kMaxRaymarchSamples)
     return make_error(AirlightErrc::invalid_desc, "AirlightModuleDesc.raymarch_samples: {} is outside [{}, {}]", desc_.raymarch_samples,
                       kMinRaymarchSamples, kMaxRaymarchSamples);
+  BRUME_TRY(validate_cutoff(desc_.inscatter_cutoff_w_per_m2_sr));
   gpu_ = std::make_unique<Gpu>();
   gpu_->device = &ctx.device;
   const auto t0 = std::chrono::steady_clock::now();
@@ -213,6 +223,8 @@ Status AirlightModule::add_passes(graph::FrameGraph& graph, const render::FrameV
                            airlight_only_ ? 1.0f : 0.0f);
   // In-scattering is proportional to sigma_s = albedo kappa_t, attenuation to kappa_t (the paper: albedo 1).
   block.albedo = glm::vec4(m.albedo, 1.0f);
+  const float cutoff = desc_.inscatter_cutoff_w_per_m2_sr;
+  block.cull = glm::vec4(cutoff > 0.0f ? inscatter_cull_scale(m.g, cutoff) : -1.0f, 0.0f, 0.0f, 0.0f);
 
   const TableTextures t = exact ? TableTextures{gpu_->h_exact, gpu_->h_exact, gpu_->j_exact, gpu_->j_exact}
                                 : gpu_->legendre;
@@ -245,6 +257,8 @@ std::vector<render::ParameterInfo> AirlightModule::parameter_infos() const {
        "samples per view ray of the raymarch method"},
       {std::string(kDebugView), Kind::choice, 0, 0, {"full", "airlight-only"},
        "airlight-only: La alone, without the surfaces seen through the fog"},
+      {std::string(kCutoff), Kind::number, 0.0, kMaxInscatterCutoff, {},
+       "W/(m^2 sr): a point light is left out of a view ray's in-scatter where it adds less (bound); 0 = every light"},
   };
 }
 
@@ -252,6 +266,7 @@ std::string AirlightModule::parameter_value(std::string_view name) const {
   if (name == kMethod) return desc_.method == AirlightMethod::raymarch ? "raymarch" : "analytic";
   if (name == kSamples) return std::to_string(desc_.raymarch_samples);
   if (name == kDebugView) return airlight_only_ ? "airlight-only" : "full";
+  if (name == kCutoff) return fmt::format("{}", desc_.inscatter_cutoff_w_per_m2_sr);
   return {};
 }
 
@@ -259,7 +274,8 @@ Status AirlightModule::set_parameter(std::string_view name, std::string_view val
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error(AirlightErrc::unknown_parameter, "{}: no such airlight parameter (known: {}, {}, {})", name, kMethod, kSamples, kDebugView);
+    return make_error(AirlightErrc::unknown_parameter, "{}: no such airlight parameter (known: {}, {}, {}, {})", name, kMethod,
+                      kSamples, kDebugView, kCutoff);
   if (name == kMethod) {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);
@@ -268,6 +284,10 @@ Status AirlightModule::set_parameter(std::string_view name, std::string_view val
     auto n = render::parse_integer_parameter(*info, value);
     BRUME_TRY(n);
     desc_.raymarch_samples = *n;
+  } else if (name == kCutoff) {
+    auto c = render::parse_number_parameter(*info, value);
+    BRUME_TRY(c);
+    desc_.inscatter_cutoff_w_per_m2_sr = static_cast<float>(*c);
   } else {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "brume/airlight/airlight_pixel.hpp"
+#include "brume/airlight/inscatter_cull.hpp"
 #include "brume/base/assert.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/render/light_records.hpp"
@@ -47,7 +48,11 @@ struct KernelPixel {
   [[nodiscard]] std::span<const PointLightSample> light_span() const { return lights; }
 };
 
-KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings& b, const rhi::FragmentInput& in) {
+// Which point lights the pixel's contribution sums: every one of the frame (the surfaces stage), or
+// (the media stage, `inscatter`) those of the pixel's tile list whose in-scatter cull radius the view
+// ray segment comes within, as airlight_resolve.frag walks them (inscatter_cull.hpp).
+KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings& b, const rhi::FragmentInput& in,
+                   bool inscatter) {
   KernelPixel k;
   const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
   const render::LightBufferView lights(b);
@@ -83,10 +88,26 @@ KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings
   BRUME_ASSERT(k.tables != nullptr, "airlight kernel: no tables for the block's phase mode");
   // Points are the first records (light_records.hpp); spots and directionals carry no airlight here.
   const bool skip_shadowed = block.albedo.w < 0.5f;
-  for (int i = 0; i < lights.points(); ++i) {
+  const bool every_light = !inscatter || block.cull.x < 0.0f;
+  const glm::vec3 kt(block.kt), albedo(block.albedo);
+  const float d_vp = hit ? k.d_vp : -1.0f;
+  auto consider = [&](int i) {
+    if (i >= lights.points()) return;  // a spot light: no analytic airlight
     const render::LightRecord r = lights.light(i);
-    if (skip_shadowed && r.intensity_shadow.w >= 0.0f) continue;  // a shadowed light: another module's
-    k.lights.push_back({math::DVec3(glm::vec3(r.position_range)), {r.intensity_shadow.x, r.intensity_shadow.y, r.intensity_shadow.z}});
+    if (skip_shadowed && r.intensity_shadow.w >= 0.0f) return;  // a shadowed light: another module's
+    const glm::vec3 s = glm::vec3(r.position_range) - eye;
+    const glm::vec3 intensity(r.intensity_shadow);
+    if (!every_light &&
+        ray_segment_distance_m(s, dir, d_vp) > inscatter_cull_radius_m(intensity, glm::length(s), kt, albedo, block.cull.x))
+      return;
+    k.lights.push_back({math::DVec3(glm::vec3(r.position_range)), {intensity.x, intensity.y, intensity.z}});
+  };
+  if (every_light) {
+    for (int i = 0; i < lights.points(); ++i) consider(i);
+  } else {
+    const render::LightGridView grid(b);
+    const std::uint32_t tile = grid.tile(in.x, in.y);
+    for (std::uint32_t j = 0; j < grid.count(tile); ++j) consider(grid.light(tile, j));
   }
   return k;
 }
@@ -96,7 +117,7 @@ KernelPixel decode(const AirlightKernelTables& tables, const rhi::KernelBindings
 rhi::CpuFragmentKernel airlight_surface_kernel(std::shared_ptr<const AirlightKernelTables> tables) {
   return [tables = std::move(tables)](const rhi::KernelBindings& b, const rhi::FragmentInput& in,
                                       rhi::FragmentOutput& out) {
-    const KernelPixel k = decode(*tables, b, in);
+    const KernelPixel k = decode(*tables, b, in, false);
     std::array<float, 3> add{};
     if (k.px.hit && !k.la_only) add = pixel_surface_airlight_tabulated(k.px, k.medium, k.light_span(), *k.tables);
     for (std::size_t c = 0; c < 3; ++c) out.colors[0][c] = add[c];
@@ -107,7 +128,7 @@ rhi::CpuFragmentKernel airlight_surface_kernel(std::shared_ptr<const AirlightKer
 rhi::CpuFragmentKernel airlight_resolve_kernel(std::shared_ptr<const AirlightKernelTables> tables) {
   return [tables = std::move(tables)](const rhi::KernelBindings& b, const rhi::FragmentInput& in,
                                       rhi::FragmentOutput& out) {
-    const KernelPixel k = decode(*tables, b, in);
+    const KernelPixel k = decode(*tables, b, in, true);
     const float u = in.varyings[0][0], v = in.varyings[0][1];
     const rhi::Float4 scene = rhi::sample(b, BRUME_TEX_SCENE_COLOR, u, v);
     const std::array<float, 3> la = pixel_inscatter_tabulated(k.px, k.medium, k.light_span(), *k.tables);

@@ -24,8 +24,9 @@ struct AirlightPassBlock {
   glm::vec4 w_hi;    // k = 4..7
   glm::vec4 params;  // x: g, y: 1 in exact mode, z: ray-march samples, w: 1 = La only (debug view)
   glm::vec4 albedo;  // rgb: sigma_s / kappa_t per channel; w: 0 = leave shadowed point lights out of La
+  glm::vec4 cull;    // x: p_max pi / cutoff (inscatter_cull.hpp); < 0: every point light, no tile list
 };
-static_assert(sizeof(AirlightPassBlock) == 80, "AirlightPassBlock must match std140 in airlight_pass_inputs.glsl");
+static_assert(sizeof(AirlightPassBlock) == 96, "AirlightPassBlock must match std140 in airlight_pass_inputs.glsl");
 
 // The tables the module currently has on the GPU, shared with the kernel. The module replaces the
 // pointers between frames (never while a frame executes).

@@ -63,7 +63,7 @@ TEST_CASE("AirlightModule lists its parameters through RenderModule::parameters(
   render::ParameterSet* p = as_module.parameters();
   REQUIRE(p != nullptr);
   const auto infos = p->parameter_infos();
-  REQUIRE(infos.size() == 3);
+  REQUIRE(infos.size() == 4);
   const render::ParameterInfo* method = render::find_parameter(infos, "airlight.method");
   REQUIRE(method != nullptr);
   CHECK(method->kind == render::ParameterInfo::Kind::choice);
@@ -75,6 +75,10 @@ TEST_CASE("AirlightModule lists its parameters through RenderModule::parameters(
   const render::ParameterInfo* view = render::find_parameter(infos, "airlight.debug_view");
   REQUIRE(view != nullptr);
   CHECK(view->choices == std::vector<std::string>{"full", "airlight-only"});
+  const render::ParameterInfo* cutoff = render::find_parameter(infos, "airlight.inscatter_cutoff");
+  REQUIRE(cutoff != nullptr);
+  CHECK(cutoff->kind == render::ParameterInfo::Kind::number);
+  CHECK((cutoff->min == 0.0 && cutoff->max == 1.0));
   for (const auto& i : infos) {
     CHECK_FALSE(i.help.empty());
     // Every default value is valid for its own description.
@@ -134,6 +138,8 @@ TEST_CASE("Bad airlight parameter names and values are rejected by name and valu
   rejects("airlight.raymarch_samples", "12.5", "12.5");
   rejects("airlight.raymarch_samples", "many", "many");
   rejects("airlight.debug_view", "la", "la");
+  rejects("airlight.inscatter_cutoff", "-1e-5", "-1e-5");
+  rejects("airlight.inscatter_cutoff", "2", "2");
   Status s = p.set_parameter("airlight.samples", "8");
   REQUIRE_FALSE(s.ok());
   CHECK_THAT(s.error().message, Catch::Contains("airlight.samples") && Catch::Contains("no such"));

@@ -53,7 +53,15 @@ struct AirlightModuleDesc {
   int j_size_a = BRUME_AIRLIGHT_J_SIZE_A;
   int j_size_b = BRUME_AIRLIGHT_J_SIZE_B;
   int j_layers = BRUME_AIRLIGHT_J_LAYERS;
+  // W/(m^2 sr): airlight-resolve leaves a point light out of a pixel's La where its in-scatter along
+  // the view ray is bounded below this in every channel (inscatter_cull.hpp), so a pixel loses at
+  // most (lights left out) x cutoff. The lights it walks are the core's tile list, culled with the
+  // core's own media cutoff (LightCullDesc, 1e-5): below that, the core's is the one that holds.
+  // 0: every point light of the frame, no tile list (the uncut sum). In [0, kMaxInscatterCutoff].
+  float inscatter_cutoff_w_per_m2_sr = 1e-5f;
 };
+
+inline constexpr float kMaxInscatterCutoff = 1.0f;
 
 // The weights (2k+1) g^k for k = 0..7, zero above `order` (the CPU side of the paper's Sec. 3.4).
 [[nodiscard]] std::array<float, 8> legendre_weights(double g, int order);
@@ -62,6 +70,7 @@ struct AirlightModuleDesc {
 //   airlight.method            choice analytic | raymarch
 //   airlight.raymarch_samples  integer in [1, 4096] (used by raymarch)
 //   airlight.debug_view        choice full | airlight-only (La alone: what the fog itself adds)
+//   airlight.inscatter_cutoff  number in [0, 1] W/(m^2 sr) (AirlightModuleDesc::inscatter_cutoff_w_per_m2_sr)
 // The table sizes are fixed at init (building the tables takes about a second) and not listed.
 class AirlightModule final : public render::RenderModule, public render::ParameterSet {
  public:
