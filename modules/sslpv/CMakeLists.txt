@@ -13,11 +13,11 @@ install(FILES shaders/sslpv_layout.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bru
 # own so the CPU core stays free of the render layer.
 if(TARGET brume_render)
   brume_add_library(brume_sslpv_passes
-    SOURCES src/sslpv_module.cpp src/sslpv_kernels.cpp src/sslpv_density_medium.cpp
+    SOURCES src/sslpv_module.cpp src/sslpv_kernels.cpp src/sslpv_density_medium.cpp src/sslpv_debug_kernel.cpp
     DEPS brume_sslpv brume_render brume_scene brume_jobs)
   brume_add_shaders(brume_sslpv_passes NAMESPACE brume::sslpv::shaders HEADER brume/sslpv/sslpv_shaders.hpp
     FILES shaders/sslpv_common.glsl shaders/sslpv_rsm_blocks.glsl shaders/sslpv_rsm.vert shaders/sslpv_rsm.frag
-    shaders/sslpv_inject.comp shaders/sslpv_propagate.comp shaders/sslpv_resolve.comp shaders/sslpv_render.frag
+    shaders/sslpv_inject.comp shaders/sslpv_propagate.comp shaders/sslpv_resolve.comp shaders/sslpv_render.frag shaders/sslpv_debug.frag
     INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 endif()
 

@@ -22,6 +22,7 @@
 #include "brume/sslpv/lpv_propagator.hpp"
 #include "brume/sslpv/sslpv_error.hpp"
 #include "brume/sslpv/sslpv_shaders.hpp"
+#include "sslpv_debug_view.hpp"
 #include "sslpv_density_medium.hpp"
 #include "sslpv_kernels.hpp"
 
@@ -34,6 +35,8 @@ constexpr std::string_view kSkip = "sslpv.skip";
 constexpr std::string_view kResolution = "sslpv.resolution";
 constexpr std::string_view kRsmResolution = "sslpv.rsm_resolution";
 constexpr std::string_view kDebugView = "sslpv.debug_view";
+// sslpv.debug_view's choices; debug_view_ indexes them (the pass reads debug_view_ - 1 as its view).
+constexpr std::array<std::string_view, 5> kDebugViews = {"full", "grid", "cells", "flux", "sh_lobes"};
 constexpr std::string_view kRemoveExiting = "sslpv.remove_exiting";
 
 // A single perspective face covers the target's bounding sphere up to this half-angle; a light
@@ -185,6 +188,7 @@ struct SslpvModule::Gpu {
   rhi::ShaderHandle rsm_shader, inject_shader, propagate_shader, resolve_shader;
   rhi::PipelineHandle rsm_pipeline, inject_pipeline, propagate_pipeline, resolve_pipeline;
   render::DeferredPass render_pass;
+  render::DeferredPass debug_pass;  // sslpv.debug_view cells | flux | sh_lobes
   rhi::BufferHandle grid;
   std::array<rhi::TextureHandle, 3> accum{};
   GridDims dims{};
@@ -268,6 +272,16 @@ Status SslpvModule::init(render::ModuleContext& ctx) {
   auto pass = render::DeferredPass::create(dev, d);
   BRUME_TRY(pass);
   gpu_->render_pass = std::move(*pass);
+
+  render::DeferredPassDesc dd;
+  dd.name = "sslpv-debug";
+  dd.fragment = {shaders::sslpv_debug_frag, shaders::sslpv_debug_frag_files};
+  dd.cpu_fragment = debug_kernel();
+  dd.output_name = "sslpv-debug-scene-color";
+  dd.compose = render::DeferredCompose::over_scene_color;
+  auto debug = render::DeferredPass::create(dev, dd);
+  BRUME_TRY(debug);
+  gpu_->debug_pass = std::move(*debug);
   return {};
 }
 
@@ -606,7 +620,7 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
   RenderBlock block{};
   block.origin = glm::vec4(origin, cell);
   block.dims = glm::vec4(static_cast<float>(dims.nx), static_cast<float>(dims.ny), static_cast<float>(dims.nz),
-                         debug_grid_ ? 1.0f : 0.0f);
+                         debug_view_ == 1 ? 1.0f : 0.0f);
   for (std::size_t i = 0; i < SSLPV_MAX_ETAS; ++i)
     block.eta[i / 4][static_cast<int>(i % 4)] = i < materials.size() ? materials[i].params.ior : mat.ior;
   const render::DeferredInput inputs[] = {{"sslpv-accum-r", accum[0], ctx.linear_clamp},
@@ -614,6 +628,13 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
                                           {"sslpv-accum-b", accum[2], ctx.linear_clamp}};
   auto out = gpu_->render_pass.add(graph, view, ctx, inputs, block);
   BRUME_TRY(out);
+  if (debug_view_ >= 2) {
+    // cells | flux | sh_lobes: the surfaces in the grid show the grid instead of their shading.
+    const DebugBlock db{glm::vec4(origin, cell), glm::vec4(static_cast<float>(dims.nx), static_cast<float>(dims.ny),
+                                                           static_cast<float>(dims.nz), static_cast<float>(debug_view_ - 1))};
+    auto dbg = gpu_->debug_pass.add(graph, view, ctx, inputs, db);
+    BRUME_TRY(dbg);
+  }
 
   info_.active = true;
   info_.dims = dims;
@@ -635,8 +656,10 @@ std::vector<render::ParameterInfo> SslpvModule::parameter_infos() const {
       {std::string(kSkip), Kind::integer, 0, 16, {}, "the first grids left out of the accumulation (the paper: 2)"},
       {std::string(kResolution), Kind::integer, 0, 128, {}, "cells per axis; 0 = the LpvVolume's resolution"},
       {std::string(kRsmResolution), Kind::integer, 16, 512, {}, "texels per side of each reflective shadow map face"},
-      {std::string(kDebugView), Kind::choice, 0, 0, {"full", "grid"},
-       "grid: the accumulated cell's exit factor on every surface in the grid, without Fresnel"},
+      {std::string(kDebugView), Kind::choice, 0, 0, {kDebugViews.begin(), kDebugViews.end()},
+       "on every surface in the grid: grid, the accumulated cell's exit factor without Fresnel (added); cells, a "
+       "colour per cell, dim where it holds no light; flux, 2 sqrt(pi) c00 / dx^2; sh_lobes, the band-1 direction "
+       "as 0.5 + 0.5 a d (a its anisotropy)"},
       {std::string(kRemoveExiting), Kind::boolean, 0, 0, {},
        "light reaching a cell outside the translucent objects' boxes is not propagated further (the paper's Fig. 8 "
        "over-dissipation)"},
@@ -649,7 +672,7 @@ std::string SslpvModule::parameter_value(std::string_view name) const {
   if (name == kSkip) return std::to_string(skip_);
   if (name == kResolution) return std::to_string(resolution_);
   if (name == kRsmResolution) return std::to_string(rsm_resolution_);
-  if (name == kDebugView) return debug_grid_ ? "grid" : "full";
+  if (name == kDebugView) return std::string(kDebugViews[static_cast<std::size_t>(debug_view_)]);
   if (name == kRemoveExiting) return render::format_boolean_parameter(remove_exiting_);
   return {};
 }
@@ -667,7 +690,7 @@ Status SslpvModule::set_parameter(std::string_view name, std::string_view value)
   } else if (name == kDebugView) {
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);
-    debug_grid_ = *i == 1;
+    debug_view_ = *i;
   } else {
     auto n = render::parse_integer_parameter(*info, value);
     BRUME_TRY(n);

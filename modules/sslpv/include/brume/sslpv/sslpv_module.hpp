@@ -61,8 +61,10 @@ struct SslpvFrameInfo {
 //   sslpv.skip            integer in [0, 16]: the first grids left out of the accumulation (the paper: 2)
 //   sslpv.resolution      integer in [0, 128]: cells per axis, 0 = the LpvVolume's resolution
 //   sslpv.rsm_resolution  integer in [16, 512]: texels per side of each RSM face
-//   sslpv.debug_view      choice full | grid: grid shows the accumulated cell's exit factor K / dx^2 on
-//                         every surface inside the grid (no Fresnel), what the grid holds where
+//   sslpv.debug_view      choice full | grid | cells | flux | sh_lobes, on every surface inside the grid:
+//                         grid adds the accumulated cell's exit factor K / dx^2 (no Fresnel); the others
+//                         replace the surface's colour (sslpv-debug, sslpv_debug.frag): a colour per
+//                         cell, the accumulated flux, the band-1 direction
 class SslpvModule final : public render::RenderModule, public render::ParameterSet {
  public:
   SslpvModule();
@@ -97,7 +99,7 @@ class SslpvModule final : public render::RenderModule, public render::ParameterS
   int skip_ = 2;
   int resolution_ = 0;
   int rsm_resolution_ = 64;
-  bool debug_grid_ = false;
+  int debug_view_ = 0;  // index into sslpv.debug_view's choices
   bool remove_exiting_ = true;
   SslpvFrameInfo info_;
 };
