@@ -15,6 +15,7 @@
 #include "brume/render/uniform_blocks.hpp"
 #include "brume/render/shadow_maps.hpp"
 #include "core_cpu_kernels.hpp"
+#include "host_target_passes.hpp"
 #include "light_passes.hpp"
 #include "brume/render/render_error.hpp"
 
@@ -69,6 +70,7 @@ Renderer::~Renderer() {
   graph_.reset();  // returns the pooled transients through the backend first
   framebuffers_.reset();
   shadows_.reset();
+  host_passes_.reset();
   backend_.reset();
   (void)device_.destroy(gbuffer_pipeline_);
   (void)device_.destroy(gbuffer_wire_pipeline_);
@@ -263,7 +265,7 @@ void Renderer::add_gbuffer_pass(const FrameView& view, const CameraBlock& camera
   (void)graph_->blackboard().add(SceneGBuffer{data.depth, data.normal, data.albedo, data.specular, data.emission});
 }
 
-void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camera, bool media_active) {
+void Renderer::add_scene_lights(const FrameView& view, bool media_active) {
   const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
   const ShadowMaps* shadows = graph_->blackboard().find<ShadowMaps>();
   // Surfaces see the light attenuated between light and surface only when a media module draws
@@ -283,7 +285,13 @@ void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camer
       light_cull_block(view.camera, static_cast<std::uint32_t>(records.local_lights()), attenuate);
   const SceneLights lights = add_light_passes(*graph_, records, cull_block, gb.depth, light_cull_, nearest_clamp_);
   (void)graph_->blackboard().add(lights);
+}
 
+void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camera, bool media_active) {
+  const SceneGBuffer gb = *graph_->blackboard().find<SceneGBuffer>();
+  const ShadowMaps* shadows = graph_->blackboard().find<ShadowMaps>();
+  const SceneLights lights = *graph_->blackboard().find<SceneLights>();
+  const bool attenuate = view.medium.present && media_active;
   LightingBlock block{};
   block.extinction = glm::vec4(view.medium.medium.extinction_per_m, attenuate ? 1.0f : 0.0f);
   block.sky_zenith = glm::vec4(view.sky.zenith_radiance_w_per_m2_sr, view.sky.present ? 1.0f : 0.0f);
@@ -353,12 +361,26 @@ void Renderer::add_tonemap_pass() {
       });
 }
 
-Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
+Status Renderer::render(const ecs::Registry& registry, const FrameView& view) { return render_frame(registry, view, nullptr); }
+
+Status Renderer::render(const ecs::Registry& registry, const FrameView& view, const HostTargets& targets) {
+  return render_frame(registry, view, &targets);
+}
+
+Status Renderer::render_frame(const ecs::Registry& registry, const FrameView& view, const HostTargets* host) {
   if (view.camera.width != desc_.width || view.camera.height != desc_.height)
     return make_error(RenderErrc::frame_view_mismatch, "Renderer::render: FrameView is {}x{} but the renderer is {}x{}", view.camera.width,
                       view.camera.height, desc_.width, desc_.height);
   // A host may fill the FrameView itself: its columns get the checks extract gives components.
   BRUME_TRY(validate_frame_view(view, scene_.meshes().size()));
+  if (host != nullptr) {
+    BRUME_TRY(validate_host_targets(device_, *host, desc_.width, desc_.height));
+    if (!host_passes_) {
+      auto passes = HostTargetPasses::create(device_);
+      BRUME_TRY(passes);
+      host_passes_ = std::make_unique<HostTargetPasses>(std::move(*passes));
+    }
+  }
   graph_->reset();
   framebuffers_->new_frame();
 
@@ -366,7 +388,20 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
                      glm::vec4(static_cast<float>(desc_.width), static_cast<float>(desc_.height), view.camera.near_m,
                                view.camera.far_m)};
 
-  add_gbuffer_pass(view, camera);
+  // Host-target mode: the host's textures stand for the G-buffer's depth and the first SceneColor.
+  graph::TextureHandle host_color;
+  if (host != nullptr) {
+    const auto w = desc_.width, h = desc_.height;
+    const graph::TextureHandle depth =
+        graph_->import_texture("host-depth", target_desc(w, h, graph::TextureFormat::kDepth32F), id_of(host->depth));
+    const bool wide = device_.texture_info(host->color)->format == rhi::Format::rgba32f;
+    host_color = graph_->import_texture(
+        "host-color", target_desc(w, h, wide ? graph::TextureFormat::kRGBA32F : graph::TextureFormat::kRGBA16F),
+        id_of(host->color));
+    (void)graph_->blackboard().add(host_passes_->add_gbuffer(*graph_, *framebuffers_, depth, w, h, nearest_clamp_));
+  } else {
+    add_gbuffer_pass(view, camera);
+  }
   BRUME_TRY(shadows_->add(*graph_, view, *framebuffers_));
 
   bool media_active = false;
@@ -380,15 +415,35 @@ Status Renderer::render(const ecs::Registry& registry, const FrameView& view) {
   }
   // The composition order (engine/render/README.md): the core's direct lighting opens the surfaces
   // stage; each stage's modules run in the order they were added, each composing onto SceneColor.
-  add_lighting_pass(view, camera, media_active);
+  add_scene_lights(view, media_active);
+  if (host != nullptr) {
+    (void)graph_->blackboard().add(SceneColor{host_color});
+  } else {
+    add_lighting_pass(view, camera, media_active);
+  }
+  constexpr StageMask kBeyondSurfaces = stage_bit(Stage::media) | stage_bit(Stage::clouds);
   for (const Stage stage : kStageOrder) {
     for (auto& m : modules_) {
       if (!m.enabled || (m.module->stages() & stage_bit(stage)) == 0) continue;
+      // The host lit its surfaces: a module that only adds surface light needs a G-buffer it lacks.
+      if (host != nullptr && stage == Stage::surfaces && (m.module->stages() & kBeyondSurfaces) == 0) continue;
       if (Status s = m.module->add_passes(*graph_, view, ctx, stage); !s)
         return s.error().with_context(fmt::format("module '{}' add_passes ({} stage)", m.module->name(), to_string(stage)));
     }
+    // Surface passes add onto the host's colour in place; the later stages write new textures.
+    if (host != nullptr && stage == Stage::surfaces) host_color = graph_->blackboard().find<SceneColor>()->color;
   }
-  add_tonemap_pass();
+  if (host != nullptr) {
+    const graph::TextureHandle composed = graph_->blackboard().find<SceneColor>()->color;
+    if (composed != host_color) {
+      const graph::TextureHandle written =
+          host_passes_->add_composite(*graph_, *framebuffers_, composed, host_color, nearest_clamp_);
+      (void)graph_->blackboard().replace(SceneColor{written});
+    }
+    if (host->tonemap_output) add_tonemap_pass();
+  } else {
+    add_tonemap_pass();
+  }
 
   BRUME_TRY(graph_->compile());
   BRUME_TRY(framebuffers_->realize(*graph_, graph_->frame()));

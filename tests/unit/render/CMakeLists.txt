@@ -30,3 +30,7 @@ brume_add_test_suite(brume_host_frame_view_tests
   SOURCES frame_view_validation_test.cpp host_frame_view_test.cpp ${PROJECT_SOURCE_DIR}/sandbox/minimal_host/host_world.cpp
   DEPS Brume::brume)
 target_include_directories(brume_host_frame_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/sandbox/minimal_host)
+# Host-target mode: media and clouds composited into the host's own colour, reading its depth.
+brume_add_test_suite(brume_host_targets_tests
+  SOURCES host_targets_test.cpp
+  DEPS Brume::brume)

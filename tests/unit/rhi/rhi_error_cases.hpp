@@ -70,7 +70,8 @@ inline CoverageResult run_error_cases(ErrorCode code) {
 
 // Produced only by the GL backend: the GL suite's coverage test runs them.
 inline bool produced_by_gl_only(ErrorCode c) {
-  return c == ErrorCode::shader_compile || c == ErrorCode::shader_link || c == ErrorCode::gl_context;
+  return c == ErrorCode::shader_compile || c == ErrorCode::shader_link || c == ErrorCode::gl_context ||
+         c == ErrorCode::texture_import;
 }
 // A driver failure on validated input: no portable way to provoke one.
 inline bool unprovokable(ErrorCode c) { return c == ErrorCode::gl_backend; }

@@ -3,6 +3,7 @@
 
 #include "brume/base/log.hpp"
 #include "gl_device_impl.hpp"
+#include "gl_texture_import.hpp"
 
 namespace brume::rhi {
 
@@ -86,6 +87,12 @@ Status GlDevice::backend_read_buffer(BufferHandle h, std::uint64_t offset, std::
 
 // ---- textures ----
 Status GlDevice::backend_create(TextureHandle h, const TextureDesc& d) {
+  if (pending_import_ != 0) {
+    auto t = check_host_texture(pending_import_, d);
+    BRUME_TRY(t);
+    slot(textures_, h.index) = *t;
+    return {};
+  }
   GlTexture t{0, gl_target(d.type), gl_format(d.format)};
   glCreateTextures(t.target, 1, &t.id);
   const auto levels = static_cast<GLsizei>(d.mip_levels);
@@ -107,7 +114,7 @@ Status GlDevice::backend_create(TextureHandle h, const TextureDesc& d) {
   return {};
 }
 void GlDevice::backend_destroy(TextureHandle h) {
-  glDeleteTextures(1, &textures_[h.index].id);
+  if (textures_[h.index].owned) glDeleteTextures(1, &textures_[h.index].id);
   textures_[h.index] = {};
 }
 Status GlDevice::backend_update_texture(TextureHandle h, const TextureRegion& r, std::span<const std::byte> data) {

@@ -15,6 +15,7 @@ struct GlTexture {
   GLuint id = 0;
   GLenum target = 0;
   GlFormat format;
+  bool owned = true;  // false for a host's texture (import_texture): destroy forgets it, never deletes it
 };
 struct GlProgram {
   GLuint id = 0;
@@ -43,6 +44,9 @@ class GlDevice final : public Device {
   std::string_view backend_name() const override { return "gl"; }
   void finish() override { glFinish(); }
   void invalidate_state_cache() override { state_ = StateCache{}; }
+  // Wraps the host's GL texture `name` (texture_import.hpp): the validation layer records `desc`,
+  // the backend checks the GL object against it instead of creating one.
+  Result<TextureHandle> import_texture(GLuint name, const TextureDesc& desc);
 
  protected:
   Status backend_create(BufferHandle h, const BufferDesc& d) override;
@@ -92,6 +96,7 @@ class GlDevice final : public Device {
   StateCache state_;
   GLuint ring_ = 0;
   GLintptr ring_head_ = 0;
+  GLuint pending_import_ = 0;  // set by import_texture() around its create_texture() call
 };
 
 }  // namespace brume::rhi::gl

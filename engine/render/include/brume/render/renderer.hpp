@@ -19,12 +19,15 @@
 #include "brume/render/fullscreen_pass.hpp"
 #include "brume/render/frame_view.hpp"
 #include "brume/render/gpu_scene.hpp"
+#include "brume/render/host_targets.hpp"
 #include "brume/render/light_cull.hpp"
 #include "brume/render/render_module.hpp"
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/render/shadow_passes.hpp"
 
 namespace brume::render {
+
+class HostTargetPasses;
 
 struct RendererDesc {
   std::uint32_t width = 640;
@@ -62,6 +65,10 @@ class Renderer {
   // One frame: modules' extract, graph build, compile, execute. The FrameView's camera size
   // must equal the renderer's.
   Status render(const ecs::Registry& registry, const FrameView& view);
+  // Host-target mode (host_targets.hpp): the host drew and lit its geometry into `targets`; Brume
+  // reads their depth, runs the media and clouds stages and writes the composed linear radiance
+  // back into `targets.color`. Targets that fail validate_host_targets render nothing.
+  Status render(const ecs::Registry& registry, const FrameView& view, const HostTargets& targets);
 
   // The last frame's output, top row first, tightly packed RGBA8.
   [[nodiscard]] Result<std::vector<std::uint8_t>> read_output_rgba8() const;
@@ -77,8 +84,11 @@ class Renderer {
  private:
   Renderer(rhi::Device& device, jobs::JobSystem& jobs, const GpuScene& scene, const RendererDesc& desc);
   Status init_core();
+  Status render_frame(const ecs::Registry& registry, const FrameView& view, const HostTargets* host);
   void add_gbuffer_pass(const FrameView& view, const CameraBlock& camera);
-  // `scene-light-upload`, `scene-light-cull` (SceneLights) and `scene-lighting` (SceneColor).
+  // `scene-light-upload` and `scene-light-cull` (SceneLights, published), culled against SceneGBuffer's depth.
+  void add_scene_lights(const FrameView& view, bool media_active);
+  // `scene-lighting` (SceneColor), after add_scene_lights.
   void add_lighting_pass(const FrameView& view, const CameraBlock& camera, bool media_active);
   void add_tonemap_pass();
 
@@ -90,6 +100,7 @@ class Renderer {
   std::unique_ptr<graph::FrameGraph> graph_;
   std::unique_ptr<FramebufferCache> framebuffers_;
   std::unique_ptr<ShadowPasses> shadows_;
+  std::unique_ptr<HostTargetPasses> host_passes_;  // made by the first host-target frame
 
   struct ModuleSlot {
     std::unique_ptr<RenderModule> module;

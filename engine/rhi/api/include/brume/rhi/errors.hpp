@@ -67,7 +67,8 @@
   X(cmd_framebuffer_mismatch, 3084, "the bound pipeline writes more colour targets than the framebuffer has, or sampling reads an attachment of the pass") \
   X(missing_barrier, 3085, "a command uses a resource a shader stored to, without a barrier covering that access in between") \
   X(gl_context, 3090, "no current OpenGL 4.5 core context or a needed extension is missing")       \
-  X(gl_backend, 3091, "the OpenGL driver failed an operation")
+  X(gl_backend, 3091, "the OpenGL driver failed an operation")                                   \
+  X(texture_import, 3092, "a host texture to import is not a texture of the kind, size or format its TextureDesc states")
 
 namespace brume::rhi {
 
