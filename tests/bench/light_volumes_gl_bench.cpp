@@ -6,12 +6,15 @@
 // frame with the module disabled (`..._off/...`): the difference is the module's marginal cost.
 //   light_volumes/gl/cathedral/WxH/step:S           the light volumes at mesh step S (0: auto)
 //   light_volumes/gl/shadow_res/R/step:S            the same at 320x180 with every shadow map capped at R^2
+//   light_volumes/gl/indexed/cathedral/320x180/step:S/indexed:I  the mesh through its index buffer (1) or
+//       one vertex per triangle corner (0), interleaved, auto step twice
 //   light_volumes/gl/raymarch/cathedral/320x180/samples:N   light-volumes-raymarch, N samples per face
 //   light_volumes/gl/raymarch_matched/cathedral/320x180[/step:1]  the march at the smallest N whose mean
 //       relative error against a 4096-sample double march is at most that of the light volumes at the
 //       auto mesh step [at step 1] (found by brume-light-volumes-match, below)
 // Counters: `lv_gpu_ms`, the module's two passes' timer-query time (read two frames late), and
-// `draw_gpu_ms`, the accumulate / raymarch pass alone, averaged over the iterations.
+// `draw_gpu_ms`, the accumulate / raymarch pass alone, averaged over the iterations; `lv_draws`, the
+// pass's draws in the last frame (faces left after culling, eye terms, unshadowed spot cones).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -70,18 +73,18 @@ struct CathedralWorld {
   std::uint64_t frame = 0;
   std::string error;
 
-  // One world per frame size and shadow-map cap, for the process.
-  static CathedralWorld* get(std::uint32_t width, std::uint32_t height, std::uint32_t max_shadow) {
-    static std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::unique_ptr<CathedralWorld>> worlds;
-    auto& w = worlds[{width, height, max_shadow}];
+  // One world per frame size, shadow-map cap and draw kind (indexed or not), for the process.
+  static CathedralWorld* get(std::uint32_t width, std::uint32_t height, std::uint32_t max_shadow, bool indexed) {
+    static std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, bool>, std::unique_ptr<CathedralWorld>> worlds;
+    auto& w = worlds[{width, height, max_shadow, indexed}];
     if (w == nullptr) {
       w = std::make_unique<CathedralWorld>();
-      w->init(width, height, max_shadow);
+      w->init(width, height, max_shadow, indexed);
     }
     return w.get();
   }
 
-  void init(std::uint32_t w, std::uint32_t h, std::uint32_t max_shadow) {
+  void init(std::uint32_t w, std::uint32_t h, std::uint32_t max_shadow, bool indexed) {
     width = w;
     height = h;
     Gl* g = Gl::get();
@@ -113,7 +116,9 @@ struct CathedralWorld {
     }
     renderer = std::move(*r);
     if (auto s = renderer->add_module(std::make_unique<airlight::AirlightModule>()); !s) error = s.error().message;
-    auto m = std::make_unique<light_volumes::LightVolumesModule>();
+    light_volumes::LightVolumesModuleDesc desc;
+    desc.indexed_draw = indexed;
+    auto m = std::make_unique<light_volumes::LightVolumesModule>(desc);
     lv = m.get();
     if (auto s = renderer->add_module(std::move(m)); !s) error = s.error().message;
     (void)render::update_world_transforms(registry);
@@ -132,10 +137,11 @@ struct Config {
   const char* method = "light_volumes";
   int mesh_step = 0;
   int samples = 64;
+  bool indexed = true;
 };
 
 void run(benchmark::State& state, const Config& c) {
-  CathedralWorld* w = CathedralWorld::get(c.width, c.height, c.max_shadow);
+  CathedralWorld* w = CathedralWorld::get(c.width, c.height, c.max_shadow, c.indexed);
   if (!w->error.empty()) {
     state.SkipWithError(w->error.c_str());
     return;
@@ -151,13 +157,15 @@ void run(benchmark::State& state, const Config& c) {
     }
   for (int i = 0; i < 3; ++i) w->render_once();  // tables, shader compile, timer latency
   double sum = 0.0, draw = 0.0;
-  int n = 0;
+  int n = 0, draws = 0;
   const std::string draw_pass =
       std::string(c.method) == "raymarch" ? "light-volumes-raymarch" : "light-volumes-accumulate";
   for (auto _ : state) {
     w->render_once();
     const auto ms = bench::prefixed_gpu_ms(*w->renderer, "light-volumes", 2);
     const auto dms = bench::prefixed_gpu_ms(*w->renderer, draw_pass, 1);
+    const auto* lv = w->renderer->graph().blackboard().find<light_volumes::LightVolumesInscatter>();
+    draws = lv != nullptr ? lv->faces : 0;
     if (ms && dms) {
       sum += *ms;
       draw += *dms;
@@ -167,6 +175,7 @@ void run(benchmark::State& state, const Config& c) {
   if (!w->error.empty()) state.SkipWithError(w->error.c_str());
   state.counters["lv_gpu_ms"] = n ? sum / n : -1.0;
   state.counters["draw_gpu_ms"] = n ? draw / n : -1.0;
+  state.counters["lv_draws"] = draws;
 }
 
 void off(benchmark::State& s) {
@@ -186,9 +195,16 @@ void march_matched(benchmark::State& s) {
 }
 void light_volumes_320(benchmark::State& s) { run(s, {.mesh_step = static_cast<int>(s.range(0))}); }
 void off_320(benchmark::State& s) { run(s, {.enabled = false}); }
+// The same frame, the same triangles, drawn through the index buffer (1) or one vertex per triangle corner (0).
+void indexed_320(benchmark::State& s) {
+  run(s, {.mesh_step = static_cast<int>(s.range(0)), .indexed = s.range(1) != 0});
+}
 
 }  // namespace
 
+BENCHMARK(indexed_320)->Name("light_volumes/gl/indexed/cathedral/320x180")->ArgNames({"step", "indexed"})
+    ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 BENCHMARK(off_320)->Name("light_volumes/gl/cathedral_off/320x180")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(light_volumes_320)->Name("light_volumes/gl/cathedral/320x180")->ArgName("step")->Arg(0)
     ->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -20,7 +20,8 @@ void main() {
     gl_Position = vec4(p, 0.0, 1.0);
     return;
   }
-  ivec3 c = lv_node(gl_VertexID, u_grid.z, u_grid.w != 0);
+  ivec3 c = u_march.z > 0.5 ? lv_corner(gl_VertexID, u_grid.z, u_grid.w != 0, u_intensity.w > 0.5)
+                            : lv_node(gl_VertexID, u_grid.z, u_grid.w != 0);
   vec4 w;
   if (c.z == 2) {
     w = u_face_inv_view_proj * vec4(0.0, 0.0, 1.0, 0.0);

@@ -17,7 +17,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform LightVolumeBlock {
   ivec4 u_grid;               // x r, y step, z nodes per side (0: the face's eye term), w 1 = orthographic
   ivec4 u_tile;               // xy first texel of the face, z layer, w vertices
   mat4 u_face_view_proj;      // the face's world -> clip space (the ray march's visibility)
-  vec4 u_march;               // ray march: x samples per face draw, y the longest ray in the face (m)
+  vec4 u_march;               // ray march: x samples per face draw, y the longest ray in the face (m); z 1 = non-indexed face draw
 };
 
 int lv_node_texel(int i) { return min(i * u_grid.y, u_grid.x - 1); }
@@ -47,6 +47,44 @@ ivec3 lv_node(int id, int nodes, bool ortho) {
   ivec2 n0, n1;
   lv_boundary_edge(id - surface, nodes, n0, n1);
   return ivec3(n0, 1);
+}
+
+// Grid node and kind of vertex `id` of the non-indexed draw (march.z = 1, a benchmark's baseline):
+// light_volume_corner().
+ivec3 lv_corner(int id, int nodes, bool ortho, bool flip) {
+  int cells = nodes - 1;
+  int corner = id % 3;
+  if (flip && corner != 0) corner = 3 - corner;
+  int surface = 6 * cells * cells;
+  if (id < surface) {
+    const int di[6] = int[6](0, 1, 1, 0, 1, 0);
+    const int dj[6] = int[6](0, 0, 1, 0, 1, 1);
+    int q = id / 6;
+    int c = (id % 6) / 3 * 3 + corner;
+    return ivec3(q % cells + di[c], q / cells + dj[c], 0);
+  }
+  int rest = id - surface;
+  ivec2 n0, n1;
+  if (!ortho) {
+    lv_boundary_edge(rest / 3, nodes, n0, n1);
+    if (corner == 0) return ivec3(n1, 0);
+    if (corner == 1) return ivec3(n0, 0);
+    return ivec3(0, 0, 2);
+  }
+  int sides = 4 * cells * 6;
+  if (rest < sides) {
+    lv_boundary_edge(rest / 6, nodes, n0, n1);
+    int c = (rest % 6) / 3 * 3 + corner;
+    if (c == 0 || c == 3) return ivec3(n1, 0);
+    if (c == 1) return ivec3(n0, 0);
+    if (c == 2 || c == 4) return ivec3(n0, 1);
+    return ivec3(n1, 1);
+  }
+  const int ci[6] = int[6](0, 0, 1, 0, 1, 1);
+  const int cj[6] = int[6](0, 1, 1, 0, 1, 0);
+  int last = nodes - 1;
+  int c = (rest - sides) / 3 * 3 + corner;
+  return ivec3(ci[c] * last, cj[c] * last, 1);
 }
 
 // The eye inside the face's volume by the mesh's surface at the eye: eye_inside_face().

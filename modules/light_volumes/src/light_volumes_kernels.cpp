@@ -96,7 +96,9 @@ rhi::CpuVertexKernel light_volume_vertex_kernel() {
       out.varyings[0] = {camera.camera_pos.x, camera.camera_pos.y, camera.camera_pos.z, 1.0f};
       return;
     }
-    const LightVolumeCorner c = light_volume_node(static_cast<int>(in.vertex_id), blk.grid.z, blk.grid.w != 0);
+    const int id = static_cast<int>(in.vertex_id);
+    const LightVolumeCorner c = blk.march.z > 0.5f ? light_volume_corner(id, blk.grid.z, blk.grid.w != 0, blk.intensity.w > 0.5f)
+                                                   : light_volume_node(id, blk.grid.z, blk.grid.w != 0);
     glm::vec4 w;
     if (c.kind == CornerKind::apex) {
       w = blk.inv_view_proj * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);

@@ -273,7 +273,8 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
       if (desc_.cull_faces && !face_volume_reaches_view(inv, ortho, view.camera.view_proj)) continue;
       blk.inv_view_proj = inv;
       blk.view_proj = vp;
-      blk.march = glm::vec4(static_cast<float>(desc_.march_samples), face_reach(inv, view.camera.position_m), 0.0f, 0.0f);
+      blk.march = glm::vec4(static_cast<float>(desc_.march_samples), face_reach(inv, view.camera.position_m),
+                            desc_.indexed_draw ? 0.0f : 1.0f, 0.0f);
       if (ortho) {
         const glm::vec4 e = inv * glm::vec4(0.0f, 0.0f, -1.0f, 1.0f);
         blk.entry = glm::vec4(glm::vec3(e) / e.w, 1.0f);
@@ -285,7 +286,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
                             static_cast<int>(tile.layer), march ? 3 : light_volume_vertex_count(nodes, ortho));
       blocks.push_back(blk);
       block_indices.emplace_back();
-      if (!march) {
+      if (!march && desc_.indexed_draw) {
         auto ib = gpu_->index_buffer(nodes, ortho, blk.intensity.w > 0.5f);
         BRUME_TRY(ib);
         block_indices.back() = *ib;

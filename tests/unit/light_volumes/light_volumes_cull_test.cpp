@@ -39,3 +39,27 @@ TEST_CASE("Face culling drops draws and leaves the light-volume frame bit-identi
     CHECK(std::memcmp(r[0].inscatter.data(), r[1].inscatter.data(), r[0].inscatter.size() * sizeof(float)) == 0);
   }
 }
+
+TEST_CASE("The indexed draw and the draw of one vertex per triangle corner give the same frame bit for bit (null)", "[null]") {
+  // The same triangles in the same order, each node's position computed by the same arithmetic:
+  // shading a node once or once per corner cannot change a pixel.
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  for (const std::size_t ci : {std::size_t{3}, std::size_t{4}}) {
+    const test::FrameCase& c = test::kFrameCases[ci];
+    INFO(c.name);
+    test::FrameResult r[2];
+    for (const bool indexed : {false, true}) {
+      test::LightVolumesFrame::Options o;
+      o.desc.indexed_draw = indexed;
+      o.desc.mesh_step = 3;
+      test::LightVolumesFrame frame(*device, jobs, c.kind, o);
+      r[indexed ? 1 : 0] = frame.render(c);
+    }
+    double peak = 0.0;
+    for (const float v : r[0].inscatter) peak = std::max(peak, static_cast<double>(v));
+    CHECK(peak > 0.0);
+    REQUIRE(r[0].inscatter.size() == r[1].inscatter.size());
+    CHECK(std::memcmp(r[0].inscatter.data(), r[1].inscatter.data(), r[0].inscatter.size() * sizeof(float)) == 0);
+  }
+}

@@ -44,6 +44,7 @@ struct LightVolumeDrawBlock {
   glm::mat4 view_proj{1.0f};  // the face's world -> clip space (the ray march's visibility test)
   // The ray march (light-volumes-raymarch): x samples per face draw, y the ray length (m) past
   // which no point lies in the face's frustum (the march's end where the pixel shows sky).
+  // z: 1 = the face is drawn without its index buffer (light_volume_corner's vertex ids).
   glm::vec4 march{0.0f};
 };
 static_assert(sizeof(LightVolumeDrawBlock) == 320, "LightVolumeDrawBlock must match std140 LightVolumeBlock");

@@ -54,6 +54,9 @@ struct LightVolumesModuleDesc {
   int mesh_step = 0;
   // Drop the faces whose light volume lies outside the camera's view pyramid (no pixel changes).
   bool cull_faces = true;
+  // Draw each face's mesh through its index buffer (each node shaded once); false: one vertex per
+  // triangle corner, the same triangles (a benchmark's baseline).
+  bool indexed_draw = true;
   int h_size_a = 512;   // the exact-HG H table (BRUME_AIRLIGHT_H_SIZE_A / _B: airlight's own sizes)
   int h_size_b = 1024;
 };
