@@ -31,6 +31,11 @@ if(TARGET brume_figure_kit)
   brume_add_executable(brume-sslpv-flicker SOURCES tools/sslpv_flicker_main.cpp DEPS PkgConfig::STB)
 endif()
 
+# brume-sslpv-slab-steady: the converged slab against grid resolution, two readouts and two per-step
+# absorptions, against the Monte Carlo (docs/subsurface/sslpv_slab_steady.md).
+brume_add_executable(brume-sslpv-slab-steady SOURCES tools/sslpv_slab_steady_main.cpp
+  DEPS brume_sslpv nlohmann_json::nlohmann_json)
+
 # brume-sslpv-pictures OUT_DIR: docs/sslpv/subjects.png (statue, thin ear, veined block; behind and side;
 # SSLPV off and on) and docs/sslpv/slime_strip.png, on GL (headless).
 if(TARGET brume_figure_kit AND TARGET brume_rhi_gl AND TARGET brume_sslpv_passes)

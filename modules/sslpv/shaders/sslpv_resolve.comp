@@ -6,15 +6,24 @@
 
 layout(local_size_x = SSLPV_LOCAL_SIZE) in;
 
-layout(std140, binding = BRUME_UBO_PASS) uniform ResolveBlock { uvec4 u_dims; };
+layout(std140, binding = BRUME_UBO_PASS) uniform ResolveBlock {
+  uvec4 u_dims;   // nx, ny, nz, w 1 = the crossing readout
+  vec4 u_scale;   // x band 0, y band 1
+};
 layout(std430, binding = SSLPV_SSBO_GRIDS) readonly buffer Grids { float grid[]; };
 layout(rgba32f, binding = SSLPV_IMG_ACCUM_FIRST) uniform writeonly image3D i_accum_r;
 layout(rgba32f, binding = SSLPV_IMG_ACCUM_FIRST + 1) uniform writeonly image3D i_accum_g;
 layout(rgba32f, binding = SSLPV_IMG_ACCUM_FIRST + 2) uniform writeonly image3D i_accum_b;
 
+// The crossing readout: what the cell passes on (its medium factors), scaled so that sslpv-render's
+// exit factor of it is the flux through one face toward the normal over pi (resolve_kernel).
 vec4 coeffs(uint ch, uint i, uint pc) {
   uint a = (SSLPV_GRID_ACCUM + 4u * ch) * pc + i;
-  return vec4(grid[a], grid[a + pc], grid[a + 2u * pc], grid[a + 3u * pc]);
+  vec4 c = vec4(grid[a], grid[a + pc], grid[a + 2u * pc], grid[a + 3u * pc]);
+  if (u_dims.w == 0u) return c;
+  float f0 = grid[(SSLPV_GRID_MEDIUM + ch) * pc + i];
+  float f1 = grid[(SSLPV_GRID_MEDIUM + 3u + ch) * pc + i];
+  return vec4(u_scale.x * (f0 * c.x), u_scale.y * (f1 * c.y), u_scale.y * (f1 * c.z), u_scale.y * (f1 * c.w));
 }
 
 void main() {

@@ -159,6 +159,11 @@ void LpvPropagator::accumulate(const LpvGrid& g) {
       }
 }
 
+CrossingScales crossing_scales(const SideTransfer& minus_x) {
+  return {static_cast<float>(2.0 * static_cast<double>(minus_x.m00)),
+          static_cast<float>(4.0 / std::sqrt(3.0) * static_cast<double>(minus_x.m0a))};
+}
+
 void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& t, std::size_t first,
                      std::size_t last, bool accumulate) {
   const AxisTransfer ax[3] = {axis_of(t[0]), axis_of(t[2]), axis_of(t[4])};

@@ -182,6 +182,11 @@ rhi::CpuKernel resolve_kernel() {
       for (std::uint32_t ch = 0; ch < 3; ++ch) {
         rhi::Float4 v{};
         for (std::size_t k = 0; k < 4; ++k) v[k] = grid[(SSLPV_GRID_ACCUM + 4 * ch + k) * pc + i];
+        if (d.w != 0) {
+          const float f0 = grid[(SSLPV_GRID_MEDIUM + ch) * pc + i], f1 = grid[(SSLPV_GRID_MEDIUM + 3 + ch) * pc + i];
+          v[0] = blk.scale.x * (f0 * v[0]);
+          for (std::size_t k = 1; k < 4; ++k) v[k] = blk.scale.y * (f1 * v[k]);
+        }
         b.image(SSLPV_IMG_ACCUM_FIRST + ch).store(x, y, z, v);
       }
     }

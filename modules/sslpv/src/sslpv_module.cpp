@@ -38,6 +38,7 @@ constexpr std::string_view kDebugView = "sslpv.debug_view";
 // sslpv.debug_view's choices; debug_view_ indexes them (the pass reads debug_view_ - 1 as its view).
 constexpr std::array<std::string_view, 5> kDebugViews = {"full", "grid", "cells", "flux", "sh_lobes"};
 constexpr std::string_view kRemoveExiting = "sslpv.remove_exiting";
+constexpr std::string_view kExitReadout = "sslpv.exit_readout";
 
 // A single perspective face covers the target's bounding sphere up to this half-angle; a light
 // nearer than that gets six 90-degree faces.
@@ -586,7 +587,9 @@ Status SslpvModule::add_passes(graph::FrameGraph& graph, const render::FrameView
       pb.sides[2 * k + 1] = glm::vec4(t.mbb, static_cast<float>(t.axis_index), 0.0f, 0.0f);
     }
   }
-  const ResolveBlock rb{glm::uvec4(dims.nx, dims.ny, dims.nz, 0u)};
+  const CrossingScales cs = crossing_scales(gpu_->sides[0]);
+  const ResolveBlock rb{glm::uvec4(dims.nx, dims.ny, dims.nz, crossing_readout_ ? 1u : 0u),
+                        glm::vec4(cs.band0, cs.band1, 0.0f, 0.0f)};
   const rhi::PipelineHandle prop_pipe = gpu_->propagate_pipeline, resolve_pipe = gpu_->resolve_pipeline;
   const std::array<rhi::TextureHandle, 3> accum = gpu_->accum;
   graph.add_pass<PropagatePassData>(
@@ -663,6 +666,9 @@ std::vector<render::ParameterInfo> SslpvModule::parameter_infos() const {
       {std::string(kRemoveExiting), Kind::boolean, 0, 0, {},
        "light reaching a cell outside the translucent objects' boxes is not propagated further (the paper's Fig. 8 "
        "over-dissipation)"},
+      {std::string(kExitReadout), Kind::choice, 0, 0, {"hemisphere", "crossing"},
+       "hemisphere: the paper's accumulated intensity over the outward hemisphere; crossing: exit radiance from "
+       "the light that crosses a cell face toward the normal (each leaving packet counted once; use with skip 0)"},
   };
 }
 
@@ -674,6 +680,7 @@ std::string SslpvModule::parameter_value(std::string_view name) const {
   if (name == kRsmResolution) return std::to_string(rsm_resolution_);
   if (name == kDebugView) return std::string(kDebugViews[static_cast<std::size_t>(debug_view_)]);
   if (name == kRemoveExiting) return render::format_boolean_parameter(remove_exiting_);
+  if (name == kExitReadout) return crossing_readout_ ? "crossing" : "hemisphere";
   return {};
 }
 
@@ -681,8 +688,9 @@ Status SslpvModule::set_parameter(std::string_view name, std::string_view value)
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error(SslpvErrc::unknown_parameter, "{}: no such sslpv parameter (known: {}, {}, {}, {}, {}, {}, {})",
-                      name, kEnabled, kSteps, kSkip, kResolution, kRsmResolution, kDebugView, kRemoveExiting);
+    return make_error(SslpvErrc::unknown_parameter, "{}: no such sslpv parameter (known: {}, {}, {}, {}, {}, {}, {}, {})",
+                      name, kEnabled, kSteps, kSkip, kResolution, kRsmResolution, kDebugView, kRemoveExiting,
+                      kExitReadout);
   if (name == kEnabled || name == kRemoveExiting) {
     auto b = render::parse_boolean_parameter(*info, value);
     BRUME_TRY(b);
@@ -691,6 +699,10 @@ Status SslpvModule::set_parameter(std::string_view name, std::string_view value)
     auto i = render::parse_choice_parameter(*info, value);
     BRUME_TRY(i);
     debug_view_ = *i;
+  } else if (name == kExitReadout) {
+    auto i = render::parse_choice_parameter(*info, value);
+    BRUME_TRY(i);
+    crossing_readout_ = *i == 1;
   } else {
     auto n = render::parse_integer_parameter(*info, value);
     BRUME_TRY(n);

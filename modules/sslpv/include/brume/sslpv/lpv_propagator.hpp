@@ -49,6 +49,19 @@ struct GridArrays {
 void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& sides, std::size_t first,
                      std::size_t last, bool accumulate);
 
+// The crossing readout. The accumulation Sum_k g_k counts a packet once for every step it spends
+// in a cell (a path-length, fluence-like sum), so reading it as the radiance of an area light grows
+// with the steps a packet stays and with the grid resolution. What a cell passes across its face
+// toward n each step, summed over the steps, counts every packet that crosses once: at the surface
+// it is the exitance times the face's area. Band 0 of that flux is 2 sqrt(pi) (m00 f0 c00 + m0a f1
+// c1(n)) (the band-0 row of the matrix of the source at -n, c1(n) = n . (c11, c1-1, c10)); written
+// as coefficients c' whose sh2_exit_factor(c', n) is that flux / pi: c00' = band0 f0 c00,
+// c1' = band1 f1 c1 with band0 = 2 m00 and band1 = (4 / sqrt 3) m0a.
+struct CrossingScales {
+  float band0 = 0, band1 = 0;
+};
+[[nodiscard]] CrossingScales crossing_scales(const SideTransfer& minus_x);
+
 class LpvPropagator {
  public:
   // The medium fixes the grid's dims. Fails on a matrix entry the sparse kernel would drop that is

@@ -47,11 +47,15 @@ struct PropagateBlock {
 };
 static_assert(sizeof(PropagateBlock) == 224, "PropagateBlock must match std140 in sslpv_common.glsl");
 
-// sslpv-resolve-grid: copies the accumulation into the 3-D textures (BRUME_UBO_PASS).
+// sslpv-resolve-grid: the accumulation into the 3-D textures (BRUME_UBO_PASS), as it is (w 0) or
+// (w 1, the crossing readout) as the light each cell passes across one face toward n: band 0
+// scale.x f0 c00, band 1 scale.y f1 c1m, f0 and f1 the cell's medium factors, written as the
+// coefficients whose exit factor is that flux / pi (crossing_scales, lpv_propagator.hpp).
 struct ResolveBlock {
-  glm::uvec4 dims;  // nx, ny, nz
+  glm::uvec4 dims;  // nx, ny, nz, w 1 = the crossing readout
+  glm::vec4 scale;  // x band 0, y band 1 (crossing readout)
 };
-static_assert(sizeof(ResolveBlock) == 16, "ResolveBlock must match std140 in sslpv_common.glsl");
+static_assert(sizeof(ResolveBlock) == 32, "ResolveBlock must match std140 in sslpv_resolve.comp");
 
 // sslpv-render (BRUME_UBO_PASS).
 struct RenderBlock {

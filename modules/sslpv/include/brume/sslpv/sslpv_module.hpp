@@ -61,6 +61,9 @@ struct SslpvFrameInfo {
 //   sslpv.skip            integer in [0, 16]: the first grids left out of the accumulation (the paper: 2)
 //   sslpv.resolution      integer in [0, 128]: cells per axis, 0 = the LpvVolume's resolution
 //   sslpv.rsm_resolution  integer in [16, 512]: texels per side of each RSM face
+//   sslpv.exit_readout    choice hemisphere | crossing: the exit radiance from the accumulated intensity
+//                         over the outward hemisphere (the paper) or from the light crossing a cell face
+//                         toward the normal (crossing_scales, lpv_propagator.hpp)
 //   sslpv.debug_view      choice full | grid | cells | flux | sh_lobes, on every surface inside the grid:
 //                         grid adds the accumulated cell's exit factor K / dx^2 (no Fresnel); the others
 //                         replace the surface's colour (sslpv-debug, sslpv_debug.frag): a colour per
@@ -101,6 +104,7 @@ class SslpvModule final : public render::RenderModule, public render::ParameterS
   int rsm_resolution_ = 64;
   int debug_view_ = 0;  // index into sslpv.debug_view's choices
   bool remove_exiting_ = true;
+  bool crossing_readout_ = false;
   SslpvFrameInfo info_;
 };
 
