@@ -113,6 +113,14 @@ Status load_media(const LoadContext& cx, SceneData& s) {
     auto it = jf::integer(lpv[i], w, "propagationIterations", v.propagation_iterations);
     if (!it) return it.error();
     v.propagation_iterations = static_cast<std::uint32_t>(std::min<std::int64_t>(*it, 1 << 20));
+    if (const json* mode = jf::find(lpv[i], "boundsMode"); mode != nullptr) {
+      if (*mode == "fixed") v.bounds_mode = LpvBoundsMode::fixed;
+      else if (*mode == "follow") v.bounds_mode = LpvBoundsMode::follow;
+      else return make_error(jf::kInvalid, "{}.boundsMode = {}: expected \"fixed\" or \"follow\"", w, mode->dump());
+    }
+    auto margin = jf::integer(lpv[i], w, "followMarginCells", v.follow_margin_cells);
+    if (!margin) return margin.error();
+    v.follow_margin_cells = static_cast<std::uint32_t>(std::min<std::int64_t>(*margin, 1 << 20));
     const Status st = validate(v);
     if (!st) return make_error(jf::kInvalid, "{}: {}", w, st.error().message);
     s.lpv_volumes.push_back(v);

@@ -213,7 +213,9 @@ json write_media(GlbBuilder& b, const SceneData& s) {
   for (const LpvVolume& v : s.lpv_volumes) {
     lpv.push_back({{"bounds", {{"min", vec(v.bounds_min_m)}, {"max", vec(v.bounds_max_m)}}},
                    {"resolution", {v.resolution[0], v.resolution[1], v.resolution[2]}},
-                   {"propagationIterations", v.propagation_iterations}});
+                   {"propagationIterations", v.propagation_iterations},
+                   {"boundsMode", v.bounds_mode == LpvBoundsMode::follow ? "follow" : "fixed"},
+                   {"followMarginCells", v.follow_margin_cells}});
   }
   for (const CloudVolume& c : s.cloud_volumes) {
     clouds.push_back({{"bounds", {{"min", vec(c.bounds_min_m)}, {"max", vec(c.bounds_max_m)}}},

@@ -1,7 +1,7 @@
 # Unit tests of engine/assets: glTF round trips, Draco, accessor decoding, every error path.
 brume_add_test_suite(brume_assets_tests
   SOURCES gltf_roundtrip_test.cpp gltf_draco_test.cpp gltf_accessor_test.cpp gltf_errors_test.cpp light_units_test.cpp
-    gltf_light_shadow_test.cpp gltf_translucent_preset_test.cpp
+    gltf_light_shadow_test.cpp gltf_translucent_preset_test.cpp gltf_lpv_volume_test.cpp
   DEPS brume_assets brume_scene nlohmann_json::nlohmann_json)
 
 # The Khronos glTF Validator (tools/gltf-validator, installed by tools/setup-debian.sh) on every file

@@ -125,6 +125,8 @@ inline void check_same_scene(const scene::SceneData& a, const scene::SceneData& 
     CHECK(a.lpv_volumes[i].bounds_max_m == b.lpv_volumes[i].bounds_max_m);
     for (int k = 0; k < 3; ++k) CHECK(a.lpv_volumes[i].resolution[k] == b.lpv_volumes[i].resolution[k]);
     CHECK(a.lpv_volumes[i].propagation_iterations == b.lpv_volumes[i].propagation_iterations);
+    CHECK(a.lpv_volumes[i].bounds_mode == b.lpv_volumes[i].bounds_mode);
+    CHECK(a.lpv_volumes[i].follow_margin_cells == b.lpv_volumes[i].follow_margin_cells);
   }
   REQUIRE(a.cloud_volumes.size() == b.cloud_volumes.size());
   for (std::size_t i = 0; i < a.cloud_volumes.size(); ++i) {
