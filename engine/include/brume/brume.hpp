@@ -25,10 +25,16 @@
 //    row, and renders nothing when one fails. The modules' own inputs (LpvVolume, CloudVolume with
 //    its DensityGrid) are read from the registry passed to render(), so a host with its own ECS
 //    keeps those few components in a Brume registry of their own.
-// 5. Results. read_output_rgba8() or output() (the tone-mapped RGBA8 texture), graph() (the
+// 5. Render targets. render(registry, view) draws the whole frame into Brume's own targets. A host
+//    that draws and lights its own geometry calls render(registry, view, HostTargets{colour, depth})
+//    instead (render/host_targets.hpp): Brume reads the host's depth, skips its G-buffer and scene
+//    lighting, and composites the media and clouds stages into the host's colour texture (linear
+//    HDR). On GL the host wraps its own texture names with rhi::gl::import_texture(); after its own
+//    GL calls it calls Device::invalidate_state_cache() before handing the frame to Brume.
+// 6. Results. read_output_rgba8() or output() (the tone-mapped RGBA8 texture), graph() (the
 //    compiled frame graph: passes, resources, execution order) and timings(frame) (CPU per pass
 //    at once, GPU a few frames later).
-// 6. Logging. set_log_sink() routes Brume's log to the host's logger and returns the previous sink.
+// 7. Logging. set_log_sink() routes Brume's log to the host's logger and returns the previous sink.
 #pragma once
 
 #include "brume/base/error.hpp"
@@ -40,6 +46,7 @@
 #include "brume/render/frame_view.hpp"
 #include "brume/render/frame_view_validation.hpp"
 #include "brume/render/gpu_scene.hpp"
+#include "brume/render/host_targets.hpp"
 #include "brume/render/renderer.hpp"
 #include "brume/render/scene_instance.hpp"
 #include "brume/rhi/device.hpp"
@@ -67,4 +74,5 @@
 #include "brume/rhi/gl/gl_device.hpp"
 #include "brume/rhi/gl/debug_output.hpp"
 #include "brume/rhi/gl/headless_context.hpp"
+#include "brume/rhi/gl/texture_import.hpp"
 #endif
