@@ -358,6 +358,7 @@ void run_cube_field(benchmark::State& state, int stride) {
   const GatherFields f = gather_fields(setup.medium, setup.lighting, *bake);
   CubeFieldSettings fs;
   fs.probe_stride = stride;
+  fs.max_probes = 0;
   double rendered = 0.0, all = 0.0;
   for (auto _ : state) {
     auto field = build_cube_field(f, std::span<const CloudLighting>(&setup.lighting, 1), GatherSettings{}, fs,

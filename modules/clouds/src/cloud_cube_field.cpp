@@ -180,8 +180,13 @@ Result<CubeField> build_cube_field(const GatherFields& f, std::span<const CloudL
   CubeField field;
   field.bands = s.bands;
   field.origin_m = m.origin_m;
-  const auto stride = static_cast<std::uint32_t>(s.probe_stride);
-  for (std::size_t a = 0; a < 3; ++a) field.size[a] = (m.size[a] + stride - 1) / stride;
+  auto stride = static_cast<std::uint32_t>(s.probe_stride);
+  const auto lattice = [&](std::uint32_t st) {
+    for (std::size_t a = 0; a < 3; ++a) field.size[a] = (m.size[a] + st - 1) / st;
+    return field.probe_count();
+  };
+  while (lattice(stride) > s.max_probes && s.max_probes > 0) ++stride;
+  field.stride = stride;
   field.spacing_m = m.extent_m() / glm::dvec3(field.size[0], field.size[1], field.size[2]);
   const std::size_t nk = field.coefficient_count();
   field.coefficients.assign(field.probe_count() * nk * 3, 0.0f);

@@ -191,6 +191,7 @@ TEST_CASE("Cube field: the frame's sources against the CPU gather's per-pixel cu
   for (const auto& [stride, bands] : {std::pair{1, 2}, std::pair{1, 4}, std::pair{1, 6}, std::pair{2, 4}, std::pair{4, 4}}) {
     CubeFieldSettings fs;
     fs.probe_stride = stride;
+    fs.max_probes = 0;
     fs.bands = bands;
     fs.cube_subcells = 1;
     const CubeField field = field_of(m, l, bake, s, fs);
@@ -267,6 +268,12 @@ TEST_CASE("Cube field: bit-identical for 0 and 3 worker threads; probes only whe
   CHECK(a.coefficients == b.coefficients);
   CHECK(a.size == std::array<std::uint32_t, 3>{7, 6, 7});
   CHECK(a.probes_rendered > 0);
+  // The probe budget raises the stride: 14 x 12 x 14 voxels at stride 1 are 2352 probes, at 2 294.
+  fs.probe_stride = 1;
+  fs.max_probes = 400;
+  const CubeField budget = field_of(m, l, bake, s, fs);
+  CHECK(budget.stride == 2);
+  CHECK(budget.coefficients == a.coefficients);
   // A cloud without thin voxels renders no probe.
   const CloudMedium dense = uniform_box(2.0);
   const CubeField none = field_of(dense, l, baked(dense, l, 0.1), s, fs);

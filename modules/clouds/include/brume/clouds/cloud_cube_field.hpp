@@ -48,7 +48,12 @@ inline constexpr int kMaxCubeFieldBands = 6;
 inline constexpr std::size_t kMaxFrameSegments = 16;
 
 struct CubeFieldSettings {
-  int probe_stride = 4;   // voxels per probe spacing along each axis, 1..32 (probes: ceil(size / stride))
+  // Voxels per probe spacing along each axis, 1..32 (probes: ceil(size / stride) per axis); raised
+  // until the lattice has at most max_probes probes (0: no limit). The defaults give the 16 x 8 x 12
+  // test cloud stride 2 (192 probes) and the cloudscape's 100 x 80 x 60 stride 8 (1040 probes, ~2 s
+  // of a bake on 2 loaded cores; stride 4: 7500 probes, ~18 s): the bake's time is the budget.
+  int probe_stride = 2;
+  std::uint32_t max_probes = 1500;
   int cube_subcells = 1;  // rays per bin side of each probe's cube, 1..16
   int bands = 4;          // SH band limit L, 0..kMaxCubeFieldBands ((L+1)^2 coefficients per channel)
 };
@@ -60,6 +65,7 @@ struct CubeField {
   glm::dvec3 origin_m{0.0};                     // the cloud's box minimum corner
   glm::dvec3 spacing_m{1.0};                    // probe p sits at origin + (p + 0.5) spacing
   int bands = 0;
+  std::uint32_t stride = 1;  // the probe stride used (voxels)
   // Per probe (x fastest), per coefficient k = l (l + 1) + m, per channel: 3 floats.
   std::vector<float> coefficients;
   std::uint64_t probes_rendered = 0;
