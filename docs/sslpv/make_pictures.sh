@@ -24,3 +24,11 @@ for i in 0 1 2 3; do cp "$tmp/slime/frame_000$i.png" "$out/slime_$i.png"; done
 # The subjects (jade statue, thin ear, veined block; lit from behind and from the side; SSLPV off and
 # on) and the slime rebuilt at t = 0..5 s (the sandbox draws the slime's t = 0 mesh only).
 build/release/modules/sslpv/brume-sslpv-pictures "$out" >/dev/null
+# The grid debug views on the translucent scene's first frame (the statue is in the volume) and the
+# slime's band-1 directions, at exposure 1 (the views' colours are in [0, 1]).
+for v in cells flux sh_lobes; do
+  "$sb" --scene translucent --headless --size 320x180 --frames 1 --exposure 1 --set sslpv.debug_view=$v --out "$tmp/dbg_$v" >/dev/null
+  cp "$tmp/dbg_$v/frame_0000.png" "$out/debug_$v.png"
+done
+"$sb" --scene slime --headless --size 320x180 --frames 1 --exposure 1 --set sslpv.debug_view=sh_lobes --out "$tmp/dbg_slime" >/dev/null
+cp "$tmp/dbg_slime/frame_0000.png" "$out/debug_slime_sh_lobes.png"

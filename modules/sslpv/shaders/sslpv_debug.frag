@@ -5,9 +5,10 @@
 //   cells     the cell's colour from an integer hash of its index, at a quarter brightness where its
 //             accumulated band 0 is zero in every colour (the cells that hold no light)
 //   flux      2 sqrt(pi) c00 / dx^2 per colour, trilinear: the accumulated flux per cell face area
-//   sh_lobes  the nearest cell's band-1 vector summed over the colours, (c11, c1-1, c10) = (x, y, z):
-//             0.5 + 0.5 a d, d its direction, a = |band 1| / (sqrt(3) c00) in [0, 1] its anisotropy
-//             (1 for all light along d); black where the cell holds no light
+//   sh_lobes  the direction d of the nearest cell's band-1 vector summed over the colours,
+//             (c11, c1-1, c10) = (x, y, z), as 0.5 + 0.5 d (so +x red, +y green, +z blue), at full
+//             saturation however small the vector is against band 0 (a strongly scattering medium's
+//             light is nearly isotropic); grey 0.5 where band 1 is zero, black where the cell holds no light
 #include "render_common.glsl"
 #include "gbuffer_inputs.glsl"
 #include "sslpv_common.glsl"
@@ -49,10 +50,7 @@ void main() {
       vec3 v = vec3(ar.w + ag.w + ab.w, ar.y + ag.y + ab.y, ar.z + ag.z + ab.z);
       float len = length(v);
       vec3 rgb = vec3(0.0);
-      if (c0 > 0.0) {
-        float a = min(1.0, len / (1.7320508075688772 * c0));
-        rgb = len > 0.0 ? 0.5 + (0.5 * a / len) * v : vec3(0.5);
-      }
+      if (c0 > 0.0) rgb = len > 0.0 ? 0.5 + (0.5 / len) * v : vec3(0.5);
       o_color = vec4(rgb, 1.0);
     }
     return;

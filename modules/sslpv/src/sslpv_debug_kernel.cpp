@@ -53,10 +53,7 @@ rhi::CpuFragmentKernel debug_kernel() {
         const glm::vec3 vec(ar[3] + ag[3] + ab[3], ar[1] + ag[1] + ab[1], ar[2] + ag[2] + ab[2]);
         const float len = glm::length(vec);
         glm::vec3 rgb(0.0f);
-        if (c0 > 0.0f) {
-          const float a = std::min(1.0f, len / (1.7320508075688772f * c0));
-          rgb = len > 0.0f ? 0.5f + (0.5f * a / len) * vec : glm::vec3(0.5f);
-        }
+        if (c0 > 0.0f) rgb = len > 0.0f ? 0.5f + (0.5f / len) * vec : glm::vec3(0.5f);
         out.colors[0] = {rgb.x, rgb.y, rgb.z, 1.0f};
       }
       return;

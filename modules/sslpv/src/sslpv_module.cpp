@@ -662,7 +662,7 @@ std::vector<render::ParameterInfo> SslpvModule::parameter_infos() const {
       {std::string(kDebugView), Kind::choice, 0, 0, {kDebugViews.begin(), kDebugViews.end()},
        "on every surface in the grid: grid, the accumulated cell's exit factor without Fresnel (added); cells, a "
        "colour per cell, dim where it holds no light; flux, 2 sqrt(pi) c00 / dx^2; sh_lobes, the band-1 direction "
-       "as 0.5 + 0.5 a d (a its anisotropy)"},
+       "d as 0.5 + 0.5 d"},
       {std::string(kRemoveExiting), Kind::boolean, 0, 0, {},
        "light reaching a cell outside the translucent objects' boxes is not propagated further (the paper's Fig. 8 "
        "over-dissipation)"},

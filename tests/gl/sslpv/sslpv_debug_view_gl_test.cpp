@@ -43,7 +43,7 @@ TEST_CASE("The SSLPV grid debug views on GL match the null device's", "[gl][sslp
     // cells and sh_lobes read the nearest cell: a pixel whose point lies within rounding of a cell face
     // may read the neighbour on one device (the two rasterisers' depths differ in the last bits);
     // flux is trilinear, so its budget is sslpv-render's (filter weights, rgba16f).
-    // Measured on llvmpipe (Mesa 22.3): relative L1 3.6e-4 (cells), 3.4e-4 (flux), 2.5e-4 (sh_lobes),
+    // Measured on llvmpipe (Mesa 22.3): relative L1 3.6e-4 (cells), 3.4e-4 (flux), 3.4e-4 (sh_lobes),
     // no pixel beyond half precision; bounds 1e-3 and 2 %.
     CHECK(sum_diff / sum < 1e-3);
     if (std::string(view) != "flux") CHECK(frac < 0.02);

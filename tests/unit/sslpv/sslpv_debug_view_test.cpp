@@ -144,9 +144,8 @@ TEST_CASE("The sh_lobes view: the band-1 direction in the block points away from
     if (render::translucent_index_of(f.normals[4 * i + 3]) < 0) continue;
     const glm::vec3 c(f.debug[4 * i], f.debug[4 * i + 1], f.debug[4 * i + 2]);
     if (c == glm::vec3(0.0f)) continue;  // a cell without light
-    // 0.5 + 0.5 a d within [0, 1]: a in [0, 1].
-    CHECK(glm::all(glm::greaterThanEqual(c, glm::vec3(0.0f))));
-    CHECK(glm::all(glm::lessThanEqual(c, glm::vec3(1.0f + 1e-3f))));
+    // 0.5 + 0.5 d with d a unit vector (half precision: 1e-3).
+    CHECK(glm::length(c - 0.5f) == Approx(0.5f).epsilon(2e-3));
     ++n;
     along += glm::dot(c - 0.5f, away) > 0.0f;
   }
