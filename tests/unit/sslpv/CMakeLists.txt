@@ -9,5 +9,6 @@ brume_add_test_suite(brume_sslpv_tests
 if(TARGET brume_sslpv_passes)
   brume_add_test_suite(brume_sslpv_module_tests
     SOURCES sslpv_module_null_test.cpp sslpv_heterogeneous_test.cpp sslpv_debug_view_test.cpp
+    sslpv_flicker_test.cpp
     DEPS brume_sslpv_passes brume_render brume_rhi_null brume_scene_ecs)
 endif()
