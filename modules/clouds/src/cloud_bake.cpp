@@ -113,25 +113,8 @@ Result<CloudBake> bake_cloud(const CloudMedium& m, const CloudLighting& l, const
   auto bake = bake_cloud_from_incident(m, std::move(incident.value()), s, jobs);
   if (!bake.ok()) return bake;
   bake->timings.incident_ms = incident_ms;
-  // Each iteration replaces the previous one's extra source: its cubes see the whole cloud's
-  // light of the latest solve, which already holds the earlier feedback.
-  const auto t1 = std::chrono::steady_clock::now();
-  for (std::uint32_t it = 0; it < s.clear_air_iterations; ++it) {
-    auto extra = clear_air_source(m, l, *bake, s.clear_air_cube_subcells, parallel);
-    if (!extra.ok()) return extra.error();
-    IncidentRadiance fed = direct;
-    for (std::size_t i = 0; i < fed.q0.size(); ++i) {
-      fed.q0[i] += extra->q0[i];
-      fed.q1[i] += extra->q1[i];
-    }
-    const CloudBakeTimings timings = bake->timings;
-    auto next = bake_cloud_from_incident(m, std::move(fed), s, jobs);
-    if (!next.ok()) return next;
-    next->timings = timings;
-    bake = std::move(next);
-  }
-  bake->timings.clear_air_ms = ms_since(t1);
-  return bake;
+  if (s.clear_air_iterations == 0) return bake;
+  return iterate_clear_air(m, l, direct, std::move(*bake), s, jobs);
 }
 
 Result<CloudBake> bake_cloud_from_incident(const CloudMedium& m, IncidentRadiance incident, const CloudBakeSettings& s,

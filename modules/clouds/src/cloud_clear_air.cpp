@@ -1,6 +1,7 @@
 // Border voxels' viewing cubes fed back into the cloud as extra first-scattered source.
 #include "brume/clouds/cloud_clear_air.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +11,7 @@
 #include "brume/clouds/cloud_viewing_cube.hpp"
 #include "brume/clouds/clouds_error.hpp"
 #include "brume/clouds/grid_traversal.hpp"
+#include "brume/jobs/job_system.hpp"
 
 namespace brume::clouds {
 
@@ -101,6 +103,40 @@ Result<ClearAirSource> clear_air_source(const CloudMedium& m, const CloudLightin
     }
   });
   return out;
+}
+
+Result<CloudBake> iterate_clear_air(const CloudMedium& m, const CloudLighting& l, const IncidentRadiance& direct, CloudBake bake,
+                                    const CloudBakeSettings& s, jobs::JobSystem* jobs,
+                                    const std::function<void(std::uint32_t, std::uint32_t)>& on_iteration) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const jobs::ParallelFor parallel = jobs ? jobs::ParallelFor(*jobs) : jobs::ParallelFor();
+  CloudBakeSettings resolve = s;
+  resolve.progress = nullptr;
+  const CloudBakeTimings first = bake.timings;
+  std::vector<std::uint32_t> cycles;
+  std::size_t border = 0;
+  // Each iteration replaces the previous one's extra source: its cubes see the whole cloud's
+  // light of the latest solve, which already holds the earlier feedback.
+  for (std::uint32_t it = 0; it < s.clear_air_iterations; ++it) {
+    if (on_iteration) on_iteration(it, s.clear_air_iterations);
+    auto extra = clear_air_source(m, l, bake, s.clear_air_cube_subcells, parallel);
+    if (!extra.ok()) return extra.error();
+    border = extra->border_voxels;
+    IncidentRadiance fed = direct;
+    for (std::size_t i = 0; i < fed.q0.size(); ++i) {
+      fed.q0[i] += extra->q0[i];
+      fed.q1[i] += extra->q1[i];
+    }
+    auto next = bake_cloud_from_incident(m, std::move(fed), resolve, jobs);
+    if (!next.ok()) return next;
+    cycles.push_back(next->cycles);
+    bake = std::move(*next);
+  }
+  bake.timings = first;
+  bake.timings.clear_air_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  bake.clear_air_cycles = std::move(cycles);
+  bake.border_voxels = border;
+  return bake;
 }
 
 }  // namespace brume::clouds

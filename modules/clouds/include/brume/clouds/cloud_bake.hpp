@@ -2,6 +2,7 @@
 // solve for I0 with those sources, and the diffuse flux for the gather. One colour channel.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string_view>
@@ -75,6 +76,8 @@ struct CloudBake {
   std::uint32_t cycles = 0;
   std::vector<double> residual_history;
   CloudBakeTimings timings;
+  std::vector<std::uint32_t> clear_air_cycles;  // cycles of each clear-air re-solve (the last is `cycles`)
+  std::size_t border_voxels = 0;                // clear-air border voxels (0 without the iterations)
 };
 
 // Errors: the settings (empty_optical_depth finite and >= 0, clear_air_iterations <= 2,

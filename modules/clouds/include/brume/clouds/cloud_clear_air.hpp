@@ -14,6 +14,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -37,5 +39,14 @@ struct ClearAirSource {
 // sum), so the result is bit-identical for every thread count. cube_subcells: 1..16.
 [[nodiscard]] Result<ClearAirSource> clear_air_source(const CloudMedium& m, const CloudLighting& l, const CloudBake& bake,
                                                       int cube_subcells, const jobs::ParallelFor& parallel = {});
+
+// s.clear_air_iterations re-solves of a finished bake: each replaces the previous one's extra
+// source with clear_air_source of the latest solve, added to `direct` (the incident radiance
+// the first solve had). The returned bake keeps the first solve's incident, assemble and solve
+// times, adds the iterations' wall time to clear_air_ms and each re-solve's cycles to
+// clear_air_cycles. on_iteration(i, count) is called before iteration i (may be empty).
+[[nodiscard]] Result<CloudBake> iterate_clear_air(const CloudMedium& m, const CloudLighting& l, const IncidentRadiance& direct,
+                                                  CloudBake bake, const CloudBakeSettings& s, jobs::JobSystem* jobs,
+                                                  const std::function<void(std::uint32_t, std::uint32_t)>& on_iteration = {});
 
 }  // namespace brume::clouds
