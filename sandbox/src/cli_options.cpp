@@ -21,8 +21,9 @@ Result<std::uint32_t> parse_u32(const std::string& flag, const std::string& v, s
 
 std::string cli_usage(const std::string& parameters) {
   return R"(usage: brume-sandbox [options]
-  --scene NAME|FILE    pavilion, atrium, cathedral, translucent, slime, cloudscape,
-                       village, fan, cage, or a .gltf/.glb file            [pavilion]
+  --scene NAME|FILE    village (all five techniques at once), pavilion, atrium,
+                       cathedral, translucent, slime, cloudscape, fan, cage,
+                       or a .gltf/.glb file                                [village]
   --backend gl|null    GL renders; null runs the same frame graph on the CPU device and
                        reports a trace hash per frame (no images)          [gl]
   --headless           render through EGL even when a display exists

@@ -14,7 +14,7 @@ namespace brume::sandbox {
 enum class BackendKind { gl, null };
 
 struct CliOptions {
-  std::string scene = "pavilion";      // a procedural scene's name, or a .gltf/.glb path
+  std::string scene = "village";       // a procedural scene's name, or a .gltf/.glb path
   BackendKind backend = BackendKind::gl;
   bool headless = false;               // forced; also chosen when there is no display
   bool info = false;                   // print the scene summary as JSON and exit

@@ -20,7 +20,7 @@ namespace {
 std::vector<std::string> trace_hashes(const std::string& name, const std::string& extra) {
   const fs::path out = fs::path(BRUME_TEST_WORK_DIR) / name;
   fs::remove_all(out);
-  const std::string cmd = std::string(BRUME_SANDBOX_EXE) + " --backend null --frames 6 --size 160x90 --out " +
+  const std::string cmd = std::string(BRUME_SANDBOX_EXE) + " --scene pavilion --backend null --frames 6 --size 160x90 --out " +
                           out.string() + " " + extra;
   INFO(cmd);
   REQUIRE(std::system(cmd.c_str()) == 0);
@@ -92,7 +92,7 @@ TEST_CASE("Bad --set names and values exit 2 with one message naming the paramet
   };
   int k = 0;
   for (const Case& c : cases) {
-    const Run r = run_sandbox(std::string("--backend null --frames 1 --size 160x90 ") + c.args, "bad-" + std::to_string(k++));
+    const Run r = run_sandbox(std::string("--scene pavilion --backend null --frames 1 --size 160x90 ") + c.args, "bad-" + std::to_string(k++));
     INFO(c.args);
     CHECK(r.exit_code == 2);
     CHECK(r.err == c.message);

@@ -2,13 +2,18 @@
 // passes in one frame, and the image the same for any thread count (the null backend's promise).
 // [slow]: ~10 s of CPU here; the sanitizer stage covers the same kernels in each module's own tests.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "brume/clouds/clouds_module.hpp"
 #include "brume/jobs/job_system.hpp"
+#include "brume/render/blackboard_entries.hpp"
+#include "brume/render/rhi_frame_backend.hpp"
+#include "brume/rhi/format.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "cli_options.hpp"
 #include "module_setup.hpp"
@@ -21,7 +26,26 @@ using namespace brume;
 struct VillageFrame {
   std::vector<std::string> passes;
   std::vector<std::uint8_t> rgba;
+  std::vector<float> hdr;  // the final SceneColor before the tone map, 4 floats per pixel
 };
+
+// The blackboard's SceneColor of the last frame as floats (rgba32f or rgba16f).
+std::vector<float> scene_color(const render::Renderer& renderer, rhi::Device& device) {
+  const auto* color = renderer.graph().blackboard().find<render::SceneColor>();
+  REQUIRE(color != nullptr);
+  auto bytes = device.read_texture(render::texture_of(renderer.graph().resource(color->color).backend_id));
+  REQUIRE(bytes.ok());
+  std::vector<float> out;
+  if (bytes->size() == std::size_t(96) * 54 * 16) {
+    out.resize(std::size_t(96) * 54 * 4);
+    std::memcpy(out.data(), bytes->data(), bytes->size());
+  } else {
+    REQUIRE(bytes->size() == std::size_t(96) * 54 * 8);
+    const auto* half = reinterpret_cast<const std::uint16_t*>(bytes->data());
+    for (std::size_t i = 0; i < std::size_t(96) * 54 * 4; ++i) out.push_back(rhi::half_to_float(half[i]));
+  }
+  return out;
+}
 
 // Frame 0 starts the cloud bake; once it finished, a frame at `time_s` along the camera path.
 VillageFrame render_village(std::uint32_t threads, double time_s) {
@@ -52,6 +76,7 @@ VillageFrame render_village(std::uint32_t threads, double time_s) {
   auto pixels = session->renderer().read_output_rgba8();
   REQUIRE(pixels.ok());
   f.rgba = std::move(pixels).value();
+  f.hdr = scene_color(session->renderer(), *device);
   return f;
 }
 
@@ -82,6 +107,10 @@ TEST_CASE("The village runs all five techniques in one frame, the same image for
   }
   CHECK(lo < 40);
   CHECK(hi > 120);
+  // The 8-bit image cannot show a NaN or an infinity; the radiance the tone map reads can.
+  std::size_t bad = 0;
+  for (float v : one.hdr) bad += std::isfinite(v) ? 0 : 1;
+  CHECK(bad == 0);
   const VillageFrame three = render_village(3, 8.0);
   CHECK(three.passes == one.passes);
   CHECK(three.rgba == one.rgba);

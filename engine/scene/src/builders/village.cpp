@@ -295,9 +295,10 @@ CameraPath village_camera_path() {
   // Turn round the statue and the slime, looking at them.
   p.segments.push_back(segment(SegmentType::spline, Ease::in_out));
   p.keyframes.push_back(key(13.0, {4.5, eye, 5.0}, {1.2, 1.0, 0.8}));
-  // Stop and look up at the clouds over the roofs.
+  // Stop and look up at the clouds over the roofs, to the west where the low sun lights their
+  // sides (to the north they show only their unlit bases, barely above the dusk sky).
   p.segments.push_back(segment(SegmentType::hold, Ease::in_out));
-  p.keyframes.push_back(key(17.0, {4.5, eye, 5.0}, {-20.0, 60.0, -60.0}, 70.0));
+  p.keyframes.push_back(key(17.0, {4.5, eye, 5.0}, {-60.0, 45.0, 10.0}, 70.0));
   // Walk to the shop's door, looking at the lit window, and straight through the door's middle
   // (the keyframes' orientations, not the walking direction: the head turns into the shop).
   p.segments.push_back(segment(SegmentType::spline, Ease::in_out));

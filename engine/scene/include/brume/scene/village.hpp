@@ -17,7 +17,10 @@ inline constexpr float kVillageSquareHalf = 10.0f;
 inline constexpr float kVillageShopFrontZ = -12.0f;  // the shop's front wall; it extends to -18
 inline constexpr float kVillageShopHalfWidth = 3.5f;
 inline constexpr float kVillageShopHeight = 3.6f;
-inline constexpr float kVillageCloudBaseM = 70.0f;
+// The cloud deck's base. The fog (kt = 0.03 /m) dims what lies beyond it by e^{-0.03 d}: from the
+// square looking up 40 degrees, a base at 70 m is 110 m away (4% of the cloud's light left), at
+// 30 m 47 m away (24%), so the clouds show over the roofs (about 7 m high) at the dusk exposure.
+inline constexpr float kVillageCloudBaseM = 30.0f;
 
 // Deterministic in `seed` (tree crowns, lantern tints, the slime's blobs, the clouds).
 [[nodiscard]] SceneData build_village(std::uint64_t seed = 1);
