@@ -10,3 +10,10 @@ if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
   target_compile_options(brume-minimal-host PRIVATE -Werror)
 endif()
 target_link_libraries(brume-minimal-host PRIVATE Brume::brume)
+# With GL the host also draws its own geometry (host_forward_renderer.cpp), calling the driver
+# through libOpenGL itself, and hands Brume its colour and depth textures (--host-targets).
+if(BRUME_WITH_GL)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+  target_sources(brume-minimal-host PRIVATE host_forward_renderer.cpp host_target_frames.cpp)
+  target_link_libraries(brume-minimal-host PRIVATE OpenGL::OpenGL)
+endif()

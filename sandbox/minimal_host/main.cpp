@@ -4,6 +4,10 @@
 // or the null device) and its threads, and each frame fills Brume's FrameView from its store. It
 // checks what an embedding must give: the host-fed frame equals the registry-fed one (byte hash on
 // null, pixels within a tolerance on GL), and the fog is in the frame (it differs from fog off).
+// With --host-targets (GL) it also draws the pavilion with its own forward renderer into its own
+// textures and lets Brume composite the fog (and god rays) into them: Brume's G-buffer and lighting
+// do not run, the radiance has no NaN or Inf, the fog and god rays change the frame, and the frame
+// is compared with Brume's whole frame of the same scene (the sandbox's path).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +22,10 @@
 #include <brume/scene/pavilion.hpp>
 
 #include "host_world.hpp"
+#if BRUME_WITH_GL
+#include "host_forward_renderer.hpp"
+#include "host_target_frames.hpp"
+#endif
 
 namespace {
 
@@ -55,6 +63,17 @@ Diff diff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b
   return d;
 }
 
+// The fraction of pixels whose every RGB channel is within `tolerance` 8-bit steps.
+double within(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b, int tolerance) {
+  std::size_t pixels = a.size() / 4, ok = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    int worst = 0;
+    for (std::size_t c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int{a[4 * p + c]} - int{b[4 * p + c]}));
+    ok += worst <= tolerance ? 1 : 0;
+  }
+  return static_cast<double>(ok) / static_cast<double>(pixels);
+}
+
 bool write_ppm(const std::string& path, const std::vector<std::uint8_t>& rgba, std::uint32_t w, std::uint32_t h) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) return false;
@@ -72,7 +91,8 @@ int fail(const char* what, const Status& s) {
 
 int main(int argc, char** argv) {
   std::string device_name = "null", out;
-  bool god_rays = false;
+  bool god_rays = false, host_targets = false;
+  std::string out_host;
   std::uint32_t width = 64, height = 36;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
@@ -80,16 +100,22 @@ int main(int argc, char** argv) {
       device_name = argv[++i];
     } else if (a == "--god-rays") {
       god_rays = true;
+    } else if (a == "--host-targets") {
+      host_targets = true;
+    } else if (a == "--out-host" && i + 1 < argc) {
+      out_host = argv[++i];
     } else if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
     } else if (a == "--size" && i + 2 < argc) {
       width = static_cast<std::uint32_t>(std::stoul(argv[++i]));
       height = static_cast<std::uint32_t>(std::stoul(argv[++i]));
     } else {
-      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--god-rays] [--out frame.ppm]\n");
+      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--god-rays] [--host-targets] [--out frame.ppm] "
+                           "[--out-host frame.ppm]\n");
       return 2;
     }
   }
+  (void)host_targets;
   if (device_name != "null" && device_name != "gl") {
     std::fprintf(stderr, "minimal host: --device %s: expected null or gl\n", device_name.c_str());
     return 2;
@@ -185,6 +211,80 @@ int main(int argc, char** argv) {
   const std::vector<std::uint8_t> registry_fed = frame(registry, extracted);
   if (registry_fed.empty()) return 1;
 
+  int rc = 0;
+#if BRUME_WITH_GL
+  if (host_targets && device_name == "gl") {
+    std::string error;
+    auto forward = minimal_host::HostForwardRenderer::create(assets, width, height, error);
+    if (!forward) {
+      std::fprintf(stderr, "minimal host: its forward renderer: %s\n", error.c_str());
+      return 1;
+    }
+    auto targets = minimal_host::import_host_targets(*device, *forward);
+    if (!targets) return fail("import_host_targets", targets.error());
+    const auto host_frame = [&](const render::FrameView& v) {
+      return minimal_host::render_host_target_frame(*device, renderer, *forward, *targets, world, no_components, v);
+    };
+    auto fogged = host_frame(view);
+    if (!fogged) return fail("host-target frame", fogged.error());
+    std::string ht_passes;
+    for (std::uint32_t i : renderer.graph().execution_order()) ht_passes += std::string(renderer.graph().pass(i).name) + " ";
+    auto clear = host_frame(clear_air);
+    if (!clear) return fail("host-target frame, clear air", clear.error());
+    std::vector<std::uint8_t> ht_rays_off;
+    if (god_rays) {
+      renderer.set_module_enabled("light-volumes", false);
+      auto r = host_frame(view);
+      renderer.set_module_enabled("light-volumes", true);
+      if (!r) return fail("host-target frame, god rays off", r.error());
+      ht_rays_off = std::move(r->output);
+    }
+    std::size_t nonfinite = 0;
+    for (float x : fogged->radiance) nonfinite += std::isfinite(x) ? 0 : 1;
+    const Diff ht_fog = diff(fogged->output, clear->output);
+    const Diff vs_whole = diff(fogged->output, registry_fed);
+    const double close = within(fogged->output, registry_fed, 2);
+    std::printf("host targets: passes %s\n", ht_passes.c_str());
+    std::printf("host targets: %zu NaN/Inf values; fog vs clear air: mean %.3f of 255, max %d, %.1f%% of pixels changed\n",
+                nonfinite, ht_fog.mean, ht_fog.max, 100.0 * ht_fog.changed);
+    std::printf("host targets vs Brume's whole frame: mean %.3f of 255, max %d, %.1f%% of pixels within 2 of 255\n",
+                vs_whole.mean, vs_whole.max, 100.0 * close);
+    if (ht_passes.find("scene-gbuffer ") != std::string::npos || ht_passes.find("scene-lighting ") != std::string::npos ||
+        ht_passes.find("airlight-resolve") == std::string::npos || ht_passes.find("scene-host-composite") == std::string::npos) {
+      std::fprintf(stderr, "minimal host: host-target mode ran Brume's own surfaces or no fog\n");
+      rc = 1;
+    }
+    if (nonfinite != 0) {
+      std::fprintf(stderr, "minimal host: NaN or Inf in the composed radiance\n");
+      rc = 1;
+    }
+    if (!(ht_fog.changed > 0.25 && ht_fog.mean > 0.5)) {
+      std::fprintf(stderr, "minimal host: host targets: the fog is not in the frame\n");
+      rc = 1;
+    }
+    if (god_rays) {
+      const Diff ht_rays = diff(fogged->output, ht_rays_off);
+      std::printf("host targets: god rays on vs off: mean %.3f of 255, max %d, %.1f%% of pixels changed\n", ht_rays.mean,
+                  ht_rays.max, 100.0 * ht_rays.changed);
+      if (!(ht_rays.changed > 0.2 && ht_rays.mean > 0.2)) {
+        std::fprintf(stderr, "minimal host: host targets: the god rays are not in the frame\n");
+        rc = 1;
+      }
+    }
+    // The host's Lambert lacks Brume's shadows and specular: the frames differ on those surfaces;
+    // in the fog and the sky they agree (91% of the pixels within 2 of 255 at 160x90 on llvmpipe).
+    if (!(close > 0.8)) {
+      std::fprintf(stderr, "minimal host: host targets: fewer than 80%% of pixels within 2 of 255 of the whole frame\n");
+      rc = 1;
+    }
+    if (!out_host.empty() && !write_ppm(out_host, fogged->output, width, height)) {
+      std::fprintf(stderr, "minimal host: cannot write %s\n", out_host.c_str());
+      return 1;
+    }
+    (void)device->destroy(targets->color);
+    (void)device->destroy(targets->depth);
+  }
+#endif
   set_log_sink(previous);
   const Diff same = diff(host_fed, registry_fed);
   const Diff fog = diff(host_fed, fog_off);
@@ -204,7 +304,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "minimal host: cannot write %s\n", out.c_str());
     return 1;
   }
-  int rc = 0;
   if (passes.find("airlight-resolve") == std::string::npos) {
     std::fprintf(stderr, "minimal host: the frame has no airlight-resolve pass\n");
     rc = 1;

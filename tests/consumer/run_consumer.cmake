@@ -1,6 +1,7 @@
 # Installs Brume into a scratch prefix, then configures, builds and runs two projects that use
 # find_package(Brume): the first-contact consumer, and sandbox/minimal_host (Brume::brume), which
-# checks its host-fed frame against a registry-fed one and that its fog is in the frame.
+# checks its host-fed frame against a registry-fed one and that its fog is in the frame, and on GL
+# its own forward renderer's frame with Brume's fog and god rays composited into its textures.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BRUME_BUILD_DIR} --prefix ${WORK_DIR}/prefix
   RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -37,8 +38,11 @@ if(NOT rc EQUAL 0)
 endif()
 # On GL the host makes its own headless EGL context; without one it exits 77: skipped here, a
 # failure under CI=true, as for the GL suites (CI has llvmpipe).
-execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90 --god-rays
-  --out ${WORK_DIR}/minimal_host/frame_gl.ppm RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# --host-targets: the host also draws the pavilion with its own forward renderer into its own GL
+# textures and Brume composites the fog and god rays into them.
+execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90 --god-rays --host-targets
+  --out ${WORK_DIR}/minimal_host/frame_gl.ppm --out-host ${WORK_DIR}/minimal_host/frame_gl_host_targets.ppm
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "minimal host (gl) said: ${out}${err}")
 if(rc EQUAL 77 AND NOT "$ENV{CI}" STREQUAL "true")
   message(STATUS "minimal host on GL skipped: no GL context")
