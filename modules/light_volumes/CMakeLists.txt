@@ -17,6 +17,7 @@ brume_add_shaders(brume_light_volumes_passes NAMESPACE brume::light_volumes::sha
   HEADER brume/light_volumes/light_volumes_shaders.hpp
   FILES shaders/light_volume_block.glsl shaders/light_volume.vert shaders/light_volume.frag
     shaders/light_volumes_compose.frag shaders/light_volume_march.frag
+    shaders/light_volume_wireframe.frag
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/modules/airlight/shaders)
 
 # The ray march's sample count that matches the light volumes' error on the cathedral (GL, headless):

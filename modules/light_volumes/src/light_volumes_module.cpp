@@ -2,6 +2,7 @@
 #include "brume/light_volumes/light_volumes_module.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <map>
 #include <tuple>
@@ -39,6 +40,24 @@ constexpr std::string_view kEnabled = "light-volumes.enabled";
 constexpr std::string_view kMeshStep = "light-volumes.mesh_step";
 constexpr std::string_view kMethod = "light-volumes.method";
 constexpr std::string_view kMarchSamples = "light-volumes.march_samples";
+constexpr std::string_view kDebug = "light-volumes.debug";
+const std::vector<std::string> kDebugNames = {"none", "wireframe"};
+// light-volumes.method.<type><i>: "default" (slot kMethodDefault), then kMethodNames' order.
+const std::vector<std::string> kOverrideNames = {"default", "light_volumes", "raymarch", "analytic"};
+constexpr const char* kOverrideTypes[] = {"point", "spot", "directional"};
+
+std::string override_name(int type, int i) { return fmt::format("{}.{}{}", kMethod, kOverrideTypes[type], i); }
+
+// The override slot a parameter name refers to, or nullptr.
+template <class Desc>
+auto* override_slot(Desc& d, std::string_view name) {
+  for (int type = 0; type < 3; ++type) {
+    auto& slots = type == 0 ? d.point_method : type == 1 ? d.spot_method : d.directional_method;
+    for (int i = 0; i < kMethodOverrides; ++i)
+      if (name == override_name(type, i)) return &slots[static_cast<std::size_t>(i)];
+  }
+  return static_cast<decltype(&d.point_method[0])>(nullptr);
+}
 const std::vector<std::string> kMethodNames = {"light_volumes", "raymarch", "analytic"};
 
 // The farthest the ray from `eye` can go and still be inside the face's frustum: the frustum is
@@ -66,6 +85,15 @@ bool face_needs_flip(const glm::mat4& view_proj, bool orthographic, glm::vec3 li
   return m.triangles.front()[1] != 1;
 }
 
+// The method light `light` of shadow type `type` (BRUME_SHADOW_*) gets: its override, else the frame's.
+LightVolumesMethod method_of(const LightVolumesModuleDesc& d, int type, std::size_t light) {
+  const std::array<int, kMethodOverrides>& slots = type == BRUME_SHADOW_POINT  ? d.point_method
+                                                   : type == BRUME_SHADOW_SPOT ? d.spot_method
+                                                                               : d.directional_method;
+  if (light < slots.size() && slots[light] != kMethodDefault) return static_cast<LightVolumesMethod>(slots[light]);
+  return d.method;
+}
+
 struct DrawData {
   render::SceneGBuffer gbuffer;
   graph::TextureHandle h_exact, shadow_depth, color;
@@ -90,6 +118,8 @@ struct LightVolumesModule::Gpu {
   rhi::PipelineHandle volume_pipeline;
   render::FullscreenPipeline compose;
   render::FullscreenPipeline march;
+  rhi::ShaderHandle wire_shader;
+  rhi::PipelineHandle wire_pipeline;
   rhi::TextureHandle h_exact;
   std::optional<double> table_g;
   std::shared_ptr<LightVolumeKernelTable> cpu_table = std::make_shared<LightVolumeKernelTable>();
@@ -115,6 +145,8 @@ struct LightVolumesModule::Gpu {
     (void)device->destroy(volume_shader);
     render::destroy_fullscreen_pipeline(*device, compose);
     render::destroy_fullscreen_pipeline(*device, march);
+    (void)device->destroy(wire_pipeline);
+    (void)device->destroy(wire_shader);
     (void)device->destroy(h_exact);
   }
 };
@@ -148,6 +180,8 @@ Status LightVolumesModule::init(render::ModuleContext& ctx) {
   rhi::GraphicsPipelineDesc pd{.name = "light-volumes-accumulate", .shader = *shader};
   pd.raster.cull = rhi::CullMode::none;  // front faces subtract, back faces add
   pd.depth.clamp = true;
+  pd.depth.test = desc_.depth_test;  // read-only: faces behind the scene surface are culled
+  pd.depth.compare = rhi::CompareOp::less_equal;  // clamped faces at window depth 1 stay over the sky
   pd.blend[0] = rhi::BlendMode::additive;
   auto pipeline = ctx.device.create_graphics_pipeline(pd);
   BRUME_TRY(pipeline);
@@ -162,6 +196,23 @@ Status LightVolumesModule::init(render::ModuleContext& ctx) {
       light_volume_march_kernel(), rhi::BlendMode::additive);
   BRUME_TRY(march);
   gpu_->march = *march;
+  // The debug wireframe: the same vertices as lines, no CPU twin (the null rasteriser draws no lines).
+  if (ctx.device.capabilities().polygon_mode_line) {
+    auto wire_shader = ctx.device.create_shader(
+        {.name = "light-volumes-wireframe",
+         .vertex = {shaders::light_volume_vert, shaders::light_volume_vert_files},
+         .fragment = {shaders::light_volume_wireframe_frag, shaders::light_volume_wireframe_frag_files}});
+    BRUME_TRY(wire_shader);
+    gpu_->wire_shader = *wire_shader;
+    rhi::GraphicsPipelineDesc wd{.name = "light-volumes-wireframe", .shader = *wire_shader};
+    wd.raster.cull = rhi::CullMode::none;
+    wd.raster.polygon = rhi::PolygonMode::line;
+    wd.depth.clamp = true;
+    wd.blend[0] = rhi::BlendMode::replace;
+    auto wire = ctx.device.create_graphics_pipeline(wd);
+    BRUME_TRY(wire);
+    gpu_->wire_pipeline = *wire;
+  }
   return {};
 }
 
@@ -200,12 +251,21 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   bool unshadowed_spot = false;
   for (const scene::LightShadow& s : view.spot_lights.shadow) unshadowed_spot = unshadowed_spot || !s.enabled;
   if (!shadowed && !unshadowed_spot) return {};
-  const LightVolumesMethod method = desc_.method;
-  const bool analytic = method == LightVolumesMethod::analytic, march = method == LightVolumesMethod::raymarch;
+  constexpr LightVolumesMethod analytic = LightVolumesMethod::analytic;
+  // Where any shadowed light is not analytic the module takes every shadowed point light from the
+  // airlight (the exclusion is for all of them), drawing the analytic ones unshadowed itself; where
+  // all are analytic the airlight keeps them (unshadowed).
+  bool takes_points = false, any_march = false, any_volumes = false;
+  const std::vector<render::ShadowRecord> no_records;
+  for (const render::ShadowRecord& rec : maps != nullptr ? maps->records_host : no_records) {
+    const LightVolumesMethod lm = method_of(desc_, rec.info.y, static_cast<std::size_t>(rec.info.x));
+    takes_points = takes_points || lm != analytic;
+    any_march = any_march || lm == LightVolumesMethod::raymarch;
+    any_volumes = any_volumes || lm == LightVolumesMethod::light_volumes;
+  }
   if (stage == render::Stage::surfaces) {
-    // Published before the media stage, where airlight-resolve reads it; under `analytic` the
-    // airlight keeps the shadowed point lights (unshadowed).
-    return shadowed && !analytic ? graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{}) : Status{};
+    // Published before the media stage, where airlight-resolve reads it.
+    return takes_points ? graph.blackboard().add(airlight::AirlightShadowedLightsExcluded{}) : Status{};
   }
   if (stage != render::Stage::media) return {};
   BRUME_TRY(ensure_table(ctx, static_cast<double>(m.g)));
@@ -214,11 +274,14 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   const bool grey = kt.x == kt.y && kt.y == kt.z && alb.x == alb.y && alb.y == alb.z;
   std::vector<LightVolumeDrawBlock> blocks;
   std::vector<rhi::BufferHandle> block_indices;  // per block: its index buffer, or none (a 3-vertex full-screen draw)
+  std::vector<LightVolumeDrawBlock> wire_blocks;  // light-volumes.debug = wireframe: every face's mesh
+  std::vector<rhi::BufferHandle> wire_indices;
+  std::vector<char> block_marched;  // per block: drawn by the ray march's pipeline
   const glm::mat4& cam_view = view.camera.view;
   const glm::vec3 forward = glm::normalize(glm::vec3(-cam_view[0][2], -cam_view[1][2], -cam_view[2][2]));
   // Spot lights without a shadow map: one full-screen draw each, the ray's interval in the cone.
   for (std::size_t li = 0; li < view.spot_lights.size(); ++li) {
-    if (view.spot_lights.shadow[li].enabled && !analytic) continue;
+    if (view.spot_lights.shadow[li].enabled && method_of(desc_, BRUME_SHADOW_SPOT, li) != analytic) continue;
     LightVolumeDrawBlock blk;
     blk.kt = glm::vec4(kt, m.g);
     blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
@@ -229,11 +292,30 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
     blk.tile = glm::ivec4(0, 0, 0, 3);
     blocks.push_back(blk);
     block_indices.emplace_back();
+    block_marched.push_back(0);
   }
-  const std::vector<render::ShadowRecord> no_records;
-  for (const render::ShadowRecord& rec : maps != nullptr && !analytic ? maps->records_host : no_records) {
+  // Analytic shadowed point lights the airlight no longer draws: F over the whole ray to the scene
+  // depth, a full-screen draw with no face and no cone (cone.w < -1).
+  for (const render::ShadowRecord& rec : takes_points ? maps->records_host : no_records) {
+    const auto li = static_cast<std::size_t>(rec.info.x);
+    if (rec.info.y != BRUME_SHADOW_POINT || method_of(desc_, BRUME_SHADOW_POINT, li) != analytic) continue;
+    LightVolumeDrawBlock blk;
+    blk.kt = glm::vec4(kt, m.g);
+    blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
+    blk.light = glm::vec4(view.point_lights.position_m[li], 0.0f);
+    blk.intensity = glm::vec4(view.point_lights.intensity_w_per_sr[li], 0.0f);
+    blk.grid = glm::ivec4(0);
+    blk.tile = glm::ivec4(0, 0, 0, 3);
+    blocks.push_back(blk);
+    block_indices.emplace_back();
+    block_marched.push_back(0);
+  }
+  for (const render::ShadowRecord& rec : maps != nullptr ? maps->records_host : no_records) {
     const int type = rec.info.y, light = rec.info.x;
     const auto li = static_cast<std::size_t>(light);
+    const LightVolumesMethod lm = method_of(desc_, type, li);
+    if (lm == analytic) continue;  // spot: its cone draw above; point: the airlight or above; directional: none
+    const bool march = lm == LightVolumesMethod::raymarch;
     LightVolumeDrawBlock blk;
     blk.kt = glm::vec4(kt, m.g);
     blk.albedo = glm::vec4(alb, grey ? 1.0f : 0.0f);
@@ -286,12 +368,32 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
                             static_cast<int>(tile.layer), march ? 3 : light_volume_vertex_count(nodes, ortho));
       blocks.push_back(blk);
       block_indices.emplace_back();
+      block_marched.push_back(march ? 1 : 0);
       if (!march && desc_.indexed_draw) {
         auto ib = gpu_->index_buffer(nodes, ortho, blk.intensity.w > 0.5f);
         BRUME_TRY(ib);
         block_indices.back() = *ib;
       }
+      if (desc_.debug == LightVolumesDebug::wireframe) {
+        LightVolumeDrawBlock wire = blk;
+        wire.tile.w = light_volume_vertex_count(nodes, ortho);
+        wire.march.z = 0.0f;  // drawn indexed, whatever indexed_draw says
+        auto ib = gpu_->index_buffer(nodes, ortho, blk.intensity.w > 0.5f);
+        BRUME_TRY(ib);
+        wire_blocks.push_back(wire);
+        wire_indices.push_back(*ib);
+      }
       if (march) continue;  // the march needs no eye term: it samples the ray from the eye
+      if (desc_.depth_test) {
+        // The face's crossings the depth test culls, G(d) where the point past the surface is inside.
+        LightVolumeDrawBlock term = blk;
+        term.grid.z = 0;
+        term.tile.w = 3;
+        term.march.w = 1.0f;
+        blocks.push_back(term);
+        block_indices.emplace_back();
+        block_marched.push_back(0);
+      }
       // The eye term of a face whose clamp may start beyond the eye, where the eye lies over its
       // texel square (which of its depths holds it, the shader's lv_eye_inside reads).
       const bool clamps = blk.cone.w >= -1.0f || (ortho && f > 0);
@@ -303,13 +405,19 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         term.tile.w = 3;
         blocks.push_back(term);
         block_indices.emplace_back();
+        block_marched.push_back(0);
       }
     }
   }
   if (blocks.empty()) return {};
-  const char* pass_name = march      ? "light-volumes-raymarch"
-                          : analytic ? "light-volumes-unshadowed"
-                                     : "light-volumes-accumulate";
+  // Named for what its faces are: light volumes wherever any face is one, else the march, else
+  // (unshadowed draws only) the frame's method.
+  const LightVolumesMethod named = any_volumes ? LightVolumesMethod::light_volumes
+                                   : any_march ? LightVolumesMethod::raymarch
+                                               : desc_.method;
+  const char* pass_name = named == LightVolumesMethod::raymarch ? "light-volumes-raymarch"
+                          : named == analytic                   ? "light-volumes-unshadowed"
+                                                                : "light-volumes-accumulate";
 
   const render::SceneGBuffer* gb = graph.blackboard().find<render::SceneGBuffer>();
   const render::SceneColor* scene_color = graph.blackboard().find<render::SceneColor>();
@@ -323,11 +431,13 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
   // The march's pipeline draws the shadow faces; an unshadowed spot light's cone interval (grid.x
   // = 0, exact without a march) stays on the light-volume pipeline, drawn first.
   const rhi::PipelineHandle volume_pipeline = gpu_->volume_pipeline;
-  const rhi::PipelineHandle face_pipeline = march ? gpu_->march.pipeline : gpu_->volume_pipeline;
+  const rhi::PipelineHandle march_pipeline = gpu_->march.pipeline;
+  const rhi::PipelineHandle wire_pipeline = gpu_->wire_pipeline;
   const render::CameraBlock camera = ctx.camera;
   const rhi::SamplerHandle nearest = ctx.nearest_clamp, linear = ctx.linear_clamp;
   const render::FramebufferCache* framebuffers = &ctx.framebuffers;
   const graph::TextureDesc hd = *h_desc;
+  const bool depth_tested = desc_.depth_test && any_volumes;
 
   const auto& acc = graph.add_pass<DrawData>(
       pass_name,
@@ -340,9 +450,16 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         out.height = view.camera.height;
         out.format = graph::TextureFormat::kRGBA32F;
         d.color = b.write(b.create_texture("light-volumes-inscatter", out), graph::TextureUsage::color_target);
-        d.framebuffer = ctx.framebuffers.request({d.color});
+        if (depth_tested) {
+          // The scene depth as a read-only depth attachment, besides the G-buffer's sampled read.
+          const graph::TextureHandle depth = b.read(gb->depth, graph::TextureUsage::depth_target);
+          d.framebuffer = ctx.framebuffers.request({d.color}, depth);
+        } else {
+          d.framebuffer = ctx.framebuffers.request({d.color});
+        }
       },
-      [volume_pipeline, face_pipeline, camera, nearest, linear, framebuffers, blocks, block_indices](
+      [volume_pipeline, march_pipeline, wire_pipeline, camera, nearest, linear, framebuffers, blocks, block_indices,
+       block_marched, wire_blocks, wire_indices](
           const DrawData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
         rhi::RenderPassDesc rp;
@@ -353,7 +470,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         rhi::BufferHandle bound_indices;
         for (std::size_t k = 0; k < blocks.size(); ++k) {
           const LightVolumeDrawBlock& blk = blocks[k];
-          const rhi::PipelineHandle want = blk.grid.x == 0 ? volume_pipeline : face_pipeline;
+          const rhi::PipelineHandle want = block_marched[k] != 0 ? march_pipeline : volume_pipeline;
           if (!(want == bound)) {
             bound = want;
             cl.bind_pipeline(want);
@@ -372,6 +489,17 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
             cl.draw_indexed(static_cast<std::uint32_t>(blk.tile.w));
           } else {
             cl.draw(static_cast<std::uint32_t>(blk.tile.w));
+          }
+        }
+        // The debug edges over the in-scatter, after it: each line replaces what lies under it.
+        if (!wire_blocks.empty() && wire_pipeline.valid()) {
+          cl.bind_pipeline(wire_pipeline);
+          cl.push_uniforms(BRUME_UBO_CAMERA, camera);
+          cl.bind_texture(BRUME_TEX_MODULE_FIRST + 1, render::texture_of(res.texture(d.shadow_depth)), nearest);
+          for (std::size_t k = 0; k < wire_blocks.size(); ++k) {
+            cl.push_uniforms(BRUME_UBO_PASS, wire_blocks[k]);
+            cl.bind_index_buffer(wire_indices[k], rhi::IndexType::uint32);
+            cl.draw_indexed(static_cast<std::uint32_t>(wire_blocks[k].tile.w));
           }
         }
         cl.end_render_pass();
@@ -399,7 +527,7 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
 
 std::vector<render::ParameterInfo> LightVolumesModule::parameter_infos() const {
   using Kind = render::ParameterInfo::Kind;
-  return {
+  std::vector<render::ParameterInfo> infos = {
       {std::string(kEnabled), Kind::boolean, 0, 0, {}, "in-scatter of shadowed lights through their light volumes"},
       {std::string(kMeshStep), Kind::integer, kMinMeshStep, kMaxMeshStep, {},
        "shadow-map texels per cell of the light-volume mesh (1: one vertex per texel; 0: auto, at most 128 cells per side)"},
@@ -407,7 +535,14 @@ std::vector<render::ParameterInfo> LightVolumesModule::parameter_infos() const {
        "shadowed lights' in-scatter: light volumes, a ray march of the shadow maps, or analytic without shadows"},
       {std::string(kMarchSamples), Kind::integer, kMinMarchSamples, kMaxMarchSamples, {},
        "ray march: midpoint samples per shadow face along each pixel's ray (not jittered)"},
+      {std::string(kDebug), Kind::choice, 0, 0, kDebugNames,
+       "debug view: wireframe draws every face's light-volume mesh as lines over the frame (GL only)"},
   };
+  for (int type = 0; type < 3; ++type)
+    for (int i = 0; i < kMethodOverrides; ++i)
+      infos.push_back({override_name(type, i), Kind::choice, 0, 0, kOverrideNames,
+                       fmt::format("method of the {} light {} of the frame (default: light-volumes.method)", kOverrideTypes[type], i)});
+  return infos;
 }
 
 std::string LightVolumesModule::parameter_value(std::string_view name) const {
@@ -415,6 +550,8 @@ std::string LightVolumesModule::parameter_value(std::string_view name) const {
   if (name == kMeshStep) return std::to_string(desc_.mesh_step);
   if (name == kMethod) return kMethodNames[static_cast<std::size_t>(desc_.method)];
   if (name == kMarchSamples) return std::to_string(desc_.march_samples);
+  if (name == kDebug) return kDebugNames[static_cast<std::size_t>(desc_.debug)];
+  if (const int* slot = override_slot(desc_, name)) return kOverrideNames[static_cast<std::size_t>(*slot + 1)];
   return {};
 }
 
@@ -422,12 +559,21 @@ Status LightVolumesModule::set_parameter(std::string_view name, std::string_view
   const auto infos = parameter_infos();
   const render::ParameterInfo* info = render::find_parameter(infos, name);
   if (info == nullptr)
-    return make_error(LightVolumesErrc::unknown_parameter, "{}: no such light-volumes parameter (known: {}, {}, {}, {})",
-                      name, kEnabled, kMeshStep, kMethod, kMarchSamples);
+    return make_error(LightVolumesErrc::unknown_parameter, "{}: no such light-volumes parameter (known: {}, {}, {}, {}, {}, "
+                      "{}.point0..3 / spot0..3 / directional0..3)",
+                      name, kEnabled, kMeshStep, kMethod, kMarchSamples, kDebug, kMethod);
   if (name == kEnabled) {
     auto on = render::parse_boolean_parameter(*info, value);
     BRUME_TRY(on);
     desc_.enabled = *on;
+  } else if (int* slot = override_slot(desc_, name)) {
+    auto m = render::parse_choice_parameter(*info, value);
+    BRUME_TRY(m);
+    *slot = *m - 1;  // "default" is kMethodDefault
+  } else if (name == kDebug) {
+    auto m = render::parse_choice_parameter(*info, value);
+    BRUME_TRY(m);
+    desc_.debug = static_cast<LightVolumesDebug>(*m);
   } else if (name == kMethod) {
     auto m = render::parse_choice_parameter(*info, value);
     BRUME_TRY(m);

@@ -24,6 +24,7 @@
 // shadowed point light left to airlight-resolve's unshadowed La, directional lights not drawn.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "brume/render/module_parameters.hpp"
@@ -43,10 +44,23 @@ inline constexpr int kMinMarchSamples = 1;
 inline constexpr int kMaxMarchSamples = 4096;
 
 enum class LightVolumesMethod { light_volumes = 0, raymarch = 1, analytic = 2 };
+// Per-light overrides of the method: the first kMethodOverrides lights of each type, by their index
+// in the FrameView's point / spot / directional list (extraction order).
+inline constexpr int kMethodOverrides = 4;
+inline constexpr int kMethodDefault = -1;  // an override slot that keeps LightVolumesModuleDesc::method
+// wireframe: each face's light-volume mesh drawn over the frame as lines (GL; the null device draws no lines).
+enum class LightVolumesDebug { none = 0, wireframe = 1 };
 
 struct LightVolumesModuleDesc {
   bool enabled = true;
   LightVolumesMethod method = LightVolumesMethod::light_volumes;
+  // kMethodDefault or a LightVolumesMethod, per light: one light analytic, another light volumes,
+  // another ray marched in the same frame. A shadowed point light that is analytic while another
+  // light is not is drawn here unshadowed (F over the ray to the scene depth), since
+  // airlight-resolve then leaves every shadowed point light to this module.
+  std::array<int, kMethodOverrides> point_method{kMethodDefault, kMethodDefault, kMethodDefault, kMethodDefault};
+  std::array<int, kMethodOverrides> spot_method{kMethodDefault, kMethodDefault, kMethodDefault, kMethodDefault};
+  std::array<int, kMethodOverrides> directional_method{kMethodDefault, kMethodDefault, kMethodDefault, kMethodDefault};
   int march_samples = 64;  // raymarch: midpoint samples per shadow face, kMinMarchSamples .. kMaxMarchSamples
   // Texels per grid cell of the light-volume mesh, kMinMeshStep .. kMaxMeshStep; 0 = auto (one
   // vertex per texel up to 129^2 texels, coarser above: a 1024^2 face at step 8, 16x fewer
@@ -57,6 +71,11 @@ struct LightVolumesModuleDesc {
   // Draw each face's mesh through its index buffer (each node shaded once); false: one vertex per
   // triangle corner, the same triangles (a benchmark's baseline).
   bool indexed_draw = true;
+  // Depth-test the faces against the scene depth and add each face's culled crossings as one
+  // full-screen term (kDepthTestPush in light_volume_draw.hpp); false: every face fragment shaded,
+  // the benchmark's baseline.
+  bool depth_test = true;
+  LightVolumesDebug debug = LightVolumesDebug::none;
   int h_size_a = 512;   // the exact-HG H table (BRUME_AIRLIGHT_H_SIZE_A / _B: airlight's own sizes)
   int h_size_b = 1024;
 };
@@ -74,6 +93,9 @@ struct LightVolumesInscatter {
 //   light-volumes.mesh_step  integer in [0, 16] (0 = auto)
 //   light-volumes.method     one of light_volumes|raymarch|analytic
 //   light-volumes.march_samples  integer in [1, 4096]
+//   light-volumes.debug      one of none|wireframe
+//   light-volumes.method.point0 .. point3, spot0 .. spot3, directional0 .. directional3:
+//                            one of default|light_volumes|raymarch|analytic (per-light override)
 class LightVolumesModule final : public render::RenderModule, public render::ParameterSet {
  public:
   explicit LightVolumesModule(const LightVolumesModuleDesc& desc = {});
