@@ -2,7 +2,8 @@
 // cloudscape's 100 x 80 x 60 cloud, from the camera path's first keyframe on the ground, at
 // 480x360 and 1280x720. The baseline in the same process is the same frame with the clouds module
 // switched off (`clouds/gl/no-clouds/...`: G-buffer, shadows, lighting, tone map), so the ratio of
-// the frame times says what the cloud adds.
+// the frame times says what the cloud adds; `clouds/gl/gather/480x360/no-low-density` is the same
+// frame without the low-density segments (clouds.low_density off), what the segments add.
 //
 // The bake (one, before the first benchmark: ~10-30 s on 2 cores) is not timed here: it runs when
 // the cloud or the sun change (tests/bench/clouds_bench.cpp times it). Each iteration renders one
@@ -52,7 +53,7 @@ struct CloudWorld {
     std::uint64_t frame = 0;
     double steps_empty = 0.0, steps_cloud = 0.0;  // per pixel
   };
-  std::unique_ptr<View> views[2];
+  std::unique_ptr<View> views[3];
 
   static CloudWorld* get() {
     static CloudWorld* w = [] {
@@ -79,8 +80,9 @@ struct CloudWorld {
     jobs = std::make_unique<jobs::JobSystem>(jobs::JobSystemDesc{.worker_threads = 1});
     scene = scene::build_cloudscape(1);
     if (auto s = gpu.upload(*device, scene); !s) error = s.error().message;
-    const std::uint32_t sizes[2][2] = {{480, 360}, {1280, 720}};
-    for (int i = 0; i < 2; ++i) {
+    // The third view is the first without the low-density segments (its own module and bake).
+    const std::uint32_t sizes[3][2] = {{480, 360}, {1280, 720}, {480, 360}};
+    for (int i = 0; i < 3; ++i) {
       auto v = std::make_unique<View>();
       v->w = sizes[i][0];
       v->h = sizes[i][1];
@@ -97,6 +99,7 @@ struct CloudWorld {
       }
       v->renderer = std::move(r).value();
       clouds::CloudsModuleDesc desc;
+      desc.low_density = i != 2;
       const scene::SceneData* sd = &scene;
       desc.density_grids = [sd](std::int32_t g) -> const scene::DensityGrid* {
         return g >= 0 && static_cast<std::size_t>(g) < sd->grids.size() ? &sd->grids[static_cast<std::size_t>(g)] : nullptr;
@@ -186,6 +189,8 @@ void run(benchmark::State& state, int view, bool clouds_on) {
 
 BENCHMARK_CAPTURE(run, gather_480x360, 0, true)->Name("clouds/gl/gather/480x360")->Unit(benchmark::kMillisecond)
     ->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(run, gather_480x360_dense_only, 2, true)->Name("clouds/gl/gather/480x360/no-low-density")
+    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK_CAPTURE(run, none_480x360, 0, false)->Name("clouds/gl/no-clouds/480x360")->Unit(benchmark::kMillisecond)
     ->Iterations(3)->UseRealTime();
 BENCHMARK_CAPTURE(run, gather_1280x720, 1, true)->Name("clouds/gl/gather/1280x720")->Unit(benchmark::kMillisecond)

@@ -2,13 +2,16 @@
 // the march in double through gather_ray, composed over SceneColor.
 #include "clouds_gather_kernel.hpp"
 
+#include <array>
 #include <cmath>
+#include <span>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include "brume/base/assert.hpp"
+#include "brume/clouds/cloud_cube_field.hpp"
 #include "brume/render/shader_bindings.h"
 #include "brume/render/uniform_blocks.hpp"
 #include "brume/rhi/cpu_sampling.hpp"
@@ -32,6 +35,9 @@ GatherSettings gather_settings_of(const CloudsPassBlock& b) {
   s.diffusion_first_moment = false;
   s.sky_background = false;
   s.substeps = static_cast<std::uint32_t>(b.size_substeps.w);
+  s.low_density = b.low_density.x > 0.5f;
+  s.low_density_below = static_cast<double>(b.low_density.y);
+  s.low_density_blend = static_cast<double>(b.low_density.z);
   return s;
 }
 
@@ -50,7 +56,17 @@ rhi::CpuFragmentKernel clouds_gather_kernel(std::shared_ptr<const CloudsKernelDa
       t_max = glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye);
     }
     const GatherFields fields = data->bake->fields();
-    const RayGather r = gather_ray(fields, glm::dvec3(eye), glm::dvec3(dir), t_max, gather_settings_of(block));
+    const GatherSettings settings = gather_settings_of(block);
+    std::array<SegmentSource, kMaxFrameSegments> sources{};
+    std::size_t count = 0;
+    if (settings.low_density) {
+      for (const LowDensitySegment& seg : low_density_segments(*fields.medium, glm::dvec3(eye), glm::dvec3(dir), t_max, settings)) {
+        if (count == kMaxFrameSegments) break;
+        sources[count++] = field_segment_source(data->bake->cube_field, fields, seg, glm::dvec3(dir));
+      }
+    }
+    const RayGather r = gather_ray(fields, glm::dvec3(eye), glm::dvec3(dir), t_max, settings,
+                                   std::span<const SegmentSource>(sources.data(), count));
     const rhi::Float4 scene = rhi::sample(b, BRUME_TEX_SCENE_COLOR, u, v);
     for (std::size_t c = 0; c < 3; ++c) {
       const double fog = r.radiance[c] > 0.0 ? std::exp(-static_cast<double>(block.fog_kt[static_cast<int>(c)]) * r.entry_t) : 0.0;

@@ -24,8 +24,11 @@ struct CloudsPassBlock {
   glm::vec4 sun_irradiance;  // rgb: W/m^2 facing the sun (the baked channels'); w: 0
   glm::vec4 terms;           // x: 1 = single scattering, y: 1 = diffusion; zw: 0
   glm::vec4 fog_kt;          // rgb: the medium's extinction between the eye and the cloud (1/m); w: 0
+  glm::vec4 low_density;     // x: 1 = the low-density segments, y: thin below, z: blend band, w: smallest voxel edge (m)
+  glm::ivec4 field_size;     // xyz: probes of the cube field; w: its SH band limit L
+  glm::vec4 field_spacing;   // xyz: probe spacing (m); w: 0
 };
-static_assert(sizeof(CloudsPassBlock) == 112, "CloudsPassBlock must match std140 in clouds_pass_inputs.glsl");
+static_assert(sizeof(CloudsPassBlock) == 160, "CloudsPassBlock must match std140 in clouds_pass_inputs.glsl");
 
 // The bake behind the textures, shared with the kernel; the module replaces it between frames.
 struct CloudsKernelData {
@@ -35,7 +38,8 @@ struct CloudsKernelData {
 // clouds-gather: T_cloud SceneColor + e^{-fog_kt s_entry} L_cloud (alpha 1).
 [[nodiscard]] rhi::CpuFragmentKernel clouds_gather_kernel(std::shared_ptr<const CloudsKernelData> data);
 
-// The settings the block encodes (substeps, the terms; the J term is never used in the frame).
+// The settings the block encodes (substeps, the terms, the low-density band; the J term is never
+// used in the frame).
 [[nodiscard]] GatherSettings gather_settings_of(const CloudsPassBlock& b);
 
 }  // namespace brume::clouds

@@ -1,6 +1,8 @@
 // clouds-gather on GL: the GLSL voxel walk against the null device's CPU twin (gather_ray in
 // double) over the whole frame, 160 x 90, for a soft cloud under sun and sky, a thin one, an
-// opaque one in front of an emissive wall, and a wall in front of the cloud.
+// opaque one in front of an emissive wall, and a wall in front of the cloud; with the module's
+// defaults, so the low-density segments are on (clouds_low_density_gl_test.cpp checks that they
+// matter).
 #include <algorithm>
 #include <cmath>
 

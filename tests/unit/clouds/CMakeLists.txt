@@ -4,12 +4,12 @@ brume_add_test_suite(brume_clouds_tests
     cloud_diffusion_test.cpp problem_json_test.cpp
     direction_bins_test.cpp incident_radiance_test.cpp cloud_bake_test.cpp cloud_gather_test.cpp
     cloud_path_tracer_test.cpp scene_inputs_test.cpp henyey_greenstein_test.cpp low_density_test.cpp viewing_cube_test.cpp clear_air_test.cpp
-    low_density_gather_test.cpp
+    low_density_gather_test.cpp cube_field_test.cpp
   DEPS brume_clouds brume_clouds_reference brume_jobs)
 
 # CloudsModule on the null device: the clouds-gather pass through the Renderer (thin and opaque
 # limits, composition by depth, the bake on the job system, determinism).
 if(TARGET brume_clouds_passes)
-  brume_add_test_suite(brume_clouds_module_tests SOURCES clouds_module_test.cpp
+  brume_add_test_suite(brume_clouds_module_tests SOURCES clouds_module_test.cpp clouds_low_density_frame_test.cpp
     DEPS brume_clouds_passes brume_render brume_rhi_null brume_scene brume_scene_ecs brume_jobs)
 endif()

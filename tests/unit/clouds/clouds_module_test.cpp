@@ -94,6 +94,7 @@ TEST_CASE("An optically thin cloud sends the single-scattering closed form a p(t
       spec.g = k.g;
       spec.sun_travel = k.sun;
       clouds::CloudsModuleDesc desc;
+      desc.low_density = false;  // the closed form is single scattering only
       desc.substeps = static_cast<std::uint32_t>(k.substeps);
       CloudFrame frame(*device, jobs, spec, true, desc);
       frame.registry().get<scene::Transform>(frame.instance().camera).translation_m = k.eye;
@@ -301,7 +302,10 @@ TEST_CASE("The cloud's radiance is the sum of its single-scattering and diffusio
   auto device = rhi::create_null_device({.jobs = &jobs});
   CloudFrameSpec spec;
   spec.sky = true;
-  CloudFrame frame(*device, jobs, spec);
+  // The low-density segments replace both terms in thin voxels: the sum holds without them.
+  clouds::CloudsModuleDesc desc;
+  desc.low_density = false;
+  CloudFrame frame(*device, jobs, spec, true, desc);
   const std::vector<float> full = frame.render_baked();
   REQUIRE(frame.module().set_parameter("clouds.view", "single-scattering").ok());
   const std::vector<float> ss = frame.render(2);

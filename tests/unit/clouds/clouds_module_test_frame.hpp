@@ -46,6 +46,7 @@ struct CloudFrameSpec {
   glm::vec3 sun_irradiance{1.0f, 0.8f, 0.6f};
   glm::dvec3 sun_travel{0.3, -0.8, -0.52};  // normalised in the scene
   bool sky = true;
+  glm::vec3 sky_zenith{0.05f, 0.1f, 0.3f}, sky_horizon{0.2f, 0.22f, 0.25f};
   bool cloud = true;
   bool back_wall = false;
   float back_wall_emission = 0.0f;
@@ -114,7 +115,7 @@ inline scene::SceneData cloud_test_scene(const CloudFrameSpec& c) {
   camera.name = "camera";
   camera.camera = 0;
   s.nodes.push_back(camera);
-  if (c.sky) s.sky = scene::Sky{{0.05f, 0.1f, 0.3f}, {0.2f, 0.22f, 0.25f}};
+  if (c.sky) s.sky = scene::Sky{c.sky_zenith, c.sky_horizon};
   if (c.fog_extinction != glm::vec3(0.0f)) {
     scene::ParticipatingMedium fog;
     fog.extinction_per_m = c.fog_extinction;
