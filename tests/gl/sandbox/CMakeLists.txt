@@ -12,7 +12,7 @@ if(TARGET brume-sandbox)
     # included) is read back so the check below can tell it is not blank.
     add_test(NAME sandbox/window_xvfb_60_frames
       COMMAND ${XVFB_RUN} -a -s "-screen 0 800x600x24" $<TARGET_FILE:brume-sandbox>
-              --frames 60 --size 320x180 --out ${CMAKE_CURRENT_BINARY_DIR}/work/window)
+              --scene pavilion --frames 60 --size 320x180 --out ${CMAKE_CURRENT_BINARY_DIR}/work/window)
     set_tests_properties(sandbox/window_xvfb_60_frames PROPERTIES LABELS "gl;slow" TIMEOUT 300)
   endif()
 endif()

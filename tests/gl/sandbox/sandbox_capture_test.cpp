@@ -52,7 +52,7 @@ int run(const std::string& args) {
 TEST_CASE("Headless capture of the pavilion writes non-blank frames, a per-pass report and a plot", "[gl]") {
   const fs::path out = fs::path(BRUME_TEST_WORK_DIR) / "capture";
   fs::remove_all(out);
-  REQUIRE(run("--headless --frames 4 --size 160x90 --out " + out.string()) == 0);
+  REQUIRE(run("--scene pavilion --headless --frames 4 --size 160x90 --out " + out.string()) == 0);
 
   for (int i = 0; i < 4; ++i) {
     const auto s = stats_of(out / ("frame_000" + std::to_string(i) + ".png"));

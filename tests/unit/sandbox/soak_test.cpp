@@ -44,6 +44,7 @@ TEST_CASE("10,000 null-device frames along the camera path leave memory flat", "
   const fs::path out = fs::path(BRUME_TEST_WORK_DIR) / "soak";
   fs::remove_all(out);
   sandbox::CliOptions o;
+  o.scene = "pavilion";
   o.backend = sandbox::BackendKind::null;
   o.width = 32;
   o.height = 18;
