@@ -14,6 +14,7 @@
 
 #include <brume/brume.hpp>
 
+#include "brume/scene/camera_path.hpp"
 #include "brume/scene/cathedral.hpp"
 #include "brume/scene/pavilion.hpp"
 #include "brume/render/render_error.hpp"
@@ -33,6 +34,7 @@ struct Frame {
   std::unique_ptr<render::Renderer> renderer;
   test::CaptureModule* pre = nullptr;
   test::CaptureModule* final = nullptr;
+  clouds::CloudsModule* clouds = nullptr;
   render::FrameView view;
 
   Frame(rhi::Device& device, jobs::JobSystem& jobs, scene::SceneData s, bool god_rays) : scene(std::move(s)) {
@@ -53,11 +55,26 @@ struct Frame {
     if (god_rays)
       REQUIRE(renderer->add_module(std::make_unique<light_volumes::LightVolumesModule>(
                   light_volumes::LightVolumesModuleDesc{.h_size_a = 32, .h_size_b = 64})).ok());
+    if (!scene.cloud_volumes.empty()) {
+      const scene::SceneData* sd = &scene;
+      clouds::CloudsModuleDesc desc;
+      desc.density_grids = [sd](std::int32_t g) -> const scene::DensityGrid* {
+        return g >= 0 && static_cast<std::size_t>(g) < sd->grids.size() ? &sd->grids[static_cast<std::size_t>(g)] : nullptr;
+      };
+      auto m = std::make_unique<clouds::CloudsModule>(std::move(desc));
+      clouds = m.get();
+      REQUIRE(renderer->add_module(std::move(m)).ok());
+      // The first frame starts the bake on the job system; the frame after it draws the cloud.
+      REQUIRE(render::update_world_transforms(registry).ok());
+      REQUIRE(render::extract_frame(registry, {inst.camera, kW, kH, 0, 0.0}, view).ok());
+      REQUIRE(renderer->render(registry, view).ok());
+      clouds->wait_for_bake();
+    }
     auto f = std::make_unique<test::CaptureModule>("capture-final", render::Stage::clouds, kW, kH);
     final = f.get();
     REQUIRE(renderer->add_module(std::move(f)).ok());
     REQUIRE(render::update_world_transforms(registry).ok());
-    REQUIRE(render::extract_frame(registry, {inst.camera, kW, kH, 0, 0.0}, view).ok());
+    REQUIRE(render::extract_frame(registry, {inst.camera, kW, kH, 1, 0.0}, view).ok());
   }
 
   void set_captures(bool on) {
@@ -81,6 +98,59 @@ rhi::TextureHandle host_texture(rhi::Device& device, const char* name, rhi::Form
   return *t;
 }
 
+// A cloud (an 8x4x6 grid, 40 x 20 x 30 m, 30 to 60 m ahead) in fog under a sun and a sky, before
+// a wall 80 m away that ends the view rays over half the frame.
+scene::SceneData cloud_in_fog() {
+  scene::SceneData s;
+  s.name = "host-target-cloud";
+  scene::Material wall;
+  wall.name = "wall";
+  wall.base_color_factor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  wall.metallic_factor = 0.0f;
+  s.materials.push_back(wall);
+  scene::Primitive quad;
+  quad.positions = {{0.0f, -200.0f, -80.0f}, {200.0f, -200.0f, -80.0f}, {200.0f, 200.0f, -80.0f}, {0.0f, 200.0f, -80.0f}};
+  quad.normals.assign(4, glm::vec3(0, 0, 1));
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  quad.material = 0;
+  s.meshes.push_back({"wall", {quad}});
+  scene::Node wall_node;
+  wall_node.name = "wall";
+  wall_node.mesh = 0;
+  s.nodes.push_back(wall_node);
+  s.lights.push_back({"sun", scene::DirectionalLight{glm::vec3(1.0f, 0.8f, 0.6f), 0.0f, {}}});
+  scene::Node sun;
+  sun.name = "sun";
+  sun.light = 0;
+  sun.local.rotation = glm::quat(scene::look_at_rotation(glm::dvec3(0.0), glm::normalize(glm::dvec3(0.3, -0.8, -0.52))));
+  s.nodes.push_back(sun);
+  scene::Camera cam;
+  cam.far_m = 500.0f;
+  s.cameras.push_back(cam);
+  scene::Node camera;
+  camera.name = "camera";
+  camera.camera = 0;
+  s.nodes.push_back(camera);
+  s.sky = scene::Sky{{0.05f, 0.1f, 0.3f}, {0.2f, 0.22f, 0.25f}};
+  scene::ParticipatingMedium fog;
+  fog.extinction_per_m = glm::vec3(0.01f);
+  s.media.push_back(fog);
+  scene::DensityGrid g;
+  g.name = "cloud";
+  g.size[0] = 8;
+  g.size[1] = 4;
+  g.size[2] = 6;
+  g.values.assign(8 * 4 * 6, 1.0f);
+  s.grids.push_back(g);
+  scene::CloudVolume v;
+  v.bounds_min_m = {-20.0f, -10.0f, -60.0f};
+  v.bounds_max_m = {20.0f, 10.0f, -30.0f};
+  v.density_grid = 0;
+  v.extinction_per_m = 0.2f;
+  s.cloud_volumes.push_back(v);
+  return s;
+}
+
 constexpr auto kColorUsage = rhi::TextureUsage::sampled | rhi::TextureUsage::render_target;
 
 void require_ok(const Status& st) {
@@ -100,7 +170,10 @@ TEST_CASE("host-target mode on the whole frame's own pre-media colour and depth 
   };
   // The pavilion: point lights in fog (airlight-resolve). The cathedral: a shadowed sun and spot
   // light, whose in-scatter the light volumes take from the airlight (their surfaces-stage entry).
-  for (Case& c : std::vector<Case>{{"pavilion", scene::build_pavilion(1), false}, {"cathedral", scene::build_cathedral(1), true}}) {
+  // A cloud in fog before a wall: clouds-gather after the media stage, by the host's depth.
+  for (Case& c : std::vector<Case>{{"pavilion", scene::build_pavilion(1), false},
+                                   {"cathedral", scene::build_cathedral(1), true},
+                                   {"cloud", cloud_in_fog(), false}}) {
     INFO(c.name);
     jobs::JobSystem jobs({.worker_threads = 2});
     auto device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
@@ -111,6 +184,8 @@ TEST_CASE("host-target mode on the whole frame's own pre-media colour and depth 
     REQUIRE(contains(whole, "scene-gbuffer"));
     REQUIRE(contains(whole, "airlight-resolve"));
     if (c.god_rays) REQUIRE(contains(whole, "light-volumes-compose"));
+    const bool cloud = f.clouds != nullptr;
+    if (cloud) REQUIRE(contains(whole, "clouds-gather"));
     auto out = f.renderer->read_output_rgba8();
     REQUIRE(out.ok());
     const std::vector<std::uint8_t> whole_output = *out;
@@ -147,6 +222,7 @@ TEST_CASE("host-target mode on the whole frame's own pre-media colour and depth 
     CHECK(contains(host, "scene-tonemap"));
     CHECK(contains(host, "scene-shadow-directional") == c.god_rays);
     CHECK(contains(host, "light-volumes-compose") == c.god_rays);
+    CHECK(contains(host, "clouds-gather") == cloud);
     // Both host textures are imported resources: not pooled, not aliased with any transient.
     const graph::FrameGraph& g = f.renderer->graph();
     int imported = 0;
