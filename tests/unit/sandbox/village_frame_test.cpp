@@ -15,6 +15,7 @@
 #include "brume/render/rhi_frame_backend.hpp"
 #include "brume/rhi/format.hpp"
 #include "brume/rhi/null/null_device.hpp"
+#include "brume/scene/village.hpp"
 #include "cli_options.hpp"
 #include "module_setup.hpp"
 #include "sandbox_session.hpp"
@@ -114,4 +115,41 @@ TEST_CASE("The village runs all five techniques in one frame, the same image for
   const VillageFrame three = render_village(3, 8.0);
   CHECK(three.passes == one.passes);
   CHECK(three.rgba == one.rgba);
+}
+
+TEST_CASE("The village's slime creeps round the statue and stays inside its LpvVolume", "[null][village]") {
+  // SSLPV owns what lies inside the LpvVolume: the slime's mesh, moved by village_slime_offset_m,
+  // must stay in the box for every time along (and past) the camera path, and it must move.
+  const scene::SceneData s = scene::build_village(1);
+  REQUIRE(s.lpv_volumes.size() == 1);
+  const scene::LpvVolume& lpv = s.lpv_volumes.front();
+  const scene::Node* node = nullptr;
+  for (const scene::Node& n : s.nodes)
+    if (n.name == "slime") node = &n;
+  REQUIRE(node != nullptr);
+  REQUIRE(node->mesh >= 0);
+  const scene::MeshData& mesh = s.meshes[static_cast<std::size_t>(node->mesh)];
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (const scene::Primitive& p : mesh.primitives)
+    for (const glm::vec3& v : p.positions) {
+      lo = glm::min(lo, v);
+      hi = glm::max(hi, v);
+    }
+  REQUIRE(lo.x < hi.x);
+  CHECK(scene::village_slime_offset_m(0.0) == glm::vec3(0.0f));
+  float travelled = 0.0f;
+  glm::vec3 prev = scene::village_slime_offset_m(0.0);
+  for (int k = 0; k <= 800; ++k) {
+    const double t = 0.05 * k;  // 0 .. 40 s
+    const glm::vec3 at = node->local.translation_m + scene::village_slime_offset_m(t);
+    INFO("t = " << t);
+    CHECK(at.x + lo.x >= lpv.bounds_min_m.x);
+    CHECK(at.z + lo.z >= lpv.bounds_min_m.z);
+    CHECK(at.x + hi.x <= lpv.bounds_max_m.x);
+    CHECK(at.z + hi.z <= lpv.bounds_max_m.z);
+    CHECK(at.y + hi.y <= lpv.bounds_max_m.y);
+    travelled += glm::length(scene::village_slime_offset_m(t) - prev);
+    prev = scene::village_slime_offset_m(t);
+  }
+  CHECK(travelled > 5.0f);  // about two loops of ~4 m
 }

@@ -283,6 +283,12 @@ SceneData build_village(std::uint64_t seed) {
   return s;
 }
 
+glm::vec3 village_slime_offset_m(double time_s) {
+  // An ellipse through the rest position kSlimeAt, centred 0.7 m nearer the statue along z.
+  const double a = 2.0 * std::numbers::pi * time_s / 19.0;
+  return {static_cast<float>(0.5 * std::sin(a)), 0.0f, static_cast<float>(0.7 * (std::cos(a) - 1.0))};
+}
+
 CameraPath village_camera_path() {
   const double eye = kEye;
   const glm::dvec3 statue(kStatueAt.x, 1.4, kStatueAt.z);

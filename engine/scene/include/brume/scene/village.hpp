@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 
 #include "brume/scene/camera_path.hpp"
 #include "brume/scene/scene_data.hpp"
@@ -24,6 +25,11 @@ inline constexpr float kVillageCloudBaseM = 30.0f;
 
 // Deterministic in `seed` (tree crowns, lantern tints, the slime's blobs, the clouds).
 [[nodiscard]] SceneData build_village(std::uint64_t seed = 1);
+
+// Where the slime creeps at `time_s`: a horizontal offset (metres) from where build_village puts it
+// (zero at t = 0), one slow loop round the statue's east side every 19 s, the slime's whole mesh
+// staying inside the LpvVolume (SSLPV's) for every t. A host moves the node "slime" by it.
+[[nodiscard]] glm::vec3 village_slime_offset_m(double time_s);
 
 // A gameplay-like walk: up the street into the square, turn to the statue, look up at the clouds,
 // walk to the shop and through its door, turn at the candles in the window, come back out.
