@@ -99,6 +99,43 @@ BRUME_SSLPV_ROW_CLONES void gather_row(const float* __restrict c0, const float* 
   }
 }
 
+// gather_row with every neighbour's factors scaled by the transmittance of the face it crosses: the
+// -x neighbour crosses the destination's -x face (ox[i - 1]), the +x one its +x face (ox[i]), and so
+// on. Scalar (the rare case of sub-cell geometry); with all faces 1 each product is the unscaled factor.
+template <bool kAccumulate>
+void gather_row_blocked(const float* c0, const float* c1, const float* c2, const float* c3, const float* f0,
+                        const float* f1, const float* ox, const float* oy, const float* oz, float* d0, float* d1,
+                        float* d2, float* d3, float* a0, float* a1, float* a2, float* a3, std::ptrdiff_t sy,
+                        std::ptrdiff_t sz, AxisTransfer X, AxisTransfer Y, AxisTransfer Z, std::ptrdiff_t m) {
+  for (std::ptrdiff_t i = 0; i < m; ++i) {
+    const std::ptrdiff_t xm = i - 1, xp = i + 1, ym = i - sy, yp = i + sy, zm = i - sz, zp = i + sz;
+    const float wxm = ox[xm], wxp = ox[i], wym = oy[ym], wyp = oy[i], wzm = oz[zm], wzp = oz[i];
+    const float xm0 = c0[xm] * (f0[xm] * wxm), xp0 = c0[xp] * (f0[xp] * wxp);
+    const float ym0 = c0[ym] * (f0[ym] * wym), yp0 = c0[yp] * (f0[yp] * wyp);
+    const float zm0 = c0[zm] * (f0[zm] * wzm), zp0 = c0[zp] * (f0[zp] * wzp);
+    const float xm1 = f1[xm] * wxm, xp1 = f1[xp] * wxp, ym1 = f1[ym] * wym, yp1 = f1[yp] * wyp, zm1 = f1[zm] * wzm,
+                zp1 = f1[zp] * wzp;
+    const float x3m = c3[xm] * xm1, x3p = c3[xp] * xp1, x1 = c1[xm] * xm1 + c1[xp] * xp1, x2 = c2[xm] * xm1 + c2[xp] * xp1;
+    const float y1m = c1[ym] * ym1, y1p = c1[yp] * yp1, y2 = c2[ym] * ym1 + c2[yp] * yp1, y3 = c3[ym] * ym1 + c3[yp] * yp1;
+    const float z2m = c2[zm] * zm1, z2p = c2[zp] * zp1, z1 = c1[zm] * zm1 + c1[zp] * zp1, z3 = c3[zm] * zm1 + c3[zp] * zp1;
+    const float r0 = (X.m00 * (xm0 + xp0) + X.m0a * (x3m - x3p)) + (Y.m00 * (ym0 + yp0) + Y.m0a * (y1m - y1p)) +
+                     (Z.m00 * (zm0 + zp0) + Z.m0a * (z2m - z2p));
+    const float r1 = (Y.ma0 * (ym0 - yp0) + Y.maa * (y1m + y1p)) + (X.mbb * x1 + Z.mbb * z1);
+    const float r2 = (Z.ma0 * (zm0 - zp0) + Z.maa * (z2m + z2p)) + (X.mbb * x2 + Y.mbb * y2);
+    const float r3 = (X.ma0 * (xm0 - xp0) + X.maa * (x3m + x3p)) + (Y.mbb * y3 + Z.mbb * z3);
+    d0[i] = r0;
+    d1[i] = r1;
+    d2[i] = r2;
+    d3[i] = r3;
+    if constexpr (kAccumulate) {
+      a0[i] += r0;
+      a1[i] += r1;
+      a2[i] += r2;
+      a3[i] += r3;
+    }
+  }
+}
+
 template <bool kAccumulate>
 void gather_row_at(const GridArrays& g, std::ptrdiff_t sy, std::ptrdiff_t sz, const AxisTransfer (&ax)[3],
                    std::size_t base, std::size_t n) {
@@ -184,6 +221,40 @@ void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTrans
   }
 }
 
+void propagate_cells_blocked(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& t,
+                             const LpvFaceBlocking& b, std::size_t first, std::size_t last, bool accumulate) {
+  const AxisTransfer ax[3] = {axis_of(t[0]), axis_of(t[2]), axis_of(t[4])};
+  const auto sy = static_cast<std::ptrdiff_t>(d.nx) + 2;
+  const std::ptrdiff_t sz = sy * (static_cast<std::ptrdiff_t>(d.ny) + 2);
+  const std::size_t row = d.nx, slice = std::size_t{d.nx} * d.ny;
+  std::size_t cell = first;
+  while (cell < last) {
+    const std::size_t x0 = cell % row, y = (cell / row) % d.ny, z = cell / slice;
+    const std::size_t n = std::min(row - x0, last - cell);
+    const auto o = static_cast<std::ptrdiff_t>((static_cast<std::ptrdiff_t>(z) + 1) * sz +
+                                               (static_cast<std::ptrdiff_t>(y) + 1) * sy) + static_cast<std::ptrdiff_t>(x0) + 1;
+    const auto m = static_cast<std::ptrdiff_t>(n);
+    if (accumulate)
+      gather_row_blocked<true>(g.src[0] + o, g.src[1] + o, g.src[2] + o, g.src[3] + o, g.f0 + o, g.f1 + o, b.open(0) + o,
+                               b.open(1) + o, b.open(2) + o, g.dst[0] + o, g.dst[1] + o, g.dst[2] + o, g.dst[3] + o,
+                               g.acc[0] + o, g.acc[1] + o, g.acc[2] + o, g.acc[3] + o, sy, sz, ax[0], ax[1], ax[2], m);
+    else
+      gather_row_blocked<false>(g.src[0] + o, g.src[1] + o, g.src[2] + o, g.src[3] + o, g.f0 + o, g.f1 + o, b.open(0) + o,
+                                b.open(1) + o, b.open(2) + o, g.dst[0] + o, g.dst[1] + o, g.dst[2] + o, g.dst[3] + o,
+                                g.acc[0] + o, g.acc[1] + o, g.acc[2] + o, g.acc[3] + o, sy, sz, ax[0], ax[1], ax[2], m);
+    cell += n;
+  }
+}
+
+Status LpvPropagator::set_face_blocking(LpvFaceBlocking b) {
+  const GridDims d = dims(), e = b.dims();
+  if (d.nx != e.nx || d.ny != e.ny || d.nz != e.nz)
+    return make_error(SslpvErrc::bad_grid, "LpvPropagator::set_face_blocking: blocking is {}x{}x{}, the grid {}x{}x{}",
+                      e.nx, e.ny, e.nz, d.nx, d.ny, d.nz);
+  blocking_ = std::move(b);
+  return {};
+}
+
 void LpvPropagator::step(const jobs::ParallelFor& pf) {
   const LpvGrid& src = grids_[cur_];
   LpvGrid& dst = grids_[1 - cur_];
@@ -201,7 +272,12 @@ void LpvPropagator::step(const jobs::ParallelFor& pf) {
   // About 8192 cells a chunk: enough work to pay for a claim, and several chunks per worker so a
   // preempted worker delays the step's end by a small chunk only.
   const auto grain = static_cast<std::uint32_t>(std::max<std::size_t>(1, (8192 + slice - 1) / slice));
-  pf(d.nz, grain, [&](std::uint32_t z0, std::uint32_t z1) { propagate_cells(g, d, sides_, z0 * slice, z1 * slice, acc); });
+  if (blocking_.any())
+    pf(d.nz, grain, [&](std::uint32_t z0, std::uint32_t z1) {
+      propagate_cells_blocked(g, d, sides_, blocking_, z0 * slice, z1 * slice, acc);
+    });
+  else
+    pf(d.nz, grain, [&](std::uint32_t z0, std::uint32_t z1) { propagate_cells(g, d, sides_, z0 * slice, z1 * slice, acc); });
   cur_ = 1 - cur_;
   ++steps_;
 }

@@ -11,7 +11,15 @@
 // the accumulation's band 0 in the slice z = 8 after 32 steps, without (gap_leak_before.png) and with
 // (gap_leak_after.png), one scale.
 //
-//   brume-sslpv-gap-leak <out dir>      (writes gap_leak_before.png, gap_leak_after.png, gap_leak.md)
+// The sub-cell gap (gap_leak_subcell.md): the same grid, the lit slab x in [10, 14.55) mm and the
+// unlit one in [14.75, 19) mm, a 0.2 mm gap inside cell 14, which overlaps both slabs, so
+// remove_outside finds no empty cell to stop the light. The gap's surfaces lie nearest to the face
+// x = 15 between cells 14 and 15: the blocking potential (LpvFaceBlocking) covers that face, wholly
+// (the slabs apart) or for y < 8 only (the slabs touching over the other half, merging). The unlit
+// slab is read in cells 15..18, the cells it alone fills.
+//
+//   brume-sslpv-gap-leak <out dir>      (writes gap_leak_before.png, gap_leak_after.png, gap_leak.md,
+//                                        gap_leak_subcell.md)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +28,7 @@
 #include <vector>
 
 #include "brume/figure_kit/canvas.hpp"
+#include "brume/sslpv/lpv_face_blocking.hpp"
 #include "brume/sslpv/lpv_propagator.hpp"
 #include "brume/sslpv/sh2.hpp"
 
@@ -73,6 +82,43 @@ Result2 run(std::uint32_t steps, bool fix) {
   return r;
 }
 
+enum class Blocking { none, whole_face, half_face };
+
+// The sub-cell gap: every cell of x = 10..18 overlaps a slab (remove_outside keeps them all).
+double run_subcell(std::uint32_t steps, Blocking blocking) {
+  const GridDims d{kNx, kNy, kNz};
+  auto m = LpvMedium::homogeneous(d, {kSigmaAMm, 1.0 - std::exp(-kSigmaSPrimeMm * kCellMm), 0.0}, kCellMm);
+  if (!m) std::abort();
+  std::vector<std::uint8_t> occ(d.cells());
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    const auto x = static_cast<std::uint32_t>(i % kNx);
+    occ[i] = x >= 10 && x <= 18;
+  }
+  if (!m->remove_outside(occ).ok()) std::abort();
+  auto p = LpvPropagator::create(std::move(*m));
+  if (!p) std::abort();
+  if (blocking != Blocking::none) {
+    LpvFaceBlocking b(d);
+    for (std::uint32_t z = 0; z < kNz; ++z)
+      for (std::uint32_t y = 0; y < kNy; ++y)
+        if (blocking == Blocking::whole_face || y < kNy / 2)
+          if (!b.set_coverage(0, 14, y, z, 1.0).ok()) std::abort();
+    if (!p->set_face_blocking(std::move(b)).ok()) std::abort();
+  }
+  const Sh2 lobe = sh2_clamped_cosine({1.0, 0.0, 0.0});
+  for (std::uint32_t z = 0; z < kNz; ++z)
+    for (std::uint32_t y = 0; y < kNy; ++y)
+      for (int k = 0; k < 4; ++k) p->current().at(k, 10, y, z) = static_cast<float>(lobe[k] * kCellMm * kCellMm / M_PI);
+  p->reset_steps();
+  p->run(steps);
+  double unlit = 0;
+  for (std::uint32_t z = 0; z < kNz; ++z)
+    for (std::uint32_t y = 0; y < kNy; ++y)
+      for (std::uint32_t x = 15; x <= 18; ++x)
+        unlit += 2.0 * std::sqrt(M_PI) * static_cast<double>(p->accumulated().at(0, x, y, z));
+  return unlit;
+}
+
 void picture(const std::vector<float>& slice, float scale, const std::string& path) {
   constexpr int kPx = 10;
   figure_kit::Canvas c(static_cast<int>(kNx) * kPx, static_cast<int>(kNy) * kPx, {0, 0, 0, 255});
@@ -122,6 +168,21 @@ int main(int argc, char** argv) {
         for (float v : r.slice) scale = std::max(scale, v);
       }
     }
+  std::ofstream sub(out + "/gap_leak_subcell.md");
+  sub << "# SSLPV light leaking across a gap thinner than a cell, without and with the blocking potential\n\n"
+      << "`brume-sslpv-gap-leak docs/sslpv` (modules/sslpv/tools/sslpv_gap_leak_main.cpp): the grid, material and "
+      << "light of gap_leak.md; the lit slab x in [10, 14.55) mm, the unlit one in [14.75, 19) mm: a 0.2 mm gap inside "
+      << "cell 14, which overlaps both slabs, so remove_outside (on in every row) finds no empty cell. Blocking: "
+      << "LpvFaceBlocking covers the face x = 15 (nearest the gap's surfaces) wholly, or for y < 8 only (the slabs "
+      << "touching over the other half). Accumulated flux in the unlit slab's own cells (x = 15..18) per unit of the "
+      << "injected flux, skip 2.\n\n| steps | no blocking | whole face | half face (touching over y >= 8) |\n|---|---|---|---|\n";
+  for (const std::uint32_t steps : {8u, 16u, 32u, 64u}) {
+    char line[160];
+    std::snprintf(line, sizeof line, "| %u | %.4e | %.4e | %.4e |\n", steps, run_subcell(steps, Blocking::none) / injected,
+                  run_subcell(steps, Blocking::whole_face) / injected, run_subcell(steps, Blocking::half_face) / injected);
+    sub << line;
+    std::fputs(line, stdout);
+  }
   picture(before, scale, out + "/gap_leak_before.png");
   picture(after, scale, out + "/gap_leak_after.png");
   return 0;

@@ -2,7 +2,7 @@
 # reference file and closed forms, the float kernel against a double gather, energy, determinism.
 brume_add_test_suite(brume_sslpv_tests
   SOURCES sh2_test.cpp propagation_matrices_test.cpp propagate_test.cpp remove_outside_test.cpp injection_test.cpp
-  crossing_readout_test.cpp
+  crossing_readout_test.cpp face_blocking_test.cpp
   DEPS brume_sslpv brume_jobs)
 # SslpvModule in whole null-device frames: passes only where it applies, the grids against the CPU
 # core, determinism over thread counts.

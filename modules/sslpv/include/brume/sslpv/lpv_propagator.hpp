@@ -14,6 +14,7 @@
 
 #include "brume/base/error.hpp"
 #include "brume/jobs/parallel_for.hpp"
+#include "brume/sslpv/lpv_face_blocking.hpp"
 #include "brume/sslpv/lpv_grid.hpp"
 #include "brume/sslpv/lpv_medium.hpp"
 
@@ -48,6 +49,10 @@ struct GridArrays {
 // for kernels that split the grid differently; a cell's float operations are the same either way.
 void propagate_cells(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& sides, std::size_t first,
                      std::size_t last, bool accumulate);
+// The same with each neighbour's transfer scaled by the transmittance of the face it crosses
+// (b.open(axis), padded): with every face open, the same floats as propagate_cells.
+void propagate_cells_blocked(const GridArrays& g, GridDims d, const std::array<SideTransfer, 6>& sides,
+                             const LpvFaceBlocking& b, std::size_t first, std::size_t last, bool accumulate);
 
 // The crossing readout. The accumulation Sum_k g_k counts a packet once for every step it spends
 // in a cell (a path-length, fluence-like sum), so reading it as the radiance of an area light grows
@@ -76,6 +81,10 @@ class LpvPropagator {
   [[nodiscard]] std::uint32_t steps_done() const { return steps_; }
   [[nodiscard]] const std::array<SideTransfer, 6>& transfers() const { return sides_; }
 
+  // The sub-cell blocking potential (its dims must be the medium's); with no face covered the
+  // unblocked kernel runs.
+  [[nodiscard]] Status set_face_blocking(LpvFaceBlocking b);
+
   // Clears the accumulation and starts counting at g_0 = current() (accumulating it if skip == 0).
   void reset_steps();
   // One step P; parallel over z-slices through pf (serial when pf has no scheduler).
@@ -87,6 +96,7 @@ class LpvPropagator {
   void accumulate(const LpvGrid& g);
 
   LpvMedium medium_;
+  LpvFaceBlocking blocking_;
   PropagationSettings settings_{};
   std::array<SideTransfer, 6> sides_{};
   std::array<LpvGrid, 2> grids_;
