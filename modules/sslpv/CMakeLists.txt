@@ -35,6 +35,10 @@ endif()
 # absorptions, against the Monte Carlo (docs/subsurface/sslpv_slab_steady.md).
 brume_add_executable(brume-sslpv-slab-steady SOURCES tools/sslpv_slab_steady_main.cpp
   DEPS brume_sslpv nlohmann_json::nlohmann_json)
+# brume-sslpv-cascade: a coarse grid with a fine one nested inside on the same slab, against one coarse
+# and one fine grid (docs/subsurface/sslpv_cascade.md).
+brume_add_executable(brume-sslpv-cascade SOURCES tools/sslpv_cascade_main.cpp
+  DEPS brume_sslpv nlohmann_json::nlohmann_json)
 
 # brume-sslpv-pictures OUT_DIR: docs/sslpv/subjects.png (statue, thin ear, veined block; behind and side;
 # SSLPV off and on) and docs/sslpv/slime_strip.png, on GL (headless).
