@@ -71,10 +71,12 @@ SceneData build_fan(std::uint64_t seed) {
 
 CameraPath fan_camera_path() {
   CameraPath p;
-  const glm::dvec3 target(0.0, 2.2, 0.0);
-  p.keyframes = {key(0.0, {7.5, 1.8, 0.0}, target, 60.0), key(20.0, {7.5, 1.8, 0.0}, target, 60.0)};
+  // Low, looking up past the blades at the lamp: the shafts between the blades' shadows fan out
+  // across the view instead of lying behind one another.
+  const glm::dvec3 target(0.0, 3.8, 0.0), eye(6.0, 0.5, 2.0);
+  p.keyframes = {key(0.0, eye, target, 65.0), key(20.0, eye, target, 65.0)};
   CameraSegment seg = segment(SegmentType::orbit, Ease::none);
-  seg.center_m = glm::dvec3(0.0, 1.8, 0.0);
+  seg.center_m = target;
   seg.turns = 1;
   p.segments = {seg};
   return p;

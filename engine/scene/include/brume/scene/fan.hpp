@@ -21,7 +21,7 @@ inline constexpr double kFanTurnsPerSecond = 0.25;
 [[nodiscard]] glm::quat fan_blades_rotation(double time_s);
 
 [[nodiscard]] SceneData build_fan(std::uint64_t seed = 1);
-// A slow arc round the fan's shafts, 20 s.
+// One orbit round the fan, 20 s, low and looking up at the blades.
 [[nodiscard]] CameraPath fan_camera_path();
 
 }  // namespace brume::scene
