@@ -135,3 +135,13 @@ TEST_CASE("A translucent material's density grid is checked at upload: index and
     gpu.release(*dev);
   }
 }
+
+TEST_CASE("A density of zero is a clear medium: no absorption, no scattering, factors exactly 1", "[sslpv][null]") {
+  const Medium m = frame_medium(veined_scene({"clear", {1, 1, 1}, {0.0f}}));
+  sslpv::LpvGrid index_of(m.dims);
+  for (int b = 0; b < 2; ++b)
+    for (int ch = 0; ch < 3; ++ch)
+      for (std::uint32_t z = 0; z < m.dims.nz; ++z)
+        for (std::uint32_t y = 0; y < m.dims.ny; ++y)
+          for (std::uint32_t x = 0; x < m.dims.nx; ++x) REQUIRE(m.band(b, ch)[index_of.index(x, y, z)] == 1.0f);
+}
