@@ -1,11 +1,13 @@
 // The capture loop: render, read back or hash, and hand each frame's timings on once final.
 #include "headless_capture.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "brume/clouds/clouds_module.hpp"
 #include "canvas.hpp"
@@ -16,12 +18,42 @@ namespace brume::sandbox {
 
 namespace {
 
-// True when a bake was running (and has now finished).
+clouds::CloudsModule* clouds_module(render::Renderer& renderer) {
+  return dynamic_cast<clouds::CloudsModule*>(renderer.module("clouds"));
+}
+
+// True when a bake was running (and has now finished). The terminal shows its progress meanwhile.
 bool wait_for_cloud_bake(render::Renderer& renderer) {
-  auto* clouds = dynamic_cast<clouds::CloudsModule*>(renderer.module("clouds"));
+  auto* clouds = clouds_module(renderer);
   if (clouds == nullptr || !clouds->bake_state().baking) return false;
+  ProgressBar bar(100, "% of the cloud bake");
+  for (clouds::CloudsBakeState st = clouds->bake_state(); st.baking && !st.finished; st = clouds->bake_state()) {
+    bar.update(static_cast<std::uint32_t>(std::lround(100.0 * std::clamp(st.fraction, 0.0, 1.0))));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  bar.update(100);
+  bar.finish();
   clouds->wait_for_bake();
   return true;
+}
+
+BakeTiming bake_timing(const clouds::CloudsBakeRecord& r) {
+  BakeTiming b;
+  b.module = "clouds";
+  b.started_frame = r.started_frame;
+  b.shown_frame = r.shown_frame;
+  b.trigger = r.trigger;
+  b.grid.assign(r.report.size.begin(), r.report.size.end());
+  b.total_ms = r.bake_ms + r.upload_ms;
+  b.stages = {{"incident", r.report.incident_ms},   {"assemble", r.report.assemble_ms}, {"solve", r.report.solve_ms},
+              {"clear_air", r.report.clear_air_ms}, {"cube_field", r.cube_field_ms},      {"upload", r.upload_ms}};
+  b.clear_air_iterations = r.report.clear_air_iterations;
+  b.border_voxels = r.report.border_voxels;
+  if (r.error.empty())
+    for (std::uint32_t c = 0; c < 3; ++c)
+      b.solves.push_back({c, r.report.cycles[c], r.report.residual_history[c], r.report.clear_air_cycles[c]});
+  b.error = r.error;
+  return b;
 }
 
 }  // namespace
@@ -93,6 +125,8 @@ Status Capture::finish() {
   refresh_pending();
   for (const FrameTiming& ft : pending_) BRUME_TRY(log_.add(ft));
   pending_.clear();
+  if (const auto* clouds = clouds_module(session_.renderer()))
+    for (const clouds::CloudsBakeRecord& r : clouds->bake_records()) log_.add_bake(bake_timing(r));
   const CliOptions& o = options_;
   if (o.out_dir.empty()) return {};
   BRUME_TRY(log_.close_report());

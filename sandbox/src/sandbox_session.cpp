@@ -1,7 +1,12 @@
 // SandboxSession: scene set-up and the per-frame simulate -> transforms -> extract -> render sequence.
 #include "sandbox_session.hpp"
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include "brume/base/log.hpp"
+#include "brume/clouds/clouds_module.hpp"
+#include "brume/scene/directional_light.hpp"
 #include "brume/render/extract.hpp"
 #include "brume/scene/camera_path_json.hpp"
 #include "module_setup.hpp"
@@ -69,6 +74,25 @@ scene::ParticipatingMedium* SandboxSession::medium() {
   return nullptr;
 }
 
+void SandboxSession::apply_cloud_sun() {
+  const auto* clouds = dynamic_cast<const clouds::CloudsModule*>(renderer_->module("clouds"));
+  const std::optional<glm::dvec3> travel = clouds != nullptr ? clouds->sun_travel_override() : std::nullopt;
+  if (!travel) return;
+  // The whole frame (shadows, fog, surfaces) then sees the sun the cloud is baked for. The light
+  // shines along its node's -Z; the rotation taking -Z to `travel` (the sun is a root node in
+  // every procedural scene, so its local rotation is its world rotation).
+  const glm::dvec3 from(0.0, 0.0, -1.0);
+  const double c = glm::dot(from, *travel);
+  const glm::dquat q = c < -1.0 + 1e-12 ? glm::dquat(0.0, 0.0, 1.0, 0.0)
+                                        : glm::normalize(glm::dquat(1.0 + c, glm::cross(from, *travel)));
+  bool done = false;
+  registry_.view<const scene::DirectionalLight>().each([&](ecs::Entity e, const scene::DirectionalLight&) {
+    if (done) return;
+    if (auto* tr = registry_.try_get<scene::Transform>(e)) tr->rotation = glm::quat(q);
+    done = true;
+  });
+}
+
 CameraPose SandboxSession::path_pose(double time_s) const {
   const scene::CameraSample s = sampler_->sample(time_s);
   return {s.position_m, s.orientation, s.vertical_fov_rad};
@@ -85,6 +109,7 @@ Status SandboxSession::render_frame(std::uint64_t index, double time_s, const st
   renderer_->set_exposure(settings_.exposure);
   renderer_->set_wireframe(settings_.wireframe);
   for (const ModuleSwitch& m : settings_.modules) renderer_->set_module_enabled(m.module, m.enabled);
+  apply_cloud_sun();
   BRUME_TRY(render::update_world_transforms(registry_));
   BRUME_TRY(render::extract_frame(registry_, {camera, renderer_->width(), renderer_->height(), index, time_s}, view_));
   return renderer_->render(registry_, view_);

@@ -57,6 +57,8 @@ class SandboxSession {
 
  private:
   SandboxSession() = default;
+  // With the clouds module's sun set by angles: the scene's first DirectionalLight turned to it.
+  void apply_cloud_sun();
 
   CliOptions options_;
   rhi::Device* device_ = nullptr;

@@ -43,6 +43,24 @@ nlohmann::json frame_json(const FrameTiming& f) {
   return jf;
 }
 
+nlohmann::json bake_json(const BakeTiming& b) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const BakeStageTiming& st : b.stages) stages[st.name + "_ms"] = st.ms;
+  nlohmann::json solves = nlohmann::json::array();
+  for (const BakeSolveTiming& s : b.solves)
+    solves.push_back({{"channel", s.channel},
+                      {"cycles", s.cycles},
+                      {"residual_history", s.residual_history},
+                      {"clear_air_cycles", s.clear_air_cycles}});
+  nlohmann::json jb{{"module", b.module},     {"started_frame", b.started_frame}, {"trigger", b.trigger},
+                    {"grid", b.grid},         {"total_ms", b.total_ms},           {"stages", stages},
+                    {"clear_air_iterations", b.clear_air_iterations},             {"border_voxels", b.border_voxels},
+                    {"solves", solves}};
+  jb["shown_frame"] = b.shown_frame ? nlohmann::json(*b.shown_frame) : nlohmann::json(nullptr);
+  jb["error"] = b.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(b.error);
+  return jb;
+}
+
 }  // namespace
 
 TimingLog::TimingLog(std::size_t skip_first, std::size_t max_plot_frames)
@@ -118,8 +136,10 @@ Status TimingLog::close_report() {
     jm["mean_gpu_ms"] = m.gpu_ms ? nlohmann::json(*m.gpu_ms) : nlohmann::json(nullptr);
     summary.push_back(jm);
   }
-  report_ << (first_report_frame_ ? "],\n" : "\n  ],\n") << "  \"mean_per_pass_after_2_frames\": " << summary.dump()
-          << "\n}\n";
+  nlohmann::json bakes = nlohmann::json::array();
+  for (const BakeTiming& b : bakes_) bakes.push_back(bake_json(b));
+  report_ << (first_report_frame_ ? "],\n" : "\n  ],\n") << "  \"bakes\": " << bakes.dump()
+          << ",\n  \"mean_per_pass_after_2_frames\": " << summary.dump() << "\n}\n";
   report_.close();
   if (!report_) return make_error(SandboxErrc::io, "{}: write failed", report_path_);
   std::error_code ec;

@@ -28,6 +28,32 @@ struct FrameTiming {
   std::optional<std::string> trace_hash;  // null backend: hash of the frame's command trace
 };
 
+// One bake of a module's precomputation (the clouds' lighting), as report.json's "bakes" lists it.
+// The stages are disjoint parts of the bake: their sum is at most total_ms.
+struct BakeStageTiming {
+  std::string name;
+  double ms = 0.0;
+};
+struct BakeSolveTiming {
+  std::uint32_t channel = 0;
+  std::uint32_t cycles = 0;
+  std::vector<double> residual_history;         // relative residual before and after every cycle
+  std::vector<std::uint32_t> clear_air_cycles;  // cycles of each clear-air re-solve
+};
+struct BakeTiming {
+  std::string module;
+  std::uint64_t started_frame = 0;
+  std::optional<std::uint64_t> shown_frame;  // absent when another bake replaced it before a frame drew it
+  std::string trigger;                       // what changed
+  std::vector<std::uint32_t> grid;           // voxels per axis
+  double total_ms = 0.0;
+  std::vector<BakeStageTiming> stages;
+  std::uint32_t clear_air_iterations = 0;
+  std::size_t border_voxels = 0;
+  std::vector<BakeSolveTiming> solves;
+  std::string error;                         // empty when it succeeded
+};
+
 struct CaptureInfo {
   std::string scene;
   std::string backend;
@@ -50,7 +76,10 @@ class TimingLog {
   // A final frame (its GPU times in): into the report, the sums and the plot series. Frames
   // come in index order, 0, 1, 2, ...
   [[nodiscard]] Status add(const FrameTiming& frame);
-  // Writes the summary and moves the report into place.
+  // A finished bake, written with the summary (bakes are few; they are kept until then).
+  void add_bake(BakeTiming bake) { bakes_.push_back(std::move(bake)); }
+  [[nodiscard]] const std::vector<BakeTiming>& bakes() const { return bakes_; }
+  // Writes the summary and the bakes and moves the report into place.
   [[nodiscard]] Status close_report();
 
   // Per pass, in order of first appearance: the mean over the frames after `skip_first` (over
@@ -84,6 +113,8 @@ class TimingLog {
   std::uint32_t plot_stride_ = 1;
   double max_total_all_ms_ = 0.0;        // over every frame
   double max_total_steady_ms_ = 0.0;     // over frames after skip_first
+
+  std::vector<BakeTiming> bakes_;
 
   std::string report_path_;
   std::ofstream report_;

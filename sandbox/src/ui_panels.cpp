@@ -2,15 +2,35 @@
 // panel appears by implementing RenderModule::parameters().
 #include "ui_panels.hpp"
 
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <vector>
 
+#include "brume/clouds/clouds_module.hpp"
 #include "parameter_panel.hpp"
 
 namespace brume::sandbox {
 namespace {
+
+// The bake runs on the job system while the old one stays drawn: its progress, else the last one's cost.
+void cloud_bake_status(SandboxSession& s) {
+  const auto* clouds = dynamic_cast<const clouds::CloudsModule*>(s.renderer().module("clouds"));
+  if (clouds == nullptr) return;
+  const clouds::CloudsBakeState st = clouds->bake_state();
+  if (st.baking) {
+    const std::string label = fmt::format("baking: {} {:.0f}%", st.stage, 100.0 * st.fraction);
+    ImGui::ProgressBar(static_cast<float>(st.fraction), ImVec2(-1.0f, 0.0f), label.c_str());
+    if (st.have_bake) ImGui::TextUnformatted("showing the previous bake until this one is ready");
+  } else if (st.have_bake) {
+    const clouds::CloudsBakeReport& r = st.last;
+    ImGui::Text("bake %llu: %ux%ux%u in %.0f ms (incident %.0f, solve %.0f, clear air %.0f)",
+                static_cast<unsigned long long>(st.bakes_done), r.size[0], r.size[1], r.size[2], r.total_ms,
+                r.incident_ms, r.solve_ms, r.clear_air_ms);
+  }
+  if (!st.last_error.empty()) ImGui::TextWrapped("last bake failed: %s", st.last_error.c_str());
+}
 
 void parameter_panels(SandboxSession& s, UiState& ui) {
   for (const ParameterGroup& g : s.parameters().groups()) {
@@ -21,6 +41,7 @@ void parameter_panels(SandboxSession& s, UiState& ui) {
     }
     std::string& error = ui.parameter_errors[g.title];
     for (render::ParameterSet* set : g.sets) draw_parameter_set(*set, error);
+    if (g.title == "clouds") cloud_bake_status(s);
   }
 }
 

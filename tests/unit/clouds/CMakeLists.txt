@@ -10,6 +10,6 @@ brume_add_test_suite(brume_clouds_tests
 # CloudsModule on the null device: the clouds-gather pass through the Renderer (thin and opaque
 # limits, composition by depth, the bake on the job system, determinism).
 if(TARGET brume_clouds_passes)
-  brume_add_test_suite(brume_clouds_module_tests SOURCES clouds_module_test.cpp clouds_low_density_frame_test.cpp
+  brume_add_test_suite(brume_clouds_module_tests SOURCES clouds_module_test.cpp clouds_bake_parameters_test.cpp clouds_low_density_frame_test.cpp
     DEPS brume_clouds_passes brume_render brume_rhi_null brume_scene brume_scene_ecs brume_jobs)
 endif()
