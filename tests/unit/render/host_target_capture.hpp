@@ -5,9 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <cstddef>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -115,21 +113,6 @@ inline std::vector<std::byte> read_all(rhi::Device& device, rhi::TextureHandle t
   INFO((r.ok() ? std::string() : r.error().message));
   REQUIRE(r.ok());
   return *r;
-}
-
-// rgba16f texels as floats (IEEE half, no NaN expected in a frame).
-inline std::vector<float> halves_to_floats(const std::vector<std::byte>& bytes) {
-  std::vector<float> out(bytes.size() / 2);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const unsigned h = static_cast<unsigned>(std::to_integer<unsigned>(bytes[2 * i]) | (std::to_integer<unsigned>(bytes[2 * i + 1]) << 8));
-    const unsigned sign = h >> 15, exp = (h >> 10) & 0x1fu, man = h & 0x3ffu;
-    float v = 0.0f;
-    if (exp == 0) v = std::ldexp(static_cast<float>(man), -24);
-    else if (exp == 31) v = man == 0 ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
-    else v = std::ldexp(static_cast<float>(man | 0x400u), static_cast<int>(exp) - 25);
-    out[i] = sign != 0 ? -v : v;
-  }
-  return out;
 }
 
 }  // namespace brume::test
