@@ -16,8 +16,8 @@
 // airlight::AirlightShadowedLightsExcluded, which the module publishes in the surfaces stage.
 // On the null device both passes run their CPU twins (light_volumes_kernels.hpp).
 //
-// `method` picks how the shadowed lights' in-scatter is computed (every light of the frame the same
-// way): light_volumes as above; raymarch, the pass `light-volumes-raymarch` in place of the
+// `method` picks how the shadowed lights' in-scatter is computed (the frame's default; the
+// *_method arrays override it per light): light_volumes as above; raymarch, the pass `light-volumes-raymarch` in place of the
 // accumulate, one full-screen draw per shadow face marching `march_samples` midpoint samples (not
 // jittered) against the mesh's surface (the brute-force reference, in the frame); analytic, no
 // shadows: each shadowed spot light drawn as its unshadowed cone (`light-volumes-unshadowed`), each
