@@ -33,4 +33,9 @@ wire="--size 640x360 --shadow-cap 256 --set light-volumes.enabled=true --set lig
 shot_scene fan fan_wireframe $wire
 shot_scene cage cage --set light-volumes.enabled=true
 shot_scene cage cage_wireframe $wire
+# The cathedral's camera path with the god rays on, every 5 s (0, 5, 10, 15, 20 s: the walk up the
+# aisle, the stop, the look up at the windows, the look along the vault).
+"$exe" --headless --scene cathedral --frames 5 --dt 5 --size 320x180 --out "$tmp/path" --set medium.phase=exact \
+  --set light-volumes.enabled=true >/dev/null
+for k in 0 1 2 3 4; do cp "$tmp/path/frame_000$k.png" "$out/cathedral_path_t$((k * 5)).png"; done
 rm -rf "$tmp"
