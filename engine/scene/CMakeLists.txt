@@ -23,6 +23,7 @@ brume_add_library(brume_scene
     src/builders/cloudscape.cpp
     src/builders/village.cpp
     src/builders/fan.cpp
+    src/builders/scene_animation.cpp
     src/builders/cage.cpp
   DEPS brume_base brume_math glm::glm
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

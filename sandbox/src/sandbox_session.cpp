@@ -9,6 +9,7 @@
 #include "brume/scene/directional_light.hpp"
 #include "brume/render/extract.hpp"
 #include "brume/scene/camera_path_json.hpp"
+#include "brume/scene/procedural_scenes.hpp"
 #include "module_setup.hpp"
 #include "sandbox_parameters.hpp"
 #include "scene_catalog.hpp"
@@ -34,6 +35,11 @@ Result<std::unique_ptr<SandboxSession>> SandboxSession::create(
       o.camera_path.empty() ? default_camera_path(o.scene, s->scene_) : scene::load_camera_path(o.camera_path);
   BRUME_TRY(path);
   s->sampler_ = std::make_unique<scene::CameraPathSampler>(*path);
+  if (scene::find_procedural_scene(o.scene) != nullptr) {
+    auto animation = scene::procedural_scene_animation(o.scene, s->scene_, 1);  // load_scene's seed
+    BRUME_TRY(animation);
+    s->animation_ = std::move(animation).value();
+  }
   BRUME_TRY(s->gpu_.upload(device, s->scene_));
   auto inst = render::spawn_scene(s->scene_, s->registry_);
   BRUME_TRY(inst);
@@ -93,6 +99,16 @@ void SandboxSession::apply_cloud_sun() {
   });
 }
 
+Status SandboxSession::apply_animation(double time_s) {
+  for (const scene::NodeTranslationTrack& t : animation_.translations)
+    registry_.get<scene::Transform>(instance_.nodes[static_cast<std::size_t>(t.node)]).translation_m = scene::translation_at(t, time_s);
+  for (const scene::NodeRotationTrack& r : animation_.rotations)
+    registry_.get<scene::Transform>(instance_.nodes[static_cast<std::size_t>(r.node)]).rotation = r.rotation(time_s);
+  for (const scene::SlimeMeshTrack& m : animation_.slimes)
+    BRUME_TRY(gpu_.replace_mesh(*device_, static_cast<std::size_t>(m.mesh), scene::slime_mesh_at(m, time_s)));
+  return {};
+}
+
 CameraPose SandboxSession::path_pose(double time_s) const {
   const scene::CameraSample s = sampler_->sample(time_s);
   return {s.position_m, s.orientation, s.vertical_fov_rad};
@@ -110,6 +126,7 @@ Status SandboxSession::render_frame(std::uint64_t index, double time_s, const st
   renderer_->set_wireframe(settings_.wireframe);
   for (const ModuleSwitch& m : settings_.modules) renderer_->set_module_enabled(m.module, m.enabled);
   apply_cloud_sun();
+  BRUME_TRY(apply_animation(time_s));
   BRUME_TRY(render::update_world_transforms(registry_));
   BRUME_TRY(render::extract_frame(registry_, {camera, renderer_->width(), renderer_->height(), index, time_s}, view_));
   return renderer_->render(registry_, view_);

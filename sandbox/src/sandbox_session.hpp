@@ -14,6 +14,7 @@
 #include "brume/render/renderer.hpp"
 #include "brume/render/scene_instance.hpp"
 #include "brume/scene/camera_path_sampler.hpp"
+#include "brume/scene/scene_animation.hpp"
 #include "brume/scene/scene_data.hpp"
 #include "cli_options.hpp"
 #include "parameter_catalog.hpp"
@@ -48,6 +49,7 @@ class SandboxSession {
   [[nodiscard]] ecs::Registry& registry() { return registry_; }
   [[nodiscard]] const render::SceneInstance& instance() const { return instance_; }
   [[nodiscard]] const scene::SceneData& scene() const { return scene_; }
+  [[nodiscard]] const render::GpuScene& gpu_scene() const { return gpu_; }
   [[nodiscard]] const render::FrameView& frame_view() const { return view_; }
   // Every parameter of the panels and --set; changes reach the renderer at the next frame.
   [[nodiscard]] ParameterCatalog& parameters() { return parameters_; }
@@ -59,6 +61,9 @@ class SandboxSession {
   SandboxSession() = default;
   // With the clouds module's sun set by angles: the scene's first DirectionalLight turned to it.
   void apply_cloud_sun();
+  // The procedural scene's animation at `time_s`: node transforms in the registry, rebuilt meshes
+  // in the GPU scene (the same time gives the same frame, whatever came before).
+  Status apply_animation(double time_s);
 
   CliOptions options_;
   rhi::Device* device_ = nullptr;
@@ -71,6 +76,7 @@ class SandboxSession {
   render::FrameView view_;
   SandboxSettings settings_;
   ParameterCatalog parameters_;
+  scene::SceneAnimation animation_;
 };
 
 }  // namespace brume::sandbox

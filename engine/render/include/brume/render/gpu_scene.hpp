@@ -56,6 +56,12 @@ class GpuScene {
   // Uploads every mesh of `scene`; the device must outlive the GpuScene's release().
   [[nodiscard]] Status upload(rhi::Device& device, const scene::SceneData& scene);
   void release(rhi::Device& device);
+  // Swaps mesh `mesh_index` for `mesh` (an animated surface rebuilt for this frame): its buffers,
+  // bounds and triangle count, with the materials upload() saw. The new buffers are made before the
+  // old are destroyed, so on an error the scene is unchanged. The old buffers may be destroyed while
+  // a frame still reads them: GL keeps a deleted buffer alive until its draws finish, and the null
+  // device has finished every frame by the time render() returns.
+  [[nodiscard]] Status replace_mesh(rhi::Device& device, std::size_t mesh_index, const scene::MeshData& mesh);
 
   [[nodiscard]] const std::vector<GpuMesh>& meshes() const { return meshes_; }
   [[nodiscard]] std::uint64_t triangle_count() const { return triangles_; }
@@ -63,8 +69,14 @@ class GpuScene {
   [[nodiscard]] const std::vector<GpuTranslucentMaterial>& translucent_materials() const { return translucent_; }
 
  private:
+  Result<GpuMesh> upload_mesh(rhi::Device& device, std::size_t mesh_index, const scene::MeshData& src) const;
+  static void destroy_mesh(rhi::Device& device, GpuMesh& mesh);
+
   std::vector<GpuMesh> meshes_;
   std::vector<GpuTranslucentMaterial> translucent_;
+  // Per SceneData material, kept for replace_mesh: its Phong terms and translucent entry (-1 = none).
+  std::vector<PhongMaterial> material_phong_;
+  std::vector<std::int32_t> translucent_of_material_;
   std::uint64_t triangles_ = 0;
 };
 
