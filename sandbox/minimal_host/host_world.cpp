@@ -1,7 +1,11 @@
 // The minimal host's loader and its FrameView filler.
 #include "host_world.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <brume/scene/camera_path.hpp>
+#include <brume/scene/scene_error.hpp>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -95,6 +99,64 @@ void fill_frame_view(const HostWorld& world, std::int32_t camera, std::uint32_t 
   if (world.sky)
     out.sky = render::SkyView{true, world.sky->zenith_radiance_w_per_m2_sr, world.sky->horizon_radiance_w_per_m2_sr};
   if (world.fog) out.medium = render::MediumView{true, *world.fog};
+}
+
+}  // namespace minimal_host
+
+namespace minimal_host {
+
+void add_cloud_bank(scene::SceneData& scene) {
+  glm::vec3 eye(0.0f), forward(0.0f, 0.0f, -1.0f);
+  for (const scene::Node& n : scene.nodes)
+    if (n.camera >= 0) {
+      eye = n.local.translation_m;
+      forward = n.local.rotation * glm::vec3(0.0f, 0.0f, -1.0f);
+      break;
+    }
+  // Level with the ground, ahead of the camera, its floor 6 m above the eye.
+  glm::vec3 ahead(forward.x, 0.0f, forward.z);
+  ahead = glm::length(ahead) > 1e-3f ? glm::normalize(ahead) : glm::vec3(0.0f, 0.0f, -1.0f);
+  const glm::vec3 centre = eye + 28.0f * ahead + glm::vec3(0.0f, 10.0f, 0.0f);
+  scene::DensityGrid g;
+  g.name = "cloud-bank";
+  g.size[0] = 8;
+  g.size[1] = 4;
+  g.size[2] = 6;
+  g.values.resize(8 * 4 * 6);
+  for (std::uint32_t z = 0; z < 6; ++z)
+    for (std::uint32_t y = 0; y < 4; ++y)
+      for (std::uint32_t x = 0; x < 8; ++x) {
+        // An ellipsoid filling the box, its density falling to 0 at the surface.
+        const float u = (static_cast<float>(x) + 0.5f) / 8.0f * 2.0f - 1.0f, v = (static_cast<float>(y) + 0.5f) / 4.0f * 2.0f - 1.0f,
+                    w = (static_cast<float>(z) + 0.5f) / 6.0f * 2.0f - 1.0f;
+        g.values[g.index(x, y, z)] = std::max(0.0f, 1.0f - (u * u + v * v + w * w));
+      }
+  scene.grids.push_back(g);
+  scene::CloudVolume c;
+  c.bounds_min_m = centre - glm::vec3(12.0f, 4.0f, 8.0f);
+  c.bounds_max_m = centre + glm::vec3(12.0f, 4.0f, 8.0f);
+  c.density_grid = static_cast<std::int32_t>(scene.grids.size() - 1);
+  c.extinction_per_m = 0.3f;
+  scene.cloud_volumes.push_back(c);
+  scene.lights.push_back({"moon", scene::DirectionalLight{glm::vec3(0.6f, 0.6f, 0.7f), 0.0f, {}}});
+  scene::Node moon;
+  moon.name = "moon";
+  moon.light = static_cast<std::int32_t>(scene.lights.size() - 1);
+  moon.local.rotation = glm::quat(scene::look_at_rotation(glm::dvec3(0.0), glm::normalize(glm::dvec3(0.4, -0.5, 0.6))));
+  scene.nodes.push_back(moon);
+}
+
+Status add_cloud_components(const scene::SceneData& scene, ecs::Registry& registry) {
+  for (const scene::CloudVolume& c : scene.cloud_volumes) {
+    BRUME_TRY(scene::validate(c));
+    if (c.density_grid < 0 || static_cast<std::size_t>(c.density_grid) >= scene.grids.size())
+      return make_error(scene::SceneErrc::invalid_scene, "CloudVolume.density_grid = {}: the scene has {} grids", c.density_grid,
+                        scene.grids.size());
+    const ecs::Entity e = registry.create();
+    registry.emplace<scene::CloudVolume>(e, c);
+    registry.emplace<scene::DensityGrid>(e, scene.grids[static_cast<std::size_t>(c.density_grid)]);
+  }
+  return {};
 }
 
 }  // namespace minimal_host

@@ -30,6 +30,12 @@ struct HostWorld {
 // The host's loader: one entity per SceneData node, world matrices by its own parent-first pass.
 [[nodiscard]] HostWorld host_world_from(const brume::scene::SceneData& scene);
 
+// Adds a cloud bank (CloudVolume over a soft 8x4x6 DensityGrid, 20 to 36 m ahead of the scene's
+// first camera and above it) and a low unshadowed moon (a DirectionalLight, the cloud's light).
+void add_cloud_bank(brume::scene::SceneData& scene);
+// The host's side registry for the clouds module: one entity per CloudVolume with its DensityGrid.
+[[nodiscard]] brume::Status add_cloud_components(const brume::scene::SceneData& scene, brume::ecs::Registry& registry);
+
 // The first entity with a camera, or -1.
 [[nodiscard]] std::int32_t first_camera(const HostWorld& world);
 

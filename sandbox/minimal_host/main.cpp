@@ -91,7 +91,7 @@ int fail(const char* what, const Status& s) {
 
 int main(int argc, char** argv) {
   std::string device_name = "null", out;
-  bool god_rays = false, host_targets = false;
+  bool god_rays = false, host_targets = false, with_clouds = false;
   std::string out_host;
   std::uint32_t width = 64, height = 36;
   for (int i = 1; i < argc; ++i) {
@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
       god_rays = true;
     } else if (a == "--host-targets") {
       host_targets = true;
+    } else if (a == "--clouds") {
+      with_clouds = true;
     } else if (a == "--out-host" && i + 1 < argc) {
       out_host = argv[++i];
     } else if (a == "--out" && i + 1 < argc) {
@@ -110,7 +112,7 @@ int main(int argc, char** argv) {
       width = static_cast<std::uint32_t>(std::stoul(argv[++i]));
       height = static_cast<std::uint32_t>(std::stoul(argv[++i]));
     } else {
-      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--god-rays] [--host-targets] [--out frame.ppm] "
+      std::fprintf(stderr, "usage: brume-minimal-host [--device null|gl] [--size W H] [--god-rays] [--clouds] [--host-targets] [--out frame.ppm] "
                            "[--out-host frame.ppm]\n");
       return 2;
     }
@@ -149,7 +151,9 @@ int main(int argc, char** argv) {
   if (device == nullptr) device = rhi::create_null_device({.jobs = &jobs, .record_trace = false});
 
   // The host's assets: Brume's pavilion as plain data, loaded into the host's own entity store.
-  const scene::SceneData assets = scene::build_pavilion(1);
+  scene::SceneData assets = scene::build_pavilion(1);
+  // --clouds: a low moon and a cloud bank ahead of the camera and above the roof, 20-36 m away.
+  if (with_clouds) minimal_host::add_cloud_bank(assets);
   const minimal_host::HostWorld world = minimal_host::host_world_from(assets);
   const std::int32_t camera = minimal_host::first_camera(world);
   if (camera < 0) return fail("the scene has no camera", Status{});
@@ -170,7 +174,13 @@ int main(int argc, char** argv) {
         !s)
       return fail("add_module(light-volumes)", s);
 
-  const ecs::Registry no_components;  // the airlight module reads only the FrameView
+  // The airlight and light volumes read only the FrameView; the clouds module reads its CloudVolume
+  // and DensityGrid from a registry: the host keeps those few components in one of its own.
+  ecs::Registry no_components;
+  if (with_clouds) {
+    if (Status s = minimal_host::add_cloud_components(assets, no_components); !s) return fail("cloud components", s);
+    if (Status s = renderer.add_module(std::make_unique<clouds::CloudsModule>()); !s) return fail("add_module(clouds)", s);
+  }
   render::FrameView view;
   const auto frame = [&](const ecs::Registry& reg, const render::FrameView& v) -> std::vector<std::uint8_t> {
     if (Status s = renderer.render(reg, v); !s) {
@@ -182,6 +192,11 @@ int main(int argc, char** argv) {
   };
 
   minimal_host::fill_frame_view(world, camera, width, height, 0, view);
+  if (with_clouds) {
+    // The first frame starts the cloud's bake on the job system; every frame after it draws the cloud.
+    if (frame(no_components, view).empty()) return 1;
+    static_cast<clouds::CloudsModule*>(renderer.module("clouds"))->wait_for_bake();
+  }
   const std::vector<std::uint8_t> host_fed = frame(no_components, view);
   if (host_fed.empty()) return 1;
   std::string passes;
@@ -231,7 +246,14 @@ int main(int argc, char** argv) {
     for (std::uint32_t i : renderer.graph().execution_order()) ht_passes += std::string(renderer.graph().pass(i).name) + " ";
     auto clear = host_frame(clear_air);
     if (!clear) return fail("host-target frame, clear air", clear.error());
-    std::vector<std::uint8_t> ht_rays_off;
+    std::vector<std::uint8_t> ht_rays_off, ht_clouds_off;
+    if (with_clouds) {
+      renderer.set_module_enabled("clouds", false);
+      auto r = host_frame(view);
+      renderer.set_module_enabled("clouds", true);
+      if (!r) return fail("host-target frame, clouds off", r.error());
+      ht_clouds_off = std::move(r->output);
+    }
     if (god_rays) {
       renderer.set_module_enabled("light-volumes", false);
       auto r = host_frame(view);
@@ -268,6 +290,15 @@ int main(int argc, char** argv) {
                   ht_rays.max, 100.0 * ht_rays.changed);
       if (!(ht_rays.changed > 0.2 && ht_rays.mean > 0.2)) {
         std::fprintf(stderr, "minimal host: host targets: the god rays are not in the frame\n");
+        rc = 1;
+      }
+    }
+    if (with_clouds) {
+      const Diff ht_clouds = diff(fogged->output, ht_clouds_off);
+      std::printf("host targets: clouds on vs off: mean %.3f of 255, max %d, %.1f%% of pixels changed\n", ht_clouds.mean,
+                  ht_clouds.max, 100.0 * ht_clouds.changed);
+      if (ht_passes.find("clouds-gather") == std::string::npos || !(ht_clouds.changed > 0.05 && ht_clouds.mean > 0.1)) {
+        std::fprintf(stderr, "minimal host: host targets: the cloud is not in the frame\n");
         rc = 1;
       }
     }

@@ -39,8 +39,8 @@ endif()
 # On GL the host makes its own headless EGL context; without one it exits 77: skipped here, a
 # failure under CI=true, as for the GL suites (CI has llvmpipe).
 # --host-targets: the host also draws the pavilion with its own forward renderer into its own GL
-# textures and Brume composites the fog and god rays into them.
-execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90 --god-rays --host-targets
+# textures and Brume composites the fog, god rays and a cloud bank (--clouds) into them.
+execute_process(COMMAND ${WORK_DIR}/minimal_host/brume-minimal-host --device gl --size 160 90 --god-rays --clouds --host-targets
   --out ${WORK_DIR}/minimal_host/frame_gl.ppm --out-host ${WORK_DIR}/minimal_host/frame_gl_host_targets.ppm
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "minimal host (gl) said: ${out}${err}")
