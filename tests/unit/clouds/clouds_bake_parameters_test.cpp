@@ -81,6 +81,9 @@ TEST_CASE("Each clouds bake parameter re-bakes, the record names it, and its val
   // accuracy, is what this test meets.
   clouds::CloudsModuleDesc desc;
   desc.bake.clear_air_cube_subcells = 1;
+  // The low-density segments' cube field is turned on once below; off, it does not add its cost
+  // to every other bake.
+  desc.low_density = false;
   CloudFrame frame(*device, jobs, spec, true, desc);
   (void)frame.render_baked();
   std::uint64_t f = 2;
@@ -174,6 +177,14 @@ TEST_CASE("Each clouds bake parameter re-bakes, the record names it, and its val
     CHECK(off.report.clear_air_ms == 0.0);
     CHECK(off.report.border_voxels == 0);
   }
+  {  // the low-density segments: their cube field is a stage of the bake, inside the job's time
+    const auto r = rebake(frame, f, "clouds.low_density", "true");
+    CHECK(r.trigger == "low-density segments");
+    check_record(r, 1e-8);
+    CHECK(r.cube_field_ms > 0.0);
+    CHECK(frame.module().current_bake()->cube_field.empty() == false);
+    check_record(rebake(frame, f, "clouds.low_density", "false"), 1e-8);
+  }
   {  // rays per voxel
     const auto r = rebake(frame, f, "clouds.rays_per_voxel", "3");
     CHECK(r.trigger == "rays per voxel");
@@ -202,7 +213,11 @@ TEST_CASE("Each clouds bake parameter re-bakes, the record names it, and its val
 TEST_CASE("Clouds bake parameters bake at both ends of their ranges and refuse values outside", "[clouds][module]") {
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_null_device({.jobs = &jobs});
-  CloudFrame frame(*device, jobs, CloudFrameSpec{});
+  // Without the low-density segments' cube field: the test above bakes with it; here it would
+  // only add its cost to every bake.
+  clouds::CloudsModuleDesc desc;
+  desc.low_density = false;
+  CloudFrame frame(*device, jobs, CloudFrameSpec{}, true, desc);
   (void)frame.render_baked();
   std::uint64_t f = 2;
   const auto infos = frame.module().parameter_infos();

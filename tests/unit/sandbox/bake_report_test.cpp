@@ -79,7 +79,8 @@ void check_bake(const nlohmann::json& b, double tolerance) {
 
 TEST_CASE("report.json lists every cloud bake with its trigger, stages within its total and residual histories", "[null]") {
   test::SandboxFixture f;
-  REQUIRE(f.open("cloudscape").ok());
+  // The low-density cube field is off: it would double each bake's cost (its stage is still listed, 0).
+  REQUIRE(f.open("cloudscape", {{"clouds.low_density", "false"}}).ok());
   coarsen_cloud(f.session->registry());
   auto* clouds = dynamic_cast<clouds::CloudsModule*>(f.session->renderer().module("clouds"));
   REQUIRE(clouds != nullptr);
