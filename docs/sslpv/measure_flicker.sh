@@ -1,5 +1,6 @@
 #!/bin/sh
-# The flicker of SSLPV's light along the slime scene's camera path (the blobs merge and split):
+# The flicker of SSLPV's light along the slime scene's camera path, the slime re-polygonised at
+# each frame's time by the sandbox (the blobs merge and split):
 # 40 frames 0.05 s apart at 160x90 on GL, SSLPV with the accumulation skip 2 (the default) and 0,
 # and SSLPV off; brume-sslpv-flicker compares the added light frame to frame. Run from the
 # repository root after building brume-sandbox and brume-sslpv-flicker.
