@@ -95,9 +95,13 @@ TEST_CASE("A frame whose lights use different methods is the sum of single-light
   // analytic (its unshadowed cone), in one frame, against three frames of one light each with that
   // method as the frame's. The draws are the same; only the order of the float additions into the
   // target differs, so the bound is float rounding of the sum: every pixel within 1e-5 of the peak.
+  // Every frame uses the same small exact-HG table (64x128: F's accuracy is not what is checked
+  // here, and each frame's module builds its own table).
   jobs::JobSystem jobs({.worker_threads = 1});
   auto device = rhi::create_null_device({.jobs = &jobs});
   LightVolumesModuleDesc mixed;
+  mixed.h_size_a = 64;
+  mixed.h_size_b = 128;
   mixed.method = LightVolumesMethod::light_volumes;
   mixed.point_method[0] = static_cast<int>(LightVolumesMethod::raymarch);
   mixed.spot_method[1] = static_cast<int>(LightVolumesMethod::analytic);  // spot C, if it is spot 1
@@ -116,6 +120,8 @@ TEST_CASE("A frame whose lights use different methods is the sum of single-light
   REQUIRE(glm::vec3(view.spot_lights.position_m[1 - c_index]) == kSpotB);
 
   LightVolumesModuleDesc one;
+  one.h_size_a = mixed.h_size_a;
+  one.h_size_b = mixed.h_size_b;
   one.method = LightVolumesMethod::raymarch;
   const test::FrameResult point = render_lights(*device, jobs, lights_scene(true, false, false), one, kView, view);
   one.method = LightVolumesMethod::light_volumes;
