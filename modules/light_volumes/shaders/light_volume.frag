@@ -6,7 +6,10 @@
 // slab (else [0, inf)). The faces then sum to the lit integral over [lo, hi] plus inside(eye) G(0):
 // a face's eye term (grid.z = 0, full screen) subtracts F(lo) where its volume holds the eye
 // (F(0) = 0, so only lo > 0 needs it). An unshadowed spot light is a full-screen draw with no face
-// (grid.x = 0): F(clamp(d, lo, hi)) - F(lo), its cone's one interval. CPU twin: light_volume_fragment_kernel.
+// (grid.x = 0): F(clamp(d, lo, hi)) - F(lo), its cone's one interval. In the depth-tested draw the
+// faces behind the scene surface are culled and a face's scene term (grid.z = 0, march.w = 1, full
+// screen) adds G(d) where the point at d (1 + push) lies inside its volume (kDepthTestPush in
+// light_volume_draw.hpp says why that counts every crossing once). CPU twin: light_volume_fragment_kernel.
 #include "render_common.glsl"
 #define BRUME_AIRLIGHT_HARDWARE_FILTER 1
 #include "airlight_math.glsl"
@@ -55,9 +58,10 @@ void main() {
   vec3 dir = brume_view_dir(uv);
   bool eye_term = u_grid.z == 0;
   bool cone_term = eye_term && u_grid.x == 0;
-  float t = cone_term ? uintBitsToFloat(0x7f800000u) : length(v_world.xyz - eye);
-  if (texelFetch(t_normal, px, 0).w > 0.5)
-    t = min(t, length(brume_world_from_depth(uv, texelFetch(t_depth, px, 0).r) - eye));
+  bool scene_term = eye_term && !cone_term && u_march.w > 0.5;
+  bool surface = texelFetch(t_normal, px, 0).w > 0.5;
+  float t = cone_term || scene_term ? uintBitsToFloat(0x7f800000u) : length(v_world.xyz - eye);
+  if (surface) t = min(t, length(brume_world_from_depth(uv, texelFetch(t_depth, px, 0).r) - eye));
   float lo = 0.0;
   float hi = uintBitsToFloat(0x7f800000u);
   bool lit = true;
@@ -69,7 +73,10 @@ void main() {
     hi = u_slab.y / df;
   }
   // An unshadowed spot light (grid.x = 0, no face): its whole cone interval to the scene depth, +G(t) - G(0).
-  if (eye_term && !cone_term) {
+  if (scene_term) {
+    // Sky pixels cull no face: their rays leave every closed volume.
+    lit = lit && surface && lv_point_inside(t_shadow_depth, lv_face_coordinates(eye + (t * (1.0 + LV_DEPTH_TEST_PUSH)) * dir));
+  } else if (eye_term && !cone_term) {
     lit = lit && lv_eye_inside(t_shadow_depth);
     t = lo;
   }
@@ -79,5 +86,5 @@ void main() {
     la = lv_f(eye, dir, t);
     if (cone_term) la -= lv_f(eye, dir, lo);
   }
-  o_color = vec4((gl_FrontFacing || eye_term) && !cone_term ? -la : la, 0.0);
+  o_color = vec4((gl_FrontFacing || eye_term) && !cone_term && !scene_term ? -la : la, 0.0);
 }

@@ -12,12 +12,19 @@ layout(binding = BRUME_TEX_MODULE_FIRST + 1) uniform sampler2DArray t_shadow_dep
 
 layout(location = 0) out vec4 v_world;
 
+// The depth-tested draw's push toward the eye: kDepthTestPush, pushed_clip_z().
+float lv_pushed_clip_z(vec3 eye, vec3 p) {
+  const float k = 1.0 + LV_DEPTH_TEST_PUSH;
+  return (u_view_proj * vec4(eye + (p - eye) / k, 1.0)).z * k;
+}
+
 void main() {
   if (u_grid.z == 0) {
-    // The face's eye term: the core's full-screen triangle.
+    // The face's eye or scene term: the core's full-screen triangle, at window depth 0 (clamped)
+    // so that the depth test keeps every pixel.
     vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
     v_world = vec4(u_camera_pos.xyz, 1.0);
-    gl_Position = vec4(p, 0.0, 1.0);
+    gl_Position = vec4(p, -1.0, 1.0);
     return;
   }
   ivec3 c = u_march.z > 0.5 ? lv_corner(gl_VertexID, u_grid.z, u_grid.w != 0, u_intensity.w > 0.5)
@@ -33,5 +40,6 @@ void main() {
   }
   vec3 world = w.xyz / w.w;
   v_world = vec4(world, 1.0);
-  gl_Position = u_view_proj * vec4(world, 1.0);
+  vec4 clip = u_view_proj * vec4(world, 1.0);
+  gl_Position = vec4(clip.xy, lv_pushed_clip_z(u_camera_pos.xyz, world), clip.w);
 }

@@ -17,7 +17,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform LightVolumeBlock {
   ivec4 u_grid;               // x r, y step, z nodes per side (0: the face's eye term), w 1 = orthographic
   ivec4 u_tile;               // xy first texel of the face, z layer, w vertices
   mat4 u_face_view_proj;      // the face's world -> clip space (the ray march's visibility)
-  vec4 u_march;               // ray march: x samples per face draw, y the longest ray in the face (m); z 1 = non-indexed face draw
+  vec4 u_march;               // ray march: x samples per face draw, y the longest ray in the face (m); z 1 = non-indexed face draw; w 1 = scene term
 };
 
 int lv_node_texel(int i) { return min(i * u_grid.y, u_grid.x - 1); }
@@ -87,15 +87,16 @@ ivec3 lv_corner(int id, int nodes, bool ortho, bool flip) {
   return ivec3(ci[c] * last, cj[c] * last, 1);
 }
 
-// The eye inside the face's volume by the mesh's surface at the eye: eye_inside_face().
-bool lv_eye_inside(sampler2DArray depth_map) {
+// Whether a point (in the face's coordinates, as u_eye_face holds the eye's) lies inside the
+// face's volume by the mesh's surface there: point_inside_face().
+bool lv_point_inside(sampler2DArray depth_map, vec4 at) {
   int r = u_grid.x;
   int step = u_grid.y;
   int nodes = (r - 1 + step - 1) / step + 1;
-  if (u_eye_face.w < 0.5) return false;
-  float px = u_eye_face.x - 0.5;
-  float py = u_eye_face.y - 0.5;
-  float z = u_eye_face.z;
+  if (at.w < 0.5) return false;
+  float px = at.x - 0.5;
+  float py = at.y - 0.5;
+  float z = at.z;
   float last = float(r - 1);
   if (!(px >= 0.0 && py >= 0.0 && px <= last && py <= last)) return false;
   if (u_grid.w != 0 && z < 0.0) return false;
@@ -113,6 +114,19 @@ bool lv_eye_inside(sampler2DArray depth_map) {
   float d11 = texelFetch(depth_map, ivec3(u_tile.xy + ivec2(x1, y1), u_tile.z), 0).r;
   float depth = fx >= fy ? d00 + fx * (d10 - d00) + fy * (d11 - d10) : d00 + fy * (d01 - d00) + fx * (d11 - d01);
   return z <= depth;
+}
+
+// The eye inside the face's volume: eye_inside_face().
+bool lv_eye_inside(sampler2DArray depth_map) { return lv_point_inside(depth_map, u_eye_face); }
+
+const float LV_DEPTH_TEST_PUSH = 1.0 / 512.0;  // kDepthTestPush
+
+// A world point in the face's coordinates: face_coordinates().
+vec4 lv_face_coordinates(vec3 p) {
+  vec4 clip = u_face_view_proj * vec4(p, 1.0);
+  vec3 ndc = clip.xyz / clip.w;
+  float rf = float(u_grid.x);
+  return vec4((ndc.xy * 0.5 + 0.5) * rf, ndc.z * 0.5 + 0.5, u_grid.w != 0 || clip.w > 0.0 ? 1.0 : 0.0);
 }
 
 // [c0, c1] of eye + x dir inside the forward nappe of the spot cone: spot_cone_interval().

@@ -90,9 +90,10 @@ rhi::CpuVertexKernel light_volume_vertex_kernel() {
     const auto camera = b.uniform<render::CameraBlock>(BRUME_UBO_CAMERA);
     const auto blk = b.uniform<LightVolumeDrawBlock>(BRUME_UBO_PASS);
     if (blk.grid.z == 0) {
-      // The face's eye term: fullscreen.vert's triangle.
+      // The face's eye or scene term: fullscreen.vert's triangle at window depth 0 (clamped), which
+      // the depth test keeps everywhere.
       const float qx = static_cast<float>((in.vertex_id << 1) & 2u), qy = static_cast<float>(in.vertex_id & 2u);
-      out.position = {qx * 2.0f - 1.0f, qy * 2.0f - 1.0f, 0.0f, 1.0f};
+      out.position = {qx * 2.0f - 1.0f, qy * 2.0f - 1.0f, -1.0f, 1.0f};
       out.varyings[0] = {camera.camera_pos.x, camera.camera_pos.y, camera.camera_pos.z, 1.0f};
       return;
     }
@@ -115,7 +116,7 @@ rhi::CpuVertexKernel light_volume_vertex_kernel() {
     }
     const glm::vec3 world = glm::vec3(w) / w.w;
     const glm::vec4 clip = camera.view_proj * glm::vec4(world, 1.0f);
-    out.position = {clip.x, clip.y, clip.z, clip.w};
+    out.position = {clip.x, clip.y, pushed_clip_z(camera.view_proj, glm::vec3(camera.camera_pos), world), clip.w};
     out.varyings[0] = {world.x, world.y, world.z, 1.0f};
   };
 }
@@ -132,8 +133,10 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
     const glm::vec3 world(in.varyings[0][0], in.varyings[0][1], in.varyings[0][2]);
     const bool eye_term = blk.grid.z == 0;
     const bool cone_term = eye_term && blk.grid.x == 0;
-    float t = cone_term ? std::numeric_limits<float>::infinity() : glm::length(world - eye);
-    if (rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_NORMAL), px, py)[3] > 0.5f) {
+    const bool scene_term = eye_term && !cone_term && blk.march.w > 0.5f;
+    const bool surface = rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_NORMAL), px, py)[3] > 0.5f;
+    float t = cone_term || scene_term ? std::numeric_limits<float>::infinity() : glm::length(world - eye);
+    if (surface) {
       const float depth = rhi::texel_fetch(b.texture(BRUME_TEX_GBUFFER_DEPTH), px, py)[0];
       t = std::min(t, glm::length(world_from_depth(camera.inv_view_proj, u, v, depth) - eye));
     }
@@ -148,10 +151,18 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
     }
     if (eye_term && !cone_term) {
       const rhi::KernelImage& map = b.texture(BRUME_TEX_MODULE_FIRST + 1);
-      lit = lit && eye_inside_face(blk, [&](int x, int y) {
-              return rhi::texel_fetch(map, blk.tile.x + x, blk.tile.y + y, blk.tile.z)[0];
-            });
-      t = lo;
+      const auto fetch = [&](int x, int y) { return rhi::texel_fetch(map, blk.tile.x + x, blk.tile.y + y, blk.tile.z)[0]; };
+      if (scene_term) {
+        // Sky pixels cull no face: their rays leave every closed volume.
+        lit = lit && surface &&
+              point_inside_face(blk,
+                                face_coordinates(blk.view_proj, blk.grid.x, blk.grid.w != 0,
+                                                 eye + (t * (1.0f + kDepthTestPush)) * dir),
+                                fetch);
+      } else {
+        lit = lit && eye_inside_face(blk, fetch);
+        t = lo;
+      }
     }
     t = std::clamp(t, lo, hi);
     glm::vec3 la(0.0f);
@@ -159,7 +170,7 @@ rhi::CpuFragmentKernel light_volume_fragment_kernel(std::shared_ptr<const LightV
       la = inscatter_f(*table, blk, eye, dir, t);
       if (cone_term) la -= inscatter_f(*table, blk, eye, dir, lo);
     }
-    if ((in.front_facing || eye_term) && !cone_term) la = -la;
+    if ((in.front_facing || eye_term) && !cone_term && !scene_term) la = -la;
     out.colors[0] = {la.x, la.y, la.z, 0.0f};
   };
 }

@@ -97,6 +97,9 @@ LightVolumesMethod method_of(const LightVolumesModuleDesc& d, int type, std::siz
 struct DrawData {
   render::SceneGBuffer gbuffer;
   graph::TextureHandle h_exact, shadow_depth, color;
+  // The depth-tested draw's depth attachment: a copy of the scene depth, so that no attachment
+  // is also sampled (the fragment stage reads the G-buffer's depth).
+  graph::TextureHandle depth_copy;
   std::uint32_t framebuffer = 0;
 };
 
@@ -451,9 +454,12 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
         out.format = graph::TextureFormat::kRGBA32F;
         d.color = b.write(b.create_texture("light-volumes-inscatter", out), graph::TextureUsage::color_target);
         if (depth_tested) {
-          // The scene depth as a read-only depth attachment, besides the G-buffer's sampled read.
-          const graph::TextureHandle depth = b.read(gb->depth, graph::TextureUsage::depth_target);
-          d.framebuffer = ctx.framebuffers.request({d.color}, depth);
+          (void)b.read(gb->depth, graph::TextureUsage::copy_src);
+          graph::TextureDesc dd = out;
+          dd.format = graph::TextureFormat::kDepth32F;
+          d.depth_copy = b.write(b.create_texture("light-volumes-depth", dd),
+                                 graph::TextureUsage::copy_dst | graph::TextureUsage::depth_target);
+          d.framebuffer = ctx.framebuffers.request({d.color}, d.depth_copy);
         } else {
           d.framebuffer = ctx.framebuffers.request({d.color});
         }
@@ -462,9 +468,16 @@ Status LightVolumesModule::add_passes(graph::FrameGraph& graph, const render::Fr
        block_marched, wire_blocks, wire_indices](
           const DrawData& d, const graph::PassResources& res, graph::ExecuteContext& ectx) {
         auto& cl = ectx.commands<rhi::CommandList>();
+        if (d.depth_copy.valid()) {
+          const graph::TextureDesc& dd = res.desc(d.depth_copy);
+          cl.copy_texture(render::texture_of(res.texture(d.gbuffer.depth)),
+                          {.width = dd.width, .height = dd.height, .depth = 1},
+                          render::texture_of(res.texture(d.depth_copy)));
+        }
         rhi::RenderPassDesc rp;
         rp.framebuffer = framebuffers->get(d.framebuffer);
         rp.colors[0].op = rhi::LoadOp::clear;
+        rp.depth_op = rhi::LoadOp::load;  // the copied scene depth
         cl.begin_render_pass(rp);
         rhi::PipelineHandle bound;
         rhi::BufferHandle bound_indices;

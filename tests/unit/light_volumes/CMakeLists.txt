@@ -8,5 +8,5 @@ brume_add_test_suite(brume_light_volumes_tests
 # LightVolumesModule's passes on the null device against the double reference of the frame's own shadow map.
 brume_add_test_suite(brume_light_volumes_module_tests
   SOURCES light_volumes_module_test.cpp light_volumes_method_test.cpp light_volumes_cull_test.cpp
-    light_volumes_per_light_test.cpp
+    light_volumes_per_light_test.cpp light_volumes_depth_test_test.cpp
   DEPS brume_light_volumes_passes brume_airlight_passes brume_rhi_null brume_render brume_scene)

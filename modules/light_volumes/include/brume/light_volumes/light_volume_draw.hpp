@@ -45,6 +45,7 @@ struct LightVolumeDrawBlock {
   // The ray march (light-volumes-raymarch): x samples per face draw, y the ray length (m) past
   // which no point lies in the face's frustum (the march's end where the pixel shows sky).
   // z: 1 = the face is drawn without its index buffer (light_volume_corner's vertex ids).
+  // w: 1 = with grid.z = 0, the face's scene term of the depth-tested draw (kDepthTestPush) instead of its eye term.
   glm::vec4 march{0.0f};
 };
 static_assert(sizeof(LightVolumeDrawBlock) == 320, "LightVolumeDrawBlock must match std140 LightVolumeBlock");
@@ -90,14 +91,15 @@ struct LightVolumeCorner {
 [[nodiscard]] bool face_volume_reaches_view(const glm::mat4& face_inv_view_proj, bool orthographic,
                                             const glm::mat4& camera_view_proj);
 
-// Whether the eye (block.eye_face) lies inside the face's light volume, by the mesh's surface: the
-// depth interpolated over the grid triangle above the eye (planar in window coordinates), `fetch`
-// reading texel (x, y) of the face's tile.
+// Whether a point lies inside the face's light volume, by the mesh's surface: the depth
+// interpolated over the grid triangle above the point (planar in window coordinates), `fetch`
+// reading texel (x, y) of the face's tile. `at` is the point in the face's coordinates as
+// block.eye_face holds the eye's (face_coordinates).
 template <class Fetch>
-bool eye_inside_face(const LightVolumeDrawBlock& blk, Fetch fetch) {
+bool point_inside_face(const LightVolumeDrawBlock& blk, const glm::vec4& at, Fetch fetch) {
   const int r = blk.grid.x, step = blk.grid.y, nodes = grid_nodes(r, step);
-  if (blk.eye_face.w < 0.5f) return false;
-  const float px = blk.eye_face.x - 0.5f, py = blk.eye_face.y - 0.5f, z = blk.eye_face.z;
+  if (at.w < 0.5f) return false;
+  const float px = at.x - 0.5f, py = at.y - 0.5f, z = at.z;
   const auto last = static_cast<float>(r - 1);
   if (!(px >= 0.0f && py >= 0.0f && px <= last && py <= last)) return false;
   if (blk.grid.w != 0 && z < 0.0f) return false;  // the light side of an orthographic face's near cap
@@ -110,6 +112,45 @@ bool eye_inside_face(const LightVolumeDrawBlock& blk, Fetch fetch) {
   // {v00, v10, v11} below the diagonal, {v00, v11, v01} above it.
   const float depth = fx >= fy ? d00 + fx * (d10 - d00) + fy * (d11 - d10) : d00 + fy * (d01 - d00) + fx * (d11 - d01);
   return z <= depth;
+}
+
+// Whether the eye (block.eye_face) lies inside the face's light volume (point_inside_face).
+template <class Fetch>
+bool eye_inside_face(const LightVolumeDrawBlock& blk, Fetch fetch) {
+  return point_inside_face(blk, blk.eye_face, fetch);
+}
+
+// A world point in a face's coordinates: xy texel units (centres at i + 0.5), z window depth, w 1
+// where the point lies in front of a perspective face (clip w > 0) or always for an orthographic
+// one. GLSL lv_face_coordinates.
+[[nodiscard]] inline glm::vec4 face_coordinates(const glm::mat4& face_view_proj, int resolution, bool orthographic,
+                                                const glm::vec3& p) {
+  const glm::vec4 clip = face_view_proj * glm::vec4(p, 1.0f);
+  const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+  const auto rf = static_cast<float>(resolution);
+  return {(ndc.x * 0.5f + 0.5f) * rf, (ndc.y * 0.5f + 0.5f) * rf, ndc.z * 0.5f + 0.5f,
+          orthographic || clip.w > 0.0f ? 1.0f : 0.0f};
+}
+
+// The depth-tested accumulate. Faces are depth-tested (less_equal, no writes) against the scene
+// depth at their eye distance shrunk by 1 + kDepthTestPush, so a face crossing at t survives where
+// t <= d (1 + kDepthTestPush), d the pixel's scene distance; a face lying on a lit surface is kept.
+// For a closed volume the culled crossings, all beyond d (1 + kDepthTestPush) and each clamped to
+// G(d), sum to G(d) n, n = 1 where that point lies inside the volume: one full-screen draw per face
+// (the scene term, march.w = 1) adds it. A crossing at t in (d, d (1 + push)] is drawn (clamped to
+// d) and lies before the tested point, so every crossing is counted once whatever the push; the
+// push only has to exceed the depth buffer's resolution of the face against the surface. 2^-9 is
+// exact in float.
+inline constexpr float kDepthTestPush = 1.0f / 512.0f;
+
+// Clip z of a face vertex for the depth-tested draw: the clip z of the point eye + (p - eye) / (1 +
+// push) times (1 + push), with x, y, w unchanged. Window depth is then that of the point nearer
+// the eye along the same pixel ray, and clip z stays affine in p (exact interpolation). GLSL
+// lv_pushed_clip_z.
+[[nodiscard]] inline float pushed_clip_z(const glm::mat4& camera_view_proj, const glm::vec3& eye, const glm::vec3& p) {
+  constexpr float k = 1.0f + kDepthTestPush;
+  const glm::vec4 c = camera_view_proj * glm::vec4(eye + (p - eye) / k, 1.0f);
+  return c.z * k;
 }
 
 // The stretch [c0, c1] of the ray eye + x dir (x >= 0, dir unit) inside the forward nappe of the
