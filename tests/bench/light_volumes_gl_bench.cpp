@@ -8,6 +8,8 @@
 //   light_volumes/gl/shadow_res/R/step:S            the same at 320x180 with every shadow map capped at R^2
 //   light_volumes/gl/indexed/cathedral/320x180/step:S/indexed:I  the mesh through its index buffer (1) or
 //       one vertex per triangle corner (0), interleaved, auto step twice
+//   light_volumes/gl/depth_test/cathedral/320x180/step:S/depth_test:D  the faces depth-tested with one
+//       scene term each (1) or every face fragment shaded (0), interleaved, auto step twice; step 1 tested only
 //   light_volumes/gl/raymarch/cathedral/320x180/samples:N   light-volumes-raymarch, N samples per face
 //   light_volumes/gl/raymarch_matched/cathedral/320x180[/step:1]  the march at the smallest N whose mean
 //       relative error against a 4096-sample double march is at most that of the light volumes at the
@@ -74,17 +76,19 @@ struct CathedralWorld {
   std::string error;
 
   // One world per frame size, shadow-map cap and draw kind (indexed or not), for the process.
-  static CathedralWorld* get(std::uint32_t width, std::uint32_t height, std::uint32_t max_shadow, bool indexed) {
-    static std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, bool>, std::unique_ptr<CathedralWorld>> worlds;
-    auto& w = worlds[{width, height, max_shadow, indexed}];
+  static CathedralWorld* get(std::uint32_t width, std::uint32_t height, std::uint32_t max_shadow, bool indexed,
+                             bool depth_test) {
+    static std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t, bool, bool>, std::unique_ptr<CathedralWorld>>
+        worlds;
+    auto& w = worlds[{width, height, max_shadow, indexed, depth_test}];
     if (w == nullptr) {
       w = std::make_unique<CathedralWorld>();
-      w->init(width, height, max_shadow, indexed);
+      w->init(width, height, max_shadow, indexed, depth_test);
     }
     return w.get();
   }
 
-  void init(std::uint32_t w, std::uint32_t h, std::uint32_t max_shadow, bool indexed) {
+  void init(std::uint32_t w, std::uint32_t h, std::uint32_t max_shadow, bool indexed, bool depth_test) {
     width = w;
     height = h;
     Gl* g = Gl::get();
@@ -118,6 +122,7 @@ struct CathedralWorld {
     if (auto s = renderer->add_module(std::make_unique<airlight::AirlightModule>()); !s) error = s.error().message;
     light_volumes::LightVolumesModuleDesc desc;
     desc.indexed_draw = indexed;
+    desc.depth_test = depth_test;
     auto m = std::make_unique<light_volumes::LightVolumesModule>(desc);
     lv = m.get();
     if (auto s = renderer->add_module(std::move(m)); !s) error = s.error().message;
@@ -138,10 +143,11 @@ struct Config {
   int mesh_step = 0;
   int samples = 64;
   bool indexed = true;
+  bool depth_test = true;
 };
 
 void run(benchmark::State& state, const Config& c) {
-  CathedralWorld* w = CathedralWorld::get(c.width, c.height, c.max_shadow, c.indexed);
+  CathedralWorld* w = CathedralWorld::get(c.width, c.height, c.max_shadow, c.indexed, c.depth_test);
   if (!w->error.empty()) {
     state.SkipWithError(w->error.c_str());
     return;
@@ -196,6 +202,10 @@ void march_matched(benchmark::State& s) {
 void light_volumes_320(benchmark::State& s) { run(s, {.mesh_step = static_cast<int>(s.range(0))}); }
 void off_320(benchmark::State& s) { run(s, {.enabled = false}); }
 // The same frame, the same triangles, drawn through the index buffer (1) or one vertex per triangle corner (0).
+// The same frame with the faces depth-tested against the scene depth plus one scene term per face (1), or every face fragment shaded (0).
+void depth_test_320(benchmark::State& s) {
+  run(s, {.mesh_step = static_cast<int>(s.range(0)), .depth_test = s.range(1) != 0});
+}
 void indexed_320(benchmark::State& s) {
   run(s, {.mesh_step = static_cast<int>(s.range(0)), .indexed = s.range(1) != 0});
 }
@@ -205,6 +215,9 @@ void indexed_320(benchmark::State& s) {
 BENCHMARK(indexed_320)->Name("light_volumes/gl/indexed/cathedral/320x180")->ArgNames({"step", "indexed"})
     ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond)
     ->Iterations(2);
+BENCHMARK(depth_test_320)->Name("light_volumes/gl/depth_test/cathedral/320x180")->ArgNames({"step", "depth_test"})
+    ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(off_320)->Name("light_volumes/gl/cathedral_off/320x180")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(light_volumes_320)->Name("light_volumes/gl/cathedral/320x180")->ArgName("step")->Arg(0)
     ->Unit(benchmark::kMillisecond)->Iterations(3);
