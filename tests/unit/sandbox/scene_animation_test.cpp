@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <glm/gtc/quaternion.hpp>
 #include <memory>
 #include <numeric>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "brume/jobs/job_system.hpp"
+#include "brume/render/gpu_scene.hpp"
 #include "brume/render/world_transform.hpp"
 #include "brume/rhi/null/null_device.hpp"
 #include "brume/scene/fan.hpp"
@@ -145,4 +147,62 @@ TEST_CASE("Scene animations: static scenes have none, a scene lacking the animat
   auto missing = scene::procedural_scene_animation("fan", scene::SceneData{}, 1);
   REQUIRE_FALSE(missing.ok());
   CHECK_THAT(missing.error().message, Catch::Contains("fan-blades"));
+}
+
+TEST_CASE("GpuScene::replace_mesh swaps a mesh's buffers, bounds and triangles; bad input leaves the scene as it was", "[sandbox][animation]") {
+  jobs::JobSystem jobs({.worker_threads = 1});
+  auto device = rhi::create_null_device({.jobs = &jobs});
+  auto triangle = [](float size, std::int32_t material) {
+    scene::Primitive p;
+    p.positions = {{0.0f, 0.0f, 0.0f}, {size, 0.0f, 0.0f}, {0.0f, size, 0.0f}};
+    p.normals = {{0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}};
+    p.indices = {0, 1, 2};
+    p.material = material;
+    return p;
+  };
+  scene::SceneData s;
+  scene::Material opaque;
+  scene::Material skin;
+  skin.translucent = scene::TranslucentMaterial{};
+  s.materials = {opaque, skin};
+  s.meshes = {{"a", {triangle(1.0f, 0)}}, {"b", {triangle(1.0f, 1)}}};
+  render::GpuScene gpu;
+  REQUIRE(gpu.upload(*device, s).ok());
+  REQUIRE(gpu.triangle_count() == 2);
+  const rhi::BufferHandle old_vertices = gpu.meshes()[1].primitives[0].vertices;
+
+  // Two triangles 3 m across: the bounds, the count and the buffer's bytes are the new mesh's, the
+  // material still the translucent one, and the old vertex buffer is gone.
+  scene::MeshData bigger{"b", {triangle(3.0f, 1)}};
+  scene::Primitive second = triangle(3.0f, 1);
+  for (auto& v : second.positions) v.z = -2.0f;
+  bigger.primitives.push_back(second);
+  REQUIRE(gpu.replace_mesh(*device, 1, bigger).ok());
+  CHECK(gpu.triangle_count() == 3);
+  const render::GpuMesh& m = gpu.meshes()[1];
+  REQUIRE(m.primitives.size() == 2);
+  CHECK(m.bounds_min_m == glm::vec3(0.0f, 0.0f, -2.0f));
+  CHECK(m.bounds_max_m == glm::vec3(3.0f, 3.0f, 0.0f));
+  CHECK(m.primitives[0].translucent == 0);
+  auto bytes = device->read_buffer(m.primitives[1].vertices);
+  REQUIRE(bytes.ok());
+  REQUIRE(bytes->size() == 3 * render::GpuScene::kVertexStride);
+  glm::vec3 p1;
+  std::memcpy(&p1, bytes->data() + render::GpuScene::kVertexStride, sizeof(p1));
+  CHECK(p1 == glm::vec3(3.0f, 0.0f, -2.0f));
+  CHECK_FALSE(device->read_buffer(old_vertices).ok());
+
+  // An index past the vertices, or a mesh index past the scene: an error naming it, nothing changed.
+  scene::MeshData broken{"broken", {triangle(1.0f, 0)}};
+  broken.primitives[0].indices[2] = 7;
+  const Status bad = gpu.replace_mesh(*device, 1, broken);
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.error().message, Catch::Contains("meshes[1]") && Catch::Contains("broken"));
+  const Status past = gpu.replace_mesh(*device, 2, bigger);
+  REQUIRE_FALSE(past.ok());
+  CHECK_THAT(past.error().message, Catch::Contains("mesh index 2"));
+  CHECK(gpu.triangle_count() == 3);
+  CHECK(gpu.meshes()[1].primitives.size() == 2);
+  CHECK(device->read_buffer(gpu.meshes()[1].primitives[1].vertices).ok());
+  gpu.release(*device);
 }
