@@ -9,7 +9,7 @@
 //   light_volumes/gl/indexed/cathedral/320x180/step:S/indexed:I  the mesh through its index buffer (1) or
 //       one vertex per triangle corner (0), interleaved, auto step twice
 //   light_volumes/gl/depth_test/cathedral/320x180/step:S/depth_test:D  the faces depth-tested with one
-//       scene term each (1) or every face fragment shaded (0), interleaved, auto step twice; step 1 tested only
+//       scene term each (1) or every face fragment shaded (0), interleaved, auto step twice
 //   light_volumes/gl/raymarch/cathedral/320x180/samples:N   light-volumes-raymarch, N samples per face
 //   light_volumes/gl/raymarch_matched/cathedral/320x180[/step:1]  the march at the smallest N whose mean
 //       relative error against a 4096-sample double march is at most that of the light volumes at the
@@ -216,7 +216,7 @@ BENCHMARK(indexed_320)->Name("light_volumes/gl/indexed/cathedral/320x180")->ArgN
     ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 BENCHMARK(depth_test_320)->Name("light_volumes/gl/depth_test/cathedral/320x180")->ArgNames({"step", "depth_test"})
-    ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Args({1, 1})
+    ->Args({0, 0})->Args({0, 1})->Args({2, 0})->Args({2, 1})->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(off_320)->Name("light_volumes/gl/cathedral_off/320x180")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(light_volumes_320)->Name("light_volumes/gl/cathedral/320x180")->ArgName("step")->Arg(0)
