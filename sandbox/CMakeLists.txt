@@ -2,7 +2,7 @@
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # The sandbox's code as a library so that tests drive sessions, parameters and captures in-process.
 add_library(brume_sandbox_app STATIC
-  src/cli_options.cpp src/sandbox_app.cpp src/sandbox_session.cpp src/headless_capture.cpp
+  src/cli_options.cpp src/sandbox_app.cpp src/sandbox_session.cpp src/headless_capture.cpp src/frame_checks.cpp
   src/window_app.cpp src/ui_panels.cpp src/free_fly_camera.cpp src/scene_catalog.cpp src/module_setup.cpp
   src/timing_log.cpp src/progress_bar.cpp src/bound_parameters.cpp src/core_parameters.cpp
   src/parameter_catalog.cpp src/parameter_help.cpp src/parameter_panel.cpp src/sandbox_parameters.cpp

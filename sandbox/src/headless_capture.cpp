@@ -11,6 +11,7 @@
 
 #include "brume/clouds/clouds_module.hpp"
 #include "canvas.hpp"
+#include "frame_checks.hpp"
 #include "progress_bar.hpp"
 #include "sandbox_error.hpp"
 
@@ -98,6 +99,7 @@ Status Capture::frame(std::uint32_t i) {
   // started and is drawn again with the cloud (a window shows the cloud when it is ready instead).
   if (i == 0 && wait_for_cloud_bake(renderer)) BRUME_TRY(session_.render_frame(i, t));
   if (i == 0) first_graph_frame_ = renderer.graph().frame();
+  BRUME_TRY(check_frame(i, renderer, session_.device(), null_device_ == nullptr));
   FrameTiming ft;
   ft.index = i;
   ft.time_s = t;

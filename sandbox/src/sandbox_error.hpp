@@ -13,6 +13,7 @@ namespace brume::sandbox {
   X(no_parameter_target, 9003, "the parameter exists but this scene has nothing it applies to") \
   X(unknown_scene, 9010, "the scene is neither a procedural scene nor a .gltf/.glb file")      \
   X(io, 9011, "an output file or directory could not be written")                             \
+  X(bad_frame, 9012, "a captured frame holds a NaN or infinite pixel, or GL reported an error")  \
   X(invalid_parameter_list, 9020, "a module lists a parameter twice or outside its name prefix")
 BRUME_ERROR_CATALOGUE(SandboxErrc, sandbox, BRUME_SANDBOX_ERRORS);
 

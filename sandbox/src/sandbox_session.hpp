@@ -46,6 +46,7 @@ class SandboxSession {
   [[nodiscard]] const scene::CameraPathSampler& path() const { return *sampler_; }
   [[nodiscard]] double path_duration_s() const;
   [[nodiscard]] render::Renderer& renderer() { return *renderer_; }
+  [[nodiscard]] rhi::Device& device() { return *device_; }
   [[nodiscard]] ecs::Registry& registry() { return registry_; }
   [[nodiscard]] const render::SceneInstance& instance() const { return instance_; }
   [[nodiscard]] const scene::SceneData& scene() const { return scene_; }
