@@ -229,6 +229,13 @@ BENCHMARK(light_volumes_320)->Name("light_volumes/gl/cathedral/320x180")->ArgNam
     ->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(march)->Name("light_volumes/gl/raymarch/cathedral/320x180")->ArgName("samples")->Arg(16)->Arg(64)->Arg(256)
     ->Unit(benchmark::kMillisecond)->Iterations(3);
+// The march matched to the light volumes at mesh step 2 (docs/light_volumes/matched_samples_step2.json: N = 173),
+// interleaved with the depth-tested light volumes at that step.
+void lv_step2(benchmark::State& s) { run(s, {.mesh_step = 2}); }
+BENCHMARK(lv_step2)->Name("light_volumes/gl/matched_step2/light_volumes")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(march)->Name("light_volumes/gl/matched_step2/raymarch")->ArgName("samples")->Arg(173)
+    ->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(lv_step2)->Name("light_volumes/gl/matched_step2/light_volumes")->Unit(benchmark::kMillisecond)->Iterations(2);
 // The split between per-fragment and per-vertex cost: the same meshes over 4x fewer and 4x more pixels.
 BENCHMARK(off)->Name("light_volumes/gl/cathedral_off")->ArgNames({"w", "h"})->Args({160, 90})->Args({640, 360})
     ->Unit(benchmark::kMillisecond)->Iterations(3);
