@@ -172,20 +172,6 @@ Result<std::unique_ptr<ShadowPasses>> ShadowPasses::create(rhi::Device& device, 
   BRUME_TRY(fb_rec);
   p->fallback_records_ = *fb_rec;
 
-  for (const GpuMesh& m : scene.meshes()) {
-    WorldBounds b;
-    for (const GpuPrimitive& prim : m.primitives) {
-      auto bytes = device.read_buffer(prim.vertices);
-      if (!bytes) return bytes.error().with_context("ShadowPasses: reading a mesh's vertices for its bounds");
-      const std::size_t n = bytes->size() / GpuScene::kVertexStride;
-      for (std::size_t v = 0; v < n; ++v) {
-        glm::vec3 pos;
-        std::memcpy(&pos, bytes->data() + v * GpuScene::kVertexStride, sizeof(pos));
-        b.add(pos);
-      }
-    }
-    p->mesh_bounds_.push_back(b);
-  }
   return p;
 }
 
@@ -203,12 +189,21 @@ ShadowPasses::~ShadowPasses() {
   (void)device_.destroy(fallback_records_);
 }
 
+// Read from the GpuScene each frame, not cached: an animated mesh (GpuScene::replace_mesh) moves
+// its bounds, and a stale box would cull its shadow draws or clip its cascades.
+WorldBounds ShadowPasses::mesh_bounds(std::uint32_t mesh_index) const {
+  WorldBounds b;
+  const auto& meshes = scene_->meshes();
+  if (mesh_index < meshes.size()) {
+    b.min = meshes[mesh_index].bounds_min_m;
+    b.max = meshes[mesh_index].bounds_max_m;
+  }
+  return b;
+}
+
 WorldBounds ShadowPasses::scene_bounds(const FrameView& view) const {
   WorldBounds w;
-  for (std::size_t i = 0; i < view.draws.size(); ++i) {
-    const std::uint32_t mi = view.draws.mesh[i];
-    if (mi < mesh_bounds_.size()) w.add_transformed(mesh_bounds_[mi], view.draws.world[i]);
-  }
+  for (std::size_t i = 0; i < view.draws.size(); ++i) w.add_transformed(mesh_bounds(view.draws.mesh[i]), view.draws.world[i]);
   return w;
 }
 
@@ -236,7 +231,7 @@ Status ShadowPasses::add(graph::FrameGraph& graph, const FrameView& view, Frameb
     const std::uint32_t mi = view.draws.mesh[i];
     if (mi >= meshes.size()) continue;
     WorldBounds b;
-    if (mi < mesh_bounds_.size()) b.add_transformed(mesh_bounds_[mi], view.draws.world[i]);
+    b.add_transformed(mesh_bounds(mi), view.draws.world[i]);
     for (const GpuPrimitive& p : meshes[mi].primitives)
       if (casts_shadow(p.material)) {
         draws.push_back({ShadowDrawBlock{view.draws.world[i]}, p.vertices, p.indices, p.index_count});

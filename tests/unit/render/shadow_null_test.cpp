@@ -333,3 +333,25 @@ TEST_CASE("an emissive body around a point light casts no shadow of that light; 
   CHECK(static_cast<double>(a.shadowed) < 0.5 * static_cast<double>(a.samples));  // not the lamp's
   CHECK(a.outside_band == 0);
 }
+
+TEST_CASE("shadow culling follows a mesh replaced between frames (an animated surface's new bounds)", "[null][shadow]") {
+  // The cube mesh's draws sit inside the ground's 7 m half-extent; the replacement moves every
+  // cube vertex 50 m up, so the scene's bounds must reach y = 50 + the tallest box's top.
+  NullRig rig(0);
+  auto passes = render::ShadowPasses::create(*rig.device, rig.gpu);
+  REQUIRE(passes.ok());
+  const render::FrameView v = frame_view();
+  const render::WorldBounds before = (*passes)->scene_bounds(v);
+  REQUIRE_FALSE(before.empty());
+  CHECK(before.max.y < 20.0f);
+
+  scene::MeshData lifted = rig.data.meshes[1];
+  for (glm::vec3& p : lifted.primitives[0].positions) p.y += 50.0f;
+  REQUIRE(rig.gpu.replace_mesh(*rig.device, 1, lifted).ok());
+  const render::WorldBounds after = (*passes)->scene_bounds(v);
+  // Each box draw scales the cube by its size: its top is centre + size * (the cube's top + 50).
+  float expected_top = before.max.y;
+  for (const Box& b : boxes()) expected_top = std::max(expected_top, b.centre.y + b.size.y * (0.5f + 50.0f));
+  CHECK(after.max.y == Approx(expected_top).epsilon(1e-5));
+  CHECK(after.min.y == Approx(before.min.y));  // the ground still bounds it below
+}

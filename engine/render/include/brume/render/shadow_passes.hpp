@@ -53,8 +53,8 @@ struct ShadowLayout {
 
 class ShadowPasses {
  public:
-  // The depth pipeline, the comparison sampler and the fallbacks; reads back each mesh's vertex
-  // positions once for its bounds (the GpuScene keeps no CPU copy).
+  // The depth pipeline, the comparison sampler and the fallbacks. Culling reads the GpuScene's mesh
+  // bounds each frame, so `scene` must outlive the ShadowPasses.
   [[nodiscard]] static Result<std::unique_ptr<ShadowPasses>> create(rhi::Device& device, const GpuScene& scene);
   ~ShadowPasses();
   ShadowPasses(const ShadowPasses&) = delete;
@@ -83,10 +83,11 @@ class ShadowPasses {
 
  private:
   explicit ShadowPasses(rhi::Device& device) : device_(device) {}
+  // Object-space bounds of a mesh (empty for an index past the scene's meshes).
+  [[nodiscard]] WorldBounds mesh_bounds(std::uint32_t mesh_index) const;
 
   rhi::Device& device_;
   const GpuScene* scene_ = nullptr;
-  std::vector<WorldBounds> mesh_bounds_;  // object space, by mesh index
   ShadowBias bias_{};
   std::uint32_t max_resolution_ = scene::kMaxShadowResolution;
   rhi::ShaderHandle shader_;
