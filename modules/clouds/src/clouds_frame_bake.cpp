@@ -14,9 +14,10 @@ namespace {
 
 // The incident walk is ~90% of a bake (modules/clouds/README.md): it gets that share of the bar.
 constexpr double kIncidentShare = 0.85;
-// With clear-air iterations the border voxels' viewing cubes dominate instead.
+// With clear-air iterations the border voxels' viewing cubes dominate instead, and the solves
+// take kSolveShareClearAir of what the walk leaves.
 constexpr double kIncidentShareClearAir = 0.3;
-constexpr double kSolveShareOfChannelClearAir = 0.1;
+constexpr double kSolveShareClearAir = 0.1;
 
 }  // namespace
 
@@ -66,11 +67,10 @@ Result<CloudsFrameBake> bake_cloud_frame(const CloudMedium& m, const std::array<
   const jobs::ParallelFor parallel = jobs ? jobs::ParallelFor(*jobs) : jobs::ParallelFor();
   const bool clear_air = s.clear_air_iterations > 0;
   const double incident_share = clear_air ? kIncidentShareClearAir : kIncidentShare;
-  // Channel c's part of the bar after the walk: [c, c + 1) / 3 of the rest, split into its solve
-  // and (with clear air) its iterations.
-  const auto channel_fraction = [incident_share](std::size_t c, double within) {
-    return incident_share + (1.0 - incident_share) * (static_cast<double>(c) + within) / 3.0;
-  };
+  const double solve_share = clear_air ? kSolveShareClearAir : 1.0;
+  // After the walk: the three solves share solve_share of the rest, channel after channel, then
+  // the joint clear-air iterations the remainder.
+  const auto after_walk = [incident_share](double within) { return incident_share + (1.0 - incident_share) * within; };
   IncidentRadianceSettings incident_settings = s.incident;
   incident_settings.progress = nullptr;
   if (progress) incident_settings.progress = [&progress, incident_share](double f) { progress("incident", incident_share * f); };
@@ -82,35 +82,43 @@ Result<CloudsFrameBake> bake_cloud_frame(const CloudMedium& m, const std::array<
   out.lighting = lighting;
   out.report.size = m.size;
   out.report.clear_air_iterations = s.clear_air_iterations;
-  const double solve_share = clear_air ? kSolveShareOfChannelClearAir : 1.0;
+  std::vector<CloudBake> bakes;
+  std::vector<IncidentRadiance> direct;
   for (std::size_t c = 0; c < 3; ++c) {
     CloudBakeSettings channel_settings = s;
     channel_settings.progress = nullptr;
     if (progress) {
-      channel_settings.progress = [&progress, &channel_fraction, c, solve_share](std::string_view, double f) {
-        progress("solve", channel_fraction(c, solve_share * f));
+      channel_settings.progress = [&progress, &after_walk, c, solve_share](std::string_view, double f) {
+        progress("solve", after_walk(solve_share * (static_cast<double>(c) + f) / 3.0));
       };
     }
-    IncidentRadiance direct = clear_air ? (*incident)[c] : IncidentRadiance{};
+    if (clear_air) direct.push_back((*incident)[c]);
     auto bake = bake_cloud_from_incident(m, std::move((*incident)[c]), channel_settings, jobs);
     if (!bake.ok()) return bake.error();
-    if (clear_air) {
-      const auto on_iteration = [&](std::uint32_t it, std::uint32_t count) {
-        if (progress)
-          progress("clear-air", channel_fraction(c, solve_share + (1.0 - solve_share) * it / static_cast<double>(count)));
-      };
-      bake = iterate_clear_air(m, lighting[c], direct, std::move(*bake), channel_settings, jobs, on_iteration);
-      if (!bake.ok()) return bake.error();
-      out.report.clear_air_ms += bake->timings.clear_air_ms;
-      out.report.border_voxels = bake->border_voxels;
-      out.report.clear_air_cycles[c] = bake->clear_air_cycles;
-    }
-    out.report.assemble_ms += bake->timings.assemble_ms;
-    out.report.solve_ms += bake->timings.solve_ms;
-    out.report.cycles[c] = bake->cycles;
-    out.report.residual[c] = bake->residual_history.empty() ? 0.0 : bake->residual_history.back();
-    out.report.residual_history[c] = bake->residual_history;
-    out.channels[c] = std::move(*bake);
+    bakes.push_back(std::move(*bake));
+  }
+  if (clear_air) {
+    // One set of viewing cubes per iteration serves all three channels.
+    CloudBakeSettings iteration_settings = s;
+    iteration_settings.progress = nullptr;
+    const auto on_iteration = [&](std::uint32_t it, std::uint32_t count) {
+      if (progress) progress("clear-air", after_walk(solve_share + (1.0 - solve_share) * it / static_cast<double>(count)));
+    };
+    auto iterated = iterate_clear_air_channels(m, lighting, direct, std::move(bakes), iteration_settings, jobs, on_iteration);
+    if (!iterated.ok()) return iterated.error();
+    bakes = std::move(*iterated);
+    out.report.clear_air_ms = bakes[0].timings.clear_air_ms;
+    out.report.border_voxels = bakes[0].border_voxels;
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    CloudBake& bake = bakes[c];
+    if (clear_air) out.report.clear_air_cycles[c] = bake.clear_air_cycles;
+    out.report.assemble_ms += bake.timings.assemble_ms;
+    out.report.solve_ms += bake.timings.solve_ms;
+    out.report.cycles[c] = bake.cycles;
+    out.report.residual[c] = bake.residual_history.empty() ? 0.0 : bake.residual_history.back();
+    out.report.residual_history[c] = bake.residual_history;
+    out.channels[c] = std::move(bake);
   }
   out.report.total_ms = ms_since(start);
   if (progress) progress("solve", 1.0);

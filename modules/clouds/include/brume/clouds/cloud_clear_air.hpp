@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -40,6 +41,16 @@ struct ClearAirSource {
 [[nodiscard]] Result<ClearAirSource> clear_air_source(const CloudMedium& m, const CloudLighting& l, const CloudBake& bake,
                                                       int cube_subcells, const jobs::ParallelFor& parallel = {});
 
+// The extra sources of up to three colour channels of one medium at once: bakes[c] and
+// lighting[c] are channel c (as many lightings as bakes), and each border voxel's viewing cube is
+// rendered once for all of them (render_viewing_cube_channels). A channel's arithmetic is that of
+// clear_air_source on its own bake alone, so each result is clear_air_source's bit for bit. The
+// channels share the cubes' transmittance, so their dense masks and sun transmittances (grey
+// medium) must be equal: an error names the channel that differs.
+[[nodiscard]] Result<std::vector<ClearAirSource>> clear_air_sources(const CloudMedium& m, std::span<const CloudLighting> lighting,
+                                                                    std::span<const CloudBake> bakes, int cube_subcells,
+                                                                    const jobs::ParallelFor& parallel = {});
+
 // s.clear_air_iterations re-solves of a finished bake: each replaces the previous one's extra
 // source with clear_air_source of the latest solve, added to `direct` (the incident radiance
 // the first solve had). The returned bake keeps the first solve's incident, assemble and solve
@@ -48,5 +59,15 @@ struct ClearAirSource {
 [[nodiscard]] Result<CloudBake> iterate_clear_air(const CloudMedium& m, const CloudLighting& l, const IncidentRadiance& direct,
                                                   CloudBake bake, const CloudBakeSettings& s, jobs::JobSystem* jobs,
                                                   const std::function<void(std::uint32_t, std::uint32_t)>& on_iteration = {});
+
+// iterate_clear_air of up to three channels together: each iteration renders the border voxels'
+// cubes once for all channels (clear_air_sources), then re-solves each channel. Channel c of the
+// result is iterate_clear_air(m, lighting[c], direct[c], bakes[c], ...) bit for bit, except that
+// every channel's clear_air_ms is the wall time of the joint iterations (spent once, not per
+// channel). lighting, direct and bakes: the same count, 1..3.
+[[nodiscard]] Result<std::vector<CloudBake>> iterate_clear_air_channels(
+    const CloudMedium& m, std::span<const CloudLighting> lighting, std::span<const IncidentRadiance> direct,
+    std::vector<CloudBake> bakes, const CloudBakeSettings& s, jobs::JobSystem* jobs,
+    const std::function<void(std::uint32_t, std::uint32_t)>& on_iteration = {});
 
 }  // namespace brume::clouds

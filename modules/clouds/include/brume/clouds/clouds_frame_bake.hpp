@@ -33,7 +33,7 @@ struct CloudsBakeReport {
   std::array<std::uint32_t, 3> size{0, 0, 0};    // voxels
   double incident_ms = 0.0;                       // the shared walk of the three channels
   double assemble_ms = 0.0, solve_ms = 0.0;       // summed over the channels (first solves)
-  double clear_air_ms = 0.0;                      // viewing cubes and re-solves, summed over the channels
+  double clear_air_ms = 0.0;                      // the joint iterations: cubes once, re-solves of every channel
   double total_ms = 0.0;                          // the whole bake_cloud_frame call
   std::uint32_t clear_air_iterations = 0;
   std::size_t border_voxels = 0;                  // of the clear-air iterations (0 without)
@@ -63,12 +63,12 @@ struct CloudsFrameBake {
 
 // progress(stage, fraction of the whole bake in [0, 1], non-decreasing): "incident" while the
 // directions are walked (0 .. 0.85), "solve" per channel (.. 1), or with clear-air iterations
-// "incident" (0 .. 0.3), then per channel "solve" and "clear-air" (.. 1). Called on the baking thread.
+// "incident" (0 .. 0.3), "solve" per channel, then "clear-air" for all channels at once (.. 1). Called on the baking thread.
 using CloudsBakeProgress = std::function<void(std::string_view stage, double fraction)>;
 
 // The channels' lighting must share sun_travel and up (one walk for the three); s.clear_air_iterations
-// re-solve each channel with its own clear-air light (iterate_clear_air). Errors: those of
-// compute_incident_radiance_channels, bake_cloud_from_incident and iterate_clear_air. Bit-identical for every
+// re-solve each channel with its own clear-air light (iterate_clear_air_channels: one set of cubes for the three). Errors: those of
+// compute_incident_radiance_channels, bake_cloud_from_incident and iterate_clear_air_channels. Bit-identical for every
 // thread count of `jobs` (null: serial).
 [[nodiscard]] Result<CloudsFrameBake> bake_cloud_frame(const CloudMedium& m, const std::array<CloudLighting, 3>& lighting,
                                                        const CloudBakeSettings& s, jobs::JobSystem* jobs,
