@@ -24,6 +24,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -32,9 +33,11 @@
 #include <vector>
 
 #include "brume/clouds/cloud_bake.hpp"
+#include "brume/clouds/cloud_clear_air.hpp"
 #include "brume/clouds/cloud_diffusion.hpp"
 #include "brume/clouds/cloud_cube_field.hpp"
 #include "brume/clouds/cloud_gather.hpp"
+#include "brume/clouds/incident_radiance.hpp"
 #include "brume/clouds/multigrid.hpp"
 #include "brume/clouds/red_black_gauss_seidel.hpp"
 #include "brume/jobs/job_system.hpp"
@@ -378,5 +381,81 @@ void clouds_cube_field_4(benchmark::State& state) { run_cube_field(state, 4); }
 BENCHMARK(clouds_cube_field_4)->Name("clouds/cube_field/100x80x60/stride4")->Unit(benchmark::kMillisecond)->Iterations(1);
 void clouds_cube_field_8(benchmark::State& state) { run_cube_field(state, 8); }
 BENCHMARK(clouds_cube_field_8)->Name("clouds/cube_field/100x80x60/stride8")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// clouds/clear_air/25x20x15: one clear-air iteration of the three colour channels on the cloudscape
+// coarsened 4 x 4 x 4 (every 4th voxel, 4x the spacing; 2 threads), from the first solves baked
+// once before timing. Per benchmark iteration, alternately: each channel iterated on its own (a
+// viewing cube per border voxel per channel: iterate_clear_air) and the three together (one cube
+// per border voxel for all: iterate_clear_air_channels). Counters: each one's wall ms, their ratio
+// per_channel / shared, the border voxels.
+void clouds_clear_air(benchmark::State& state) {
+  CloudscapeSetup setup;
+  if (!cloudscape_setup(state, setup)) return;
+  const brume::scene::SceneData scene = brume::scene::build_cloudscape(1);
+  const CloudMedium& fine = setup.medium;
+  CloudMedium m = fine;
+  m.size = {fine.size[0] / 4, fine.size[1] / 4, fine.size[2] / 4};
+  m.spacing_m = fine.spacing_m * 4.0;
+  m.extinction.assign(m.voxel_count(), 0.0f);
+  for (std::uint32_t z = 0; z < m.size[2]; ++z)
+    for (std::uint32_t y = 0; y < m.size[1]; ++y)
+      for (std::uint32_t x = 0; x < m.size[0]; ++x) m.extinction[m.index(x, y, z)] = fine.extinction[fine.index(4 * x, 4 * y, 4 * z)];
+  const brume::scene::Node* sun = nullptr;
+  for (const auto& n : scene.nodes)
+    if (n.light >= 0 && !sun) sun = &n;
+  const auto* light = std::get_if<brume::scene::DirectionalLight>(&scene.lights[static_cast<std::size_t>(sun->light)].value);
+  const glm::dvec3 travel = glm::normalize(glm::dvec3(sun->local.rotation * glm::vec3(0.0f, 0.0f, -1.0f)));
+  std::array<CloudLighting, 3> l{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto lc = lighting_channel(*light, travel, *scene.sky, static_cast<int>(c));
+    if (!lc.ok()) {
+      state.SkipWithError(lc.error().message.c_str());
+      return;
+    }
+    l[c] = *lc;
+  }
+  CloudBakeSettings s;
+  s.clear_air_iterations = 1;
+  auto incident = compute_incident_radiance_channels(transport_medium(m, s), l, s.incident, {});
+  if (!incident.ok()) {
+    state.SkipWithError(incident.error().message.c_str());
+    return;
+  }
+  std::vector<IncidentRadiance> direct = *incident;
+  std::vector<CloudBake> first;
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto b = bake_cloud_from_incident(m, (*incident)[c], s, nullptr);
+    if (!b.ok()) {
+      state.SkipWithError(b.error().message.c_str());
+      return;
+    }
+    first.push_back(std::move(*b));
+  }
+  brume::jobs::JobSystem js({.worker_threads = 1});
+  double per_channel = 0.0, shared = 0.0;
+  std::size_t border = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t c = 0; c < 3; ++c) {
+      auto b = iterate_clear_air(m, l[c], direct[c], first[c], s, &js);
+      benchmark::DoNotOptimize(b.ok());
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    auto joint = iterate_clear_air_channels(m, l, direct, first, s, &js);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (!joint.ok()) {
+      state.SkipWithError(joint.error().message.c_str());
+      return;
+    }
+    border = (*joint)[0].border_voxels;
+    per_channel += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    shared += std::chrono::duration<double, std::milli>(t2 - t1).count();
+  }
+  state.counters["per_channel_ms"] = benchmark::Counter(per_channel, benchmark::Counter::kAvgIterations);
+  state.counters["shared_ms"] = benchmark::Counter(shared, benchmark::Counter::kAvgIterations);
+  state.counters["ratio"] = shared > 0.0 ? per_channel / shared : 0.0;
+  state.counters["border_voxels"] = static_cast<double>(border);
+}
+BENCHMARK(clouds_clear_air)->Name("clouds/clear_air/25x20x15")->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
