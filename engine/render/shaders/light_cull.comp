@@ -11,7 +11,7 @@ layout(std140, binding = BRUME_UBO_PASS) uniform LightCullBlock {
   mat4 u_cull_view;       // world -> view
   vec4 u_cull_proj;       // P[0][0], P[1][1], near, far
   uvec4 u_cull_grid;      // tiles_x, tiles_y, tile_size_px, max_per_tile
-  uvec4 u_cull_viewport;  // width, height, z = 1: depth range from the eye (medium)
+  uvec4 u_cull_viewport;  // width, height, z = 1: depth range from the eye (medium), w = 1: surface radii
 };
 
 layout(std430, binding = BRUME_SSBO_LIGHT_GRID) writeonly buffer BrumeLightGridOut {
@@ -33,7 +33,8 @@ float view_depth_from_window(float window_depth, float near_m, float far_m) {
 
 bool light_touches_tile(BrumeLight light, uvec2 tile, float d_lo, float d_hi) {
   vec3 c = (u_cull_view * vec4(light.position_range.xyz, 1.0)).xyz;
-  float r = light.cone_cull.w + kSlack * (light.cone_cull.w + length(c));
+  float radius = u_cull_viewport.w != 0u ? light.cone_cull.z : light.cone_cull.w;
+  float r = radius + kSlack * (radius + length(c));
   float depth = -c.z;
   if (depth + r < d_lo * (1.0 - kSlack) || depth - r > d_hi * (1.0 + kSlack)) return false;
   float w = float(u_cull_viewport.x), h = float(u_cull_viewport.y);

@@ -11,7 +11,7 @@ struct BrumeLight {        // 64 bytes
   vec4 position_range;     // xyz metres (point, spot); w = range_m (0 = unbounded)
   vec4 direction_type;     // xyz unit travel direction (spot, directional); w = BRUME_LIGHT_* type
   vec4 intensity_shadow;   // rgb W/sr (point, spot) or W/m^2 (directional); a = shadow index, -1 = none
-  vec4 cone_cull;          // x cos_outer, y cos_inner, z angular radius (directional), w cull radius metres
+  vec4 cone_cull;          // x cos_outer, y cos_inner, z angular radius (directional) or surface cull radius, w cull radius metres
 };
 
 layout(std430, binding = BRUME_SSBO_LIGHTS) readonly buffer BrumeLightBuffer {

@@ -58,8 +58,11 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
   const auto& dl = view.directional_lights;
   out.records.reserve(pl.size() + sl.size() + dl.size());
   const float no_shadow = static_cast<float>(BRUME_LIGHT_NO_SHADOW);
+  const auto surface_radius = [&](glm::vec3 intensity, float range) {
+    return surface_cull_radius_m(intensity, range, desc.cutoffs.irradiance_cutoff_w_per_m2);
+  };
   const auto cull_radius = [&](glm::vec3 position, glm::vec3 intensity, float range) {
-    float r = surface_cull_radius_m(intensity, range, desc.cutoffs.irradiance_cutoff_w_per_m2);
+    float r = surface_radius(intensity, range);
     if (desc.medium_glow) {
       const float dist = glm::length(position - desc.eye_m);
       r = std::max(r, medium_cull_radius_m(intensity, dist, desc.medium, desc.cutoffs.radiance_cutoff_w_per_m2_sr));
@@ -71,7 +74,8 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
     r.position_range = glm::vec4(pl.position_m[i], pl.range_m[i]);
     r.direction_type = glm::vec4(0.0f, 0.0f, 0.0f, static_cast<float>(BRUME_LIGHT_POINT));
     r.intensity_shadow = glm::vec4(pl.intensity_w_per_sr[i], no_shadow);
-    r.cone_cull = glm::vec4(-1.0f, -1.0f, 0.0f, cull_radius(pl.position_m[i], pl.intensity_w_per_sr[i], pl.range_m[i]));
+    r.cone_cull = glm::vec4(-1.0f, -1.0f, surface_radius(pl.intensity_w_per_sr[i], pl.range_m[i]),
+                            cull_radius(pl.position_m[i], pl.intensity_w_per_sr[i], pl.range_m[i]));
     out.records.push_back(r);
   }
   for (std::size_t i = 0; i < sl.size(); ++i) {
@@ -79,7 +83,7 @@ LightBufferData build_light_records(const FrameView& view, const LightRecordsDes
     r.position_range = glm::vec4(sl.position_m[i], sl.range_m[i]);
     r.direction_type = glm::vec4(sl.direction[i], static_cast<float>(BRUME_LIGHT_SPOT));
     r.intensity_shadow = glm::vec4(sl.intensity_w_per_sr[i], no_shadow);
-    r.cone_cull = glm::vec4(sl.cos_outer[i], sl.cos_inner[i], 0.0f,
+    r.cone_cull = glm::vec4(sl.cos_outer[i], sl.cos_inner[i], surface_radius(sl.intensity_w_per_sr[i], sl.range_m[i]),
                             cull_radius(sl.position_m[i], sl.intensity_w_per_sr[i], sl.range_m[i]));
     out.records.push_back(r);
   }
@@ -115,6 +119,13 @@ LightCullBlock light_cull_block(const CameraView& camera, std::uint32_t local_li
   return b;
 }
 
+LightCullBlock surface_light_cull_block(const LightCullBlock& medium_block) {
+  LightCullBlock b = medium_block;
+  b.viewport.z = 0u;
+  b.viewport.w = 1u;
+  return b;
+}
+
 float view_depth_from_window(float window_depth, float near_m, float far_m) {
   const float z_ndc = 2.0f * window_depth - 1.0f;
   return 2.0f * far_m * near_m / ((far_m + near_m) - z_ndc * (far_m - near_m));
@@ -123,7 +134,8 @@ float view_depth_from_window(float window_depth, float near_m, float far_m) {
 bool light_touches_tile(const LightCullBlock& block, const LightRecord& light, std::uint32_t tx, std::uint32_t ty,
                         float d_lo, float d_hi) {
   const glm::vec3 c = glm::vec3(block.view * glm::vec4(glm::vec3(light.position_range), 1.0f));
-  const float r = light.cone_cull.w + kSlack * (light.cone_cull.w + glm::length(c));
+  const float radius = block.viewport.w != 0u ? light.cone_cull.z : light.cone_cull.w;
+  const float r = radius + kSlack * (radius + glm::length(c));
   const float depth = -c.z;
   if (depth + r < d_lo * (1.0f - kSlack) || depth - r > d_hi * (1.0f + kSlack)) return false;
   const float w = static_cast<float>(block.viewport.x), h = static_cast<float>(block.viewport.y);

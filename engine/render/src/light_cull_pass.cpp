@@ -75,7 +75,26 @@ SceneLights add_light_passes(graph::FrameGraph& graph, const LightBufferData& li
         cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(d.depth)), nearest);
         cl.dispatch(block.grid.x, block.grid.y);
       });
-  return SceneLights{light_buffer, cull.grid};
+  if (block.viewport.z == 0u) return SceneLights{light_buffer, cull.grid, cull.grid};
+  const LightCullBlock surface_block = surface_light_cull_block(block);
+  auto& surfaces = graph.add_pass<CullData>(
+      "scene-light-cull-surfaces",
+      [&](graph::PassBuilder& b, CullData& d) {
+        d.lights = b.read(light_buffer, graph::BufferUsage::storage_read);
+        d.depth = b.read(depth, graph::TextureUsage::sampled);
+        d.grid = b.write(b.create_buffer("scene-light-grid-surfaces", {.size = grid_bytes}),
+                         graph::BufferUsage::storage_write);
+      },
+      [pipe, surface_block, nearest](const CullData& d, const graph::PassResources& res, graph::ExecuteContext& ctx) {
+        auto& cl = ctx.commands<rhi::CommandList>();
+        cl.bind_pipeline(pipe);
+        cl.push_uniforms(BRUME_UBO_PASS, surface_block);
+        cl.bind_storage_buffer(BRUME_SSBO_LIGHTS, buffer_of(res.buffer(d.lights)), 0, 0, rhi::StorageAccess::read_only);
+        cl.bind_storage_buffer(BRUME_SSBO_LIGHT_GRID, buffer_of(res.buffer(d.grid)), 0, 0, rhi::StorageAccess::write_only);
+        cl.bind_texture(BRUME_TEX_GBUFFER_DEPTH, texture_of(res.texture(d.depth)), nearest);
+        cl.dispatch(surface_block.grid.x, surface_block.grid.y);
+      });
+  return SceneLights{light_buffer, cull.grid, surfaces.grid};
 }
 
 }  // namespace brume::render

@@ -306,7 +306,7 @@ void Renderer::add_lighting_pass(const FrameView& view, const CameraBlock& camer
       [&](graph::PassBuilder& b, LightingData& d) {
         d.gbuffer = read_gbuffer(b, gb);
         d.lights = b.read(lights.lights, graph::BufferUsage::storage_read);
-        d.grid = b.read(lights.grid, graph::BufferUsage::storage_read);
+        d.grid = b.read(lights.surface_grid, graph::BufferUsage::storage_read);
         if (shadows != nullptr) {
           d.shadow_depth = b.read(shadows->depth, graph::TextureUsage::sampled);
           d.shadow_records = b.read(shadows->records, graph::BufferUsage::storage_read);

@@ -1,7 +1,7 @@
 # engine/render on the null device: transforms, extract, the frame's passes, determinism.
 brume_add_test_suite(brume_render_tests
   SOURCES transforms_test.cpp extract_test.cpp renderer_null_test.cpp texture_upload_test.cpp deferred_pass_test.cpp
-    airlight_parameters_test.cpp airlight_null_frame_test.cpp
+    airlight_parameters_test.cpp airlight_null_frame_test.cpp surface_light_list_test.cpp
   DEPS brume_render brume_airlight_passes brume_rhi_null brume_scene_ecs)
 # A whole Renderer frame on the null device: pixels from the core passes' CPU twins, deterministic for any thread count.
 brume_add_test_suite(brume_render_frame_tests

@@ -61,7 +61,8 @@ TEST_CASE("A fogged frame composes the core lighting, airlight's surface and med
   // The pavilion's lantern casts a shadow: its cube map is drawn after the G-buffer in both cases.
   CHECK(render_pavilion(1, true, true).passes ==
         std::vector<std::string>{"scene-gbuffer", "scene-shadow-point", "scene-light-upload", "scene-light-cull",
-                                 "scene-lighting", "airlight-surface", "airlight-resolve", "scene-tonemap"});
+                                 "scene-light-cull-surfaces", "scene-lighting", "airlight-surface", "airlight-resolve",
+                                 "scene-tonemap"});
   const std::vector<std::string> clear_air{"scene-gbuffer", "scene-shadow-point", "scene-light-upload", "scene-light-cull",
                                            "scene-lighting", "scene-tonemap"};
   CHECK(render_pavilion(1, false, true).passes == clear_air);

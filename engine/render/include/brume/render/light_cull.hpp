@@ -88,11 +88,18 @@ struct LightCullBlock {
   glm::mat4 view;        // world -> view (the camera looks down -Z)
   glm::vec4 proj;        // x = P[0][0], y = P[1][1], z = near, w = far (metres)
   glm::uvec4 grid;       // tiles_x, tiles_y, tile_size_px, max_per_tile
-  glm::uvec4 viewport;   // width, height (pixels), z = 1: depth range starts at the eye (medium), w = 0
+  // width, height (pixels); z = 1: depth range starts at the eye (medium); w = 1: cull with the
+  // surface radius (cone_cull.z) instead of the combined one (cone_cull.w).
+  glm::uvec4 viewport;
 };
 static_assert(sizeof(LightCullBlock) == 112, "LightCullBlock must match std140 in light_cull.comp");
 
 [[nodiscard]] LightCullBlock light_cull_block(const CameraView& camera, std::uint32_t local_lights, bool medium_glow);
+
+// The block of the surfaces' list in a medium (`scene-light-cull-surfaces`): the surface radii
+// against the tile's drawn depth range, as in clear air. Surfaces only need the light that reaches
+// them, and attenuation in the medium only lowers it, so the surface cutoff still bounds what is dropped.
+[[nodiscard]] LightCullBlock surface_light_cull_block(const LightCullBlock& medium_block);
 
 // View depth (metres along -Z) of a window depth in [0, 1] under glm::perspective (GL's depth range).
 [[nodiscard]] float view_depth_from_window(float window_depth, float near_m, float far_m);

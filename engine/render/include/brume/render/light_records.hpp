@@ -26,8 +26,9 @@ struct LightRecord {
   glm::vec4 position_range;    // xyz metres (point, spot); w = range_m (0 = unbounded)
   glm::vec4 direction_type;    // xyz unit travel direction (spot, directional); w = BRUME_LIGHT_* type
   glm::vec4 intensity_shadow;  // rgb W/sr (point, spot) or W/m^2 (directional); a = shadow index or -1
-  glm::vec4 cone_cull;         // x cos_outer, y cos_inner (spot), z angular radius rad (directional),
-                               // w cull radius metres (point, spot)
+  glm::vec4 cone_cull;         // x cos_outer, y cos_inner (spot), z angular radius rad (directional) or
+                               // surface cull radius metres (point, spot), w cull radius metres (point,
+                               // spot: surface and, in a medium, media radii, the larger)
 };
 static_assert(sizeof(LightRecord) == 64, "LightRecord must match BrumeLight (std430) in lights.glsl");
 

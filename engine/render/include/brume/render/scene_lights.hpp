@@ -16,6 +16,9 @@ struct SceneLights {
   static constexpr std::string_view kBlackboardName = "scene-lights";
   graph::BufferHandle lights;
   graph::BufferHandle grid;
+  // The surfaces' lists (`scene-light-cull-surfaces`, surface radii only) when a medium widens
+  // `grid` with the media radii; otherwise the same buffer as grid. Same layout as grid.
+  graph::BufferHandle surface_grid;
 };
 
 }  // namespace brume::render
