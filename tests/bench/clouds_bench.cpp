@@ -387,19 +387,20 @@ BENCHMARK(clouds_cube_field_8)->Name("clouds/cube_field/100x80x60/stride8")->Uni
 // once before timing. Per benchmark iteration, alternately: each channel iterated on its own (a
 // viewing cube per border voxel per channel: iterate_clear_air) and the three together (one cube
 // per border voxel for all: iterate_clear_air_channels). Counters: each one's wall ms, their ratio
-// per_channel / shared, the border voxels.
-void clouds_clear_air(benchmark::State& state) {
+// per_channel / shared, the border voxels. clouds/clear_air/100x80x60/shared: the full grid, the
+// three together only (each channel on its own took over 10 minutes there).
+void run_clear_air(benchmark::State& state, std::uint32_t step, bool with_per_channel) {
   CloudscapeSetup setup;
   if (!cloudscape_setup(state, setup)) return;
   const brume::scene::SceneData scene = brume::scene::build_cloudscape(1);
   const CloudMedium& fine = setup.medium;
   CloudMedium m = fine;
-  m.size = {fine.size[0] / 4, fine.size[1] / 4, fine.size[2] / 4};
-  m.spacing_m = fine.spacing_m * 4.0;
+  m.size = {fine.size[0] / step, fine.size[1] / step, fine.size[2] / step};
+  m.spacing_m = fine.spacing_m * static_cast<double>(step);
   m.extinction.assign(m.voxel_count(), 0.0f);
   for (std::uint32_t z = 0; z < m.size[2]; ++z)
     for (std::uint32_t y = 0; y < m.size[1]; ++y)
-      for (std::uint32_t x = 0; x < m.size[0]; ++x) m.extinction[m.index(x, y, z)] = fine.extinction[fine.index(4 * x, 4 * y, 4 * z)];
+      for (std::uint32_t x = 0; x < m.size[0]; ++x) m.extinction[m.index(x, y, z)] = fine.extinction[fine.index(step * x, step * y, step * z)];
   const brume::scene::Node* sun = nullptr;
   for (const auto& n : scene.nodes)
     if (n.light >= 0 && !sun) sun = &n;
@@ -436,7 +437,7 @@ void clouds_clear_air(benchmark::State& state) {
   std::size_t border = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; with_per_channel && c < 3; ++c) {
       auto b = iterate_clear_air(m, l[c], direct[c], first[c], s, &js);
       benchmark::DoNotOptimize(b.ok());
     }
@@ -451,11 +452,14 @@ void clouds_clear_air(benchmark::State& state) {
     per_channel += std::chrono::duration<double, std::milli>(t1 - t0).count();
     shared += std::chrono::duration<double, std::milli>(t2 - t1).count();
   }
-  state.counters["per_channel_ms"] = benchmark::Counter(per_channel, benchmark::Counter::kAvgIterations);
+  if (with_per_channel) state.counters["per_channel_ms"] = benchmark::Counter(per_channel, benchmark::Counter::kAvgIterations);
   state.counters["shared_ms"] = benchmark::Counter(shared, benchmark::Counter::kAvgIterations);
-  state.counters["ratio"] = shared > 0.0 ? per_channel / shared : 0.0;
+  if (with_per_channel) state.counters["ratio"] = shared > 0.0 ? per_channel / shared : 0.0;
   state.counters["border_voxels"] = static_cast<double>(border);
 }
-BENCHMARK(clouds_clear_air)->Name("clouds/clear_air/25x20x15")->Unit(benchmark::kMillisecond)->Iterations(3);
+void clouds_clear_air_coarse(benchmark::State& state) { run_clear_air(state, 4, true); }
+BENCHMARK(clouds_clear_air_coarse)->Name("clouds/clear_air/25x20x15")->Unit(benchmark::kMillisecond)->Iterations(3);
+void clouds_clear_air_full(benchmark::State& state) { run_clear_air(state, 1, false); }
+BENCHMARK(clouds_clear_air_full)->Name("clouds/clear_air/100x80x60/shared")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
