@@ -89,8 +89,8 @@ TEST_CASE("The fogged frame on GL and on the null device agree pixel by pixel", 
   auto gl = rhi::create_gl_device({});
   REQUIRE(gl.ok());
   auto null = rhi::create_null_device({.jobs = &jobs});
-  test::FloorFrame gl_frame(**gl, jobs);
-  test::FloorFrame null_frame(*null, jobs);
+  test::FloorFrame gl_frame(**gl, jobs, 0, false, test::kSmallTables);
+  test::FloorFrame null_frame(*null, jobs, 0, false, test::kSmallTables);
   for (const test::FloorCase& c : test::kFloorCases) {
     SECTION(c.name) {
       const std::vector<float> a = gl_frame.render(c);

@@ -92,12 +92,19 @@ inline scene::SceneData floor_scene(int extra_lights = 0, bool sky = false) {
   return s;
 }
 
+// Small tables for comparisons of two frames that build the same ones (GL against null, thread
+// counts): what they check is the plumbing, not the tables' accuracy, and full-size tables cost
+// most of those tests' time under the sanitizers.
+inline constexpr airlight::AirlightModuleDesc kSmallTables{.h_size_a = 16, .h_size_b = 16, .j_size_a = 8, .j_size_b = 8, .j_layers = 3};
+
 // One device's renderer over the floor scene, the camera 2 m above the floor looking at the lights.
 class FloorFrame {
  public:
   static constexpr glm::dvec3 kEye{0.0, 2.0, 0.0};
 
-  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs, int extra_lights = 0, bool sky = false)
+  // `module` sizes the module's tables; tests that compare against tables_for() keep the default.
+  FloorFrame(rhi::Device& device, jobs::JobSystem& jobs, int extra_lights = 0, bool sky = false,
+             const airlight::AirlightModuleDesc& module = {})
       : device_(device), scene_(floor_scene(extra_lights, sky)) {
     REQUIRE(gpu_.upload(device, scene_).ok());
     auto inst = render::spawn_scene(scene_, registry_);
@@ -106,7 +113,7 @@ class FloorFrame {
     auto r = render::Renderer::create(device, jobs, gpu_, {.width = kFloorW, .height = kFloorH});
     REQUIRE(r.ok());
     renderer_ = std::move(*r);
-    REQUIRE(renderer_->add_module(std::make_unique<airlight::AirlightModule>()).ok());
+    REQUIRE(renderer_->add_module(std::make_unique<airlight::AirlightModule>(module)).ok());
     auto& tr = registry_.get<scene::Transform>(inst_.camera);
     tr.translation_m = glm::vec3(kEye);
     tr.rotation = glm::quat(scene::look_at_rotation(kEye, {0.0, 0.5, -10.0}));

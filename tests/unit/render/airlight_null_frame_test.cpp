@@ -95,7 +95,7 @@ TEST_CASE("The fogged null frame is bit-identical for 0, 1 and 3 worker threads"
   for (std::uint32_t threads : {0u, 1u, 3u}) {
     jobs::JobSystem jobs({.worker_threads = threads});
     auto device = rhi::create_null_device({.jobs = &jobs});
-    test::FloorFrame frame(*device, jobs);
+    test::FloorFrame frame(*device, jobs, 0, false, test::kSmallTables);
     frames.push_back(frame.render(test::kFloorCases[1]));
   }
   CHECK(frames[0] == frames[1]);
